@@ -53,8 +53,12 @@ add_library(js_sim engine/sim/engagement.cpp engine/sim/simulate_double.cpp
             engine/sim/simulate_jet.cpp)
 target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model)
 
+add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
+            engine/search/global_search.cpp)
+target_link_libraries(js_search PUBLIC js_sim)
+
 add_library(js_opt engine/opt/run_result.cpp engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
-target_link_libraries(js_opt PUBLIC js_sim Ceres::ceres)
+target_link_libraries(js_opt PUBLIC js_sim js_search Ceres::ceres)
 
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)
@@ -62,6 +66,9 @@ include(engine/store/targets.cmake)
 
 add_library(js_sched engine/sched/scheduler.cpp)
 target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
+
+add_library(js_crossseed engine/crossseed/cross_seed.cpp)
+target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 
 add_library(js_report engine/report/report.cpp)
 target_link_libraries(js_report PUBLIC js_store)
@@ -72,7 +79,7 @@ add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.c
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
                            JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
-target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_store js_sweep js_report TBB::tbb)
+target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
 target_compile_definitions(jumpsweep PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"

@@ -7,7 +7,15 @@ namespace jumpsweep::cli {
 void PrintMotionSummary(std::ostream& os, const RunSpec& spec, const MotionSummary& s) {
   os << std::fixed << std::setprecision(4);
   os << "take-off: ";
-  if (s.takeoff_time_s >= 0) os << s.takeoff_time_s << " s\n"; else os << "never\n";
+  if (s.takeoff_time_s >= 0) os << s.takeoff_time_s << " s\n"; else os << "no jump\n";
+  os << "flights: " << s.jumps << " jump(s), " << s.unweightings << " unweighting(s)";
+  for (const Flight& f : s.flights) {
+    os << "; " << (f.jump ? "jump" : f.unweighting ? "unweighting" : "hop") << " at "
+       << f.takeoff_time_s << " s for " << f.duration_s * 1000 << " ms, vz " << f.takeoff_vz_mps
+       << " m/s";
+  }
+  os << "\nlowest body point: " << s.min_clearance_point << " at " << s.min_clearance_m * 1000
+     << " mm above the ground (t = " << s.min_clearance_time_s << " s)\n";
   const char* names[3] = {"hip", "knee", "ankle"};
   for (int j = 0; j < 3; ++j) {
     os << "  " << std::setw(5) << names[j] << ": peak torque " << std::setw(8) << s.peak_torque_Nm[j]

@@ -38,7 +38,8 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
               << spec.activation_angle_deg << " deg";
   }
   std::cout << ", masses " << (spec.masses_name.empty() ? "explicit" : spec.masses_name)
-            << ", " << spec.starts << " starts\n";
+            << ", " << spec.search.evaluations << " global evaluations, " << spec.starts
+            << " local starts, " << spec.search.polish << " polished\n";
   std::cout << "status: " << r.status << (r.error.empty() ? "" : " (" + r.error + ")") << "\n";
   if (r.status != "failed") {
     if (spec.task == Task::kVertical) {
@@ -48,10 +49,11 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
     }
     PrintMotionSummary(std::cout, spec, s);
   }
-  std::cout << "starts:\n  #  guess                   status      perf_m    cost        iters "
+  std::cout << "starts:\n  #  origin  guess                                status      perf_m    cost        iters "
                "termination      time_s\n";
   for (const auto& st : r.starts) {
-    std::cout << "  " << std::setw(2) << st.index << " " << std::left << std::setw(23) << st.guess
+    std::cout << "  " << std::setw(2) << st.index << " " << std::left << std::setw(7) << st.origin
+              << " " << std::setw(36) << st.guess
               << " " << std::setw(11) << st.status << std::right << std::setw(8) << st.performance
               << "  " << std::scientific << std::setprecision(3) << st.final_cost << std::fixed
               << std::setprecision(4) << "  " << std::setw(5) << st.iterations << " " << std::left

@@ -11,6 +11,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
 
 namespace jumpsweep::cli {
@@ -22,7 +23,8 @@ extern "C" void OnSignal(int) { g_stop.store(true); }
 struct RunArgs {
   std::string sweep, db, shard;
   int jobs = 0;
-  bool dry_run = false, retry_failed = false, allow_large = false;
+  bool dry_run = false, retry_failed = false, allow_large = false, no_cross_seed = false;
+  int cross_seed_passes = 8;
 };
 
 // "I/N" or "auto/N" (I from SLURM_ARRAY_TASK_ID), 0 <= I < N.
@@ -112,6 +114,31 @@ int RunRun(const RunArgs& args) {
     std::cout.flush();
     std::_Exit(kExitInterrupted);
   }
+  if (!args.no_cross_seed && shard_label.empty()) {
+    crossseed::CrossSeedOptions copt;
+    copt.jobs = opt.jobs;
+    copt.max_passes = args.cross_seed_passes;
+    copt.log = &std::cerr;
+    copt.host = sched::HostName();
+    copt.pid = getpid();
+    const crossseed::CrossSeedReport cs = crossseed::CrossSeed(db, sweep.name, sweep.runs, copt, &g_stop);
+    if (cs.interrupted) {
+      std::cerr << "interrupted during cross-seeding: finished runs of the pass are kept\n";
+      std::cerr.flush();
+      std::_Exit(kExitInterrupted);
+    }
+    if (!cs.skipped.empty()) {
+      std::cerr << "cross-seeding not done now: " << cs.skipped << "\n";
+    } else {
+      std::cerr << "cross-seeding: " << cs.passes << " pass(es), " << cs.improved
+                << " improvement(s) by this process, "
+                << (cs.converged ? "converged (no run improved in the last pass)"
+                                 : "NOT converged (raise --cross-seed-passes)")
+                << "\n";
+    }
+  } else if (!shard_label.empty()) {
+    std::cerr << "cross-seeding skipped for a shard: run the sweep on the merged database\n";
+  }
   int failed = 0;
   for (const auto& [k, s] : db.Statuses(keys)) failed += s == "failed";
   std::cerr << "done in " << rep.wall_time_s << " s: ok " << rep.ok << ", infeasible "
@@ -135,6 +162,10 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   cmd->add_flag("--dry-run", a->dry_run, "List what would run and what is cached; write nothing");
   cmd->add_flag("--retry-failed", a->retry_failed, "Rerun failed runs");
   cmd->add_flag("--allow-large", a->allow_large, "Allow sweeps beyond the run limit");
+  cmd->add_flag("--no-cross-seed", a->no_cross_seed,
+                "Skip cross-seeding (replaying every run's winner on the others of its group)");
+  cmd->add_option("--cross-seed-passes", a->cross_seed_passes, "Most cross-seeding passes (default 8)")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([a, run] { *run = [a] { return RunRun(*a); }; });
 }
 

@@ -35,6 +35,12 @@ nlohmann::json SummaryJson(const MotionSummary& s, const std::string& init) {
   j["final_trunk_angle_deg"] = s.feasibility.final_trunk_angle_deg;
   j["max_penetration_m"] = s.feasibility.max_penetration_m;
   j["spring"] = SpringSummaryJson(s);
+  j["jumps"] = s.jumps;
+  j["unweightings"] = s.unweightings;
+  j["flights"] = FlightsJson(s);
+  j["min_clearance_m"] = s.min_clearance_m;
+  j["min_clearance_point"] = s.min_clearance_point;
+  j["violation"] = s.feasibility.violation;
   return j;
 }
 

@@ -31,6 +31,7 @@ const std::vector<KeyDef>& KeyTable() {
   static const std::vector<KeyDef> table = [] {
     const Weights w;
     const SolverSettings s;
+    const SearchSettings g;
     std::vector<KeyDef> t = {
         {"task", Kind::kChoice, "vertical", 0, 0, false, {"vertical", "broad"}},
         {"robot", Kind::kChoice, "biarticular", 0, 0, false,
@@ -49,11 +50,14 @@ const std::vector<KeyDef>& KeyTable() {
         {"q_final", Kind::kJoints, json::array({0.175, -0.262, -1.047})},
         {"limits.torque", Kind::kNumber, 20.0, 0.0, 1e6, true},
         {"limits.velocity", Kind::kNumber, 20.0, 0.0, 1e6, true},
+        {"limits.velocity_on", Kind::kChoice, "samples", 0, 0, false, {"samples", "control_points"}},
+        {"limits.jumps", Kind::kInteger, 1, 0, 100},
+        {"limits.body_clearance_m", Kind::kNumber, 0.0, -10.0, 10.0},
         {"spline.free", Kind::kInteger, 5, 1, 30},
         {"spline.clamp_start", Kind::kInteger, 3, 3, 10},
         {"spline.clamp_end", Kind::kInteger, 3, 3, 10},
         {"spline.free_points", Kind::kFreePoints, nullptr},
-        {"starts", Kind::kInteger, 8, 1, 256},
+        {"starts", Kind::kInteger, 3, 0, 256},
         {"seed", Kind::kInteger, 0, 0, 2147483647},
         {"weights.performance", Kind::kNumber, w.performance, 0.0, 1e9},
         {"weights.torque", Kind::kNumber, w.torque, 0.0, 1e9},
@@ -67,6 +71,10 @@ const std::vector<KeyDef>& KeyTable() {
         {"solver.gradient_tolerance", Kind::kNumber, s.gradient_tolerance, 0.0, 1.0, true},
         {"solver.parameter_tolerance", Kind::kNumber, s.parameter_tolerance, 0.0, 1.0, true},
         {"solver.continuation_stages", Kind::kInteger, s.continuation_stages, 1, 5},
+        {"search.evaluations", Kind::kInteger, g.evaluations, 0, 100000000},
+        {"search.sigma0", Kind::kNumber, g.sigma0, 0.0, 10.0, true},
+        {"search.popsize", Kind::kInteger, g.popsize, 0, 100000},
+        {"search.polish", Kind::kInteger, g.polish, 0, 256},
     };
     return t;
   }();
@@ -317,6 +325,10 @@ RunSpec ResolveRunSpec(const json& given) {
   s.sim.layout.clamp_end = Int(keys, "spline.clamp_end");
   s.torque_limit_Nm = Num(keys, "limits.torque");
   s.velocity_limit_radps = Num(keys, "limits.velocity");
+  s.velocity_on = Str(keys, "limits.velocity_on") == "samples" ? VelocityOn::kSamples
+                                                               : VelocityOn::kControlPoints;
+  s.jumps = Int(keys, "limits.jumps");
+  s.body_clearance_m = Num(keys, "limits.body_clearance_m");
   s.starts = Int(keys, "starts");
   s.seed = Int(keys, "seed");
   s.weights = {Num(keys, "weights.performance"), Num(keys, "weights.torque"),
@@ -326,6 +338,8 @@ RunSpec ResolveRunSpec(const json& given) {
   s.solver = {Int(keys, "solver.max_iterations"), Num(keys, "solver.function_tolerance"),
               Num(keys, "solver.gradient_tolerance"), Num(keys, "solver.parameter_tolerance"),
               Int(keys, "solver.continuation_stages")};
+  s.search = {Int(keys, "search.evaluations"), Num(keys, "search.sigma0"),
+              Int(keys, "search.popsize"), Int(keys, "search.polish")};
 
   // Cross-key checks.
   const double ratio = s.sim.t_final_s / s.sim.dt_s;
@@ -361,6 +375,9 @@ RunSpec ResolveRunSpec(const json& given) {
       s.free_points = pts;
     }
   }
+  if (s.starts == 0 && s.search.evaluations == 0 && !s.free_points) {
+    issues.push_back({"starts", "with search.evaluations = 0 at least one start is needed"});
+  }
   if (!issues.empty()) throw SpecError(issues);
   return s;
 }
@@ -388,6 +405,9 @@ json CanonicalJson(const RunSpec& s) {
   j["q_final"] = s.sim.q_final;
   j["limits.torque"] = s.torque_limit_Nm;
   j["limits.velocity"] = s.velocity_limit_radps;
+  j["limits.velocity_on"] = s.velocity_on == VelocityOn::kSamples ? "samples" : "control_points";
+  j["limits.jumps"] = s.jumps;
+  j["limits.body_clearance_m"] = s.body_clearance_m;
   j["spline.free"] = s.sim.layout.num_free;
   j["spline.clamp_start"] = s.sim.layout.clamp_start;
   j["spline.clamp_end"] = s.sim.layout.clamp_end;
@@ -406,6 +426,10 @@ json CanonicalJson(const RunSpec& s) {
   j["solver.gradient_tolerance"] = s.solver.gradient_tolerance;
   j["solver.parameter_tolerance"] = s.solver.parameter_tolerance;
   j["solver.continuation_stages"] = s.solver.continuation_stages;
+  j["search.evaluations"] = s.search.evaluations;
+  j["search.sigma0"] = s.search.sigma0;
+  j["search.popsize"] = s.search.popsize;
+  j["search.polish"] = s.search.polish;
   return j;
 }
 

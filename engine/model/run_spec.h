@@ -18,14 +18,19 @@
 namespace jumpsweep {
 
 // Bump when a change alters stored results: it is part of every run key.
-inline constexpr const char* kModelVersion = "1";
+inline constexpr const char* kModelVersion = "2";
 
 enum class Task { kVertical, kBroad };
+
+// What the velocity-limit residuals bound (MODEL.md §6): the sampled joint
+// velocities qdot_j(t_k), which is what §7 judges (default), or the control
+// points of the derivative spline, the paper's conservative form.
+enum class VelocityOn { kSamples, kControlPoints };
 
 struct Weights {
   double performance = 1.0;  // on (J_target - J_perf), 1/m
   double torque = 1.0;       // on each torque-limit excess, 1/(N m)
-  double velocity = 1.0;     // on each derivative-control-point excess, s/rad
+  double velocity = 1.0;     // on each velocity-limit excess (samples or control points), s/rad
   double posture = 10.0;     // on alpha_trunk(t_f), 1/rad
   double rate = 1.0;         // on alphadot_trunk(t_f), s/rad
   double drift = 1.0;        // vertical: on x_com(t_f) - x_com(0), 1/m
@@ -40,6 +45,16 @@ struct SolverSettings {
   int continuation_stages = 2;  // penalty continuation stages (1: none)
 };
 
+// The global stage (engine/search/): restarted CMA-ES on the double
+// simulation, ranked feasibility first, then the LM polish of its best
+// distinct candidates.
+struct SearchSettings {
+  int evaluations = 60000;   // simulations of the global stage (0: none)
+  double sigma0 = 0.5;       // initial CMA-ES step size, rad
+  int popsize = 0;           // first restart's population (0: 4 + floor(3 ln n))
+  int polish = 4;            // distinct CMA-ES candidates refined by LM
+};
+
 struct RunSpec {
   Task task = Task::kVertical;
   Variant robot = Variant::kBiarticular;
@@ -50,11 +65,15 @@ struct RunSpec {
   SimSettings sim;                    // t_final, dt, friction, q_start, q_final, spline layout
   double torque_limit_Nm = 20.0;
   double velocity_limit_radps = 20.0;
+  VelocityOn velocity_on = VelocityOn::kSamples;
+  int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7)
+  double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
   std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
-  int starts = 8;
+  int starts = 3;                     // LM starts from the three initial guesses and perturbations
   int seed = 0;
   Weights weights;
   SolverSettings solver;
+  SearchSettings search;
 
   RobotModel Model() const { return MakeRobotModel(masses, robot, spring); }
 };

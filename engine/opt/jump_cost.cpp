@@ -14,7 +14,10 @@ JumpCostLayout MakeJumpCostLayout(const RunSpec& spec) {
   l.num_params = 3 * spec.sim.layout.num_free;
   l.torque_offset = 4;
   l.velocity_offset = l.torque_offset + 6 * spec.sim.NumSteps();
-  l.bound_offset = l.velocity_offset + 3 * 2 * (spec.sim.layout.NumCtrl() - 1);
+  const int velocity_rows = spec.velocity_on == VelocityOn::kSamples
+                                ? spec.sim.NumSteps()               // states 1..N
+                                : spec.sim.layout.NumCtrl() - 1;    // derivative control points
+  l.bound_offset = l.velocity_offset + 3 * 2 * velocity_rows;
   l.num_residuals = l.bound_offset + l.num_params;
   return l;
 }
@@ -66,11 +69,22 @@ bool JumpCost::operator()(T const* const* params, T* r) const {
   }
   const double v_max = spec_.velocity_limit_radps;
   T* rv = r + layout_.velocity_offset;
-  for (int j = 0; j < 3; ++j) {
-    const std::vector<T> ctrl = splines_.ControlPoints(j, spec_.sim.q_start, free, spec_.sim.q_final);
-    for (const T& q : splines_.basis().DerivativeControlPoints(ctrl)) {
-      *rv++ = excess(q - T(v_max)) * w.velocity;
-      *rv++ = excess(T(-v_max) - q) * w.velocity;
+  if (spec_.velocity_on == VelocityOn::kSamples) {
+    // The sampled joint rates qdot_j(t_k), k = 1..N (v_a(t_0) = 0): what §7 judges.
+    for (int k = 1; k <= N; ++k) {
+      for (int j = 0; j < 3; ++j) {
+        const T& qd = tr.v[k](3 + j);
+        *rv++ = excess(qd - T(v_max)) * w.velocity;
+        *rv++ = excess(T(-v_max) - qd) * w.velocity;
+      }
+    }
+  } else {
+    for (int j = 0; j < 3; ++j) {
+      const std::vector<T> ctrl = splines_.ControlPoints(j, spec_.sim.q_start, free, spec_.sim.q_final);
+      for (const T& q : splines_.basis().DerivativeControlPoints(ctrl)) {
+        *rv++ = excess(q - T(v_max)) * w.velocity;
+        *rv++ = excess(T(-v_max) - q) * w.velocity;
+      }
     }
   }
   return true;

@@ -10,8 +10,11 @@
 //          max(0, 0.85 z_stand - z_com(t_f)) (keeps the §7 bound 0.8 z_stand)
 //   [4 .. 4 + 6N)   torque excess (Eq. 8, only where a limit is exceeded):
 //          w_tau max(0, tau_kj - tau_max), w_tau max(0, -tau_max - tau_kj)
-//   [.. + 6 (n_ctrl - 1)) velocity excess on the derivative control points
-//          Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) of each joint.
+//   [.. + 6 N) velocity excess on the sampled joint rates qdot_j(t_k),
+//          k = 1..N (limits.velocity_on = samples, the default: what §7 judges),
+//          or [.. + 6 (n_ctrl - 1)) on the derivative control points
+//          Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) of each joint
+//          (control_points: the paper's form, conservative by the convex hull).
 //   [.. + 3 num_free)  joint limits: w_bound (x - clamp(x, lower, upper)).
 // Joint limits (Table II) are enforced by projection: the motion simulated is
 // always that of clamp(x) (so by the convex-hull property the path obeys the

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "engine/opt/jump_cost.h"
+#include "engine/search/global_search.h"
 #include "engine/sim/initial_guess.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
@@ -87,27 +88,41 @@ uint64_t StartSeed(const RunSpec& spec) {
   return h ^ static_cast<uint64_t>(spec.seed);
 }
 
-StartResult OptimizeStart(const RunSpec& spec, int index) {
+namespace {
+
+// Judges x (already clamped) by a fresh double simulation (MODEL.md §7).
+void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSplines& splines,
+                     StartResult* s) {
+  const Trajectory<double> tr = SimulateMotion(model, spec.sim, splines, s->free_points);
+  const MotionSummary ms = Summarize(spec, model, tr);
+  s->lcp_fallbacks = tr.lcp_fallbacks;
+  s->performance = ms.performance;
+  s->jump_height_m = ms.jump_height_m;
+  s->jump_distance_m = ms.jump_distance_m;
+  s->feasible = ms.feasibility.feasible;
+  s->violation = ms.feasibility.violation;
+  if (!tr.ok) {
+    s->status = "failed";
+    s->error = tr.error;
+  } else {
+    s->status = s->feasible ? "ok" : "infeasible";
+    s->error = JoinViolations(ms.feasibility.violations);
+  }
+}
+
+}  // namespace
+
+StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s, int stages) {
   const auto t0 = std::chrono::steady_clock::now();
-  StartResult s;
-  s.index = index;
-  s.guess = GuessName(index);
   try {
     const RobotModel model = spec.Model();
     const JointSplines splines = MakeJointSplines(spec.sim);
-    std::vector<double> x =
-        (index == 0 && spec.free_points)
-            ? *spec.free_points
-            : MakeStart(index, StartSeed(spec), kStartPerturbationRad, spec.sim.layout,
-                        spec.sim.q_start, spec.sim.q_final);
-    if (index == 0 && spec.free_points) s.guess = "free_points";
     // The start's cost in the spec's own weights (0 if it does not simulate).
     s.initial_cost = CostAt(JumpCost(spec, model, splines), x).value_or(0.0);
     // Penalty continuation: stage i of S solves with the penalty weights
     // scaled by 10^(i - S + 1), from the previous stage's point, so the last
     // stage is the spec's own problem. Each stage gets an equal share of
     // max_iterations, the last what is left.
-    const int stages = spec.solver.continuation_stages;
     s.iterations = 0;
     for (int stage = 0; stage < stages; ++stage) {
       RunSpec staged = spec;
@@ -124,7 +139,7 @@ StartResult OptimizeStart(const RunSpec& spec, int index) {
       ceres::Solve(SolverOptions(spec.solver, budget), &problem, &summary);
       // Debugging aid: JUMPSWEEP_CERES_REPORT=1 prints Ceres' full report per stage.
       if (const char* e = std::getenv("JUMPSWEEP_CERES_REPORT"); e && *e == '1') {
-        std::cerr << "start " << index << " stage " << stage << "\n" << summary.FullReport() << "\n";
+        std::cerr << "start " << s.index << " stage " << stage << "\n" << summary.FullReport() << "\n";
       }
       s.final_cost = summary.final_cost;
       s.iterations += std::max(static_cast<int>(summary.iterations.size()) - 1, 0);
@@ -132,40 +147,65 @@ StartResult OptimizeStart(const RunSpec& spec, int index) {
       s.message = summary.message;
       if (summary.termination_type == ceres::FAILURE) break;
     }
+    s.evaluations = s.iterations + 1;
     // The simulated motion is that of the projected point (see jump_cost.h).
     const int F = spec.sim.layout.num_free;
     const auto lo = JointLowerLimits(), hi = JointUpperLimits();
     for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
     s.free_points = x;
+    JudgeFinalPoint(spec, model, splines, &s);
     if (s.termination == "FAILURE") {
+      // The functor reports a failed simulation to Ceres only as `false`;
+      // the re-simulation above gave the reason.
+      s.error = "Ceres: " + s.message + (s.status == "failed" ? "; simulation: " + s.error : "");
       s.status = "failed";
-      s.error = "Ceres: " + s.message;
-      // The functor reports a failed simulation to Ceres only as `false`:
-      // re-simulate the point Ceres stopped at for the reason.
-      const Trajectory<double> tr = SimulateMotion(model, spec.sim, splines, x);
-      if (!tr.ok) s.error += "; simulation: " + tr.error;
-    } else {
-      // Judge the final point by a fresh double simulation (MODEL.md §7).
-      const Trajectory<double> tr = SimulateMotion(model, spec.sim, splines, x);
-      const MotionSummary ms = Summarize(spec, model, tr);
-      s.lcp_fallbacks = tr.lcp_fallbacks;
-      s.performance = ms.performance;
-      s.jump_height_m = ms.jump_height_m;
-      s.jump_distance_m = ms.jump_distance_m;
-      s.feasible = ms.feasibility.feasible;
-      if (!tr.ok) {
-        s.status = "failed";
-        s.error = tr.error;
-      } else {
-        s.status = s.feasible ? "ok" : "infeasible";
-        s.error = JoinViolations(ms.feasibility.violations);
-      }
     }
   } catch (const std::exception& e) {
     s.status = "failed";
     s.error = std::string("exception: ") + e.what();
   }
   s.wall_time_s = Seconds(t0);
+  return s;
+}
+
+StartResult OptimizeStart(const RunSpec& spec, int index) {
+  StartResult s;
+  s.index = index;
+  s.origin = "local";
+  s.guess = GuessName(index);
+  std::vector<double> x;
+  if (index == 0 && spec.free_points) {
+    x = *spec.free_points;
+    s.guess = "free_points";
+  } else {
+    x = MakeStart(index, StartSeed(spec), kStartPerturbationRad, spec.sim.layout, spec.sim.q_start,
+                  spec.sim.q_final);
+  }
+  return LocalSolve(spec, std::move(x), std::move(s), spec.solver.continuation_stages);
+}
+
+StartResult PolishCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
+                            const std::string& what) {
+  StartResult s;
+  s.index = index;
+  s.origin = "polish";
+  s.guess = "polish of " + what;
+  // One stage: the candidate is already near feasible; a relaxed first
+  // stage would walk it away from the limits it rides.
+  return LocalSolve(spec, x, std::move(s), 1);
+}
+
+StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index) {
+  StartResult s;
+  s.index = index;
+  s.free_points = x;
+  try {
+    const RobotModel model = spec.Model();
+    JudgeFinalPoint(spec, model, MakeJointSplines(spec.sim), &s);
+  } catch (const std::exception& e) {
+    s.status = "failed";
+    s.error = std::string("exception: ") + e.what();
+  }
   return s;
 }
 
@@ -176,7 +216,7 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
     if (s.status == "ok" && (best_ok < 0 || s.performance > starts[best_ok].performance)) {
       best_ok = s.index;
     }
-    if (s.status != "failed" && (best_any < 0 || s.final_cost < starts[best_any].final_cost)) {
+    if (s.status != "failed" && (best_any < 0 || s.violation < starts[best_any].violation)) {
       best_any = s.index;
     }
   }
@@ -206,13 +246,52 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
 
 RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<StartResult> starts(spec.starts);
-  auto one = [&](int i) { starts[i] = OptimizeStart(spec, i); };
-  if (for_each_start) {
-    for_each_start(spec.starts, one);
-  } else {
-    for (int i = 0; i < spec.starts; ++i) one(i);
+  const auto run = [&](int n, const std::function<void(int)>& fn) {
+    if (for_each_start) {
+      for_each_start(n, fn);
+    } else {
+      for (int i = 0; i < n; ++i) fn(i);
+    }
+  };
+  std::vector<StartResult> starts;
+  // 1. Global stage: restarted CMA-ES, each restart one row.
+  search::GlobalSearchResult global;
+  if (spec.search.evaluations > 0) {
+    const search::ScoreContext context(spec);
+    global = search::GlobalSearch(spec, context, StartSeed(spec), run);
+    for (const auto& r : global.restarts) {
+      StartResult s;
+      s.index = static_cast<int>(starts.size());
+      s.origin = "global";
+      s.guess = "cmaes restart " + std::to_string(r.restart) + " (lambda " +
+                std::to_string(r.lambda) + ", from " + r.start + ")";
+      s.evaluations = r.evaluations;
+      s.iterations = r.generations;
+      s.termination = r.stop;
+      s.wall_time_s = r.wall_time_s;
+      s.free_points = r.best.x;
+      JudgeFinalPoint(spec, spec.Model(), MakeJointSplines(spec.sim), &s);
+      starts.push_back(std::move(s));
+    }
   }
+  // 2. Local starts and the polish of the best distinct global candidates,
+  // all independent, in parallel.
+  const int first_local = static_cast<int>(starts.size());
+  std::vector<std::function<StartResult(int)>> jobs;
+  for (int i = 0; i < spec.starts; ++i) {
+    jobs.push_back([&spec, i](int index) {
+      StartResult s = OptimizeStart(spec, i);
+      s.index = index;
+      return s;
+    });
+  }
+  for (const search::RestartRecord* r : search::DistinctBest(global, spec.search.polish)) {
+    jobs.push_back([&spec, r](int index) {  // global rows are 0.. in restart order
+      return PolishCandidate(spec, r->best.x, index, "start " + std::to_string(r->restart));
+    });
+  }
+  starts.resize(first_local + jobs.size());
+  run(static_cast<int>(jobs.size()), [&](int j) { starts[first_local + j] = jobs[j](first_local + j); });
   RunResult r = CombineStarts(spec, std::move(starts));
   r.wall_time_s = Seconds(t0);
   return r;

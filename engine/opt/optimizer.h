@@ -1,12 +1,16 @@
 // Multi-start trajectory optimization of one run (MODEL.md §5-§7).
 //
-// Each start is one Ceres Levenberg-Marquardt solve of the JumpCost penalty
-// problem with bounds (the joint limits on the free points), single-threaded
-// and deterministic. The final point of every start is re-simulated in
-// double precision and judged by the §7 feasibility rules (not by the
-// penalty); the feasible start with the highest J_perf wins (ties: lowest
-// index). With no feasible start the run is `infeasible` and reports the
-// start of least final cost; with no start that simulates, `failed`.
+// A run's search, every step a row of its `starts`:
+//   1. global: restarted CMA-ES on the double simulation (engine/search/),
+//      one row per restart (search.evaluations simulations in all);
+//   2. local: `starts` Ceres Levenberg-Marquardt solves of the JumpCost
+//      penalty problem from the initial guesses (MODEL.md §5);
+//   3. polish: LM from the search.polish best distinct global candidates.
+// Every row's final point is re-simulated in double precision and judged by
+// the §7 rules (not by the penalty). The run's value is the best J_perf
+// among feasible rows (ties: lowest index); with no feasible row the run is
+// `infeasible` and reports the least violating row; with none that
+// simulates, `failed`. Deterministic: the same for any thread count.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +29,20 @@ inline constexpr double kStartPerturbationRad = 0.3;
 // `starts` (so start i is the same whatever the start count), xor `seed`.
 uint64_t StartSeed(const RunSpec& spec);
 
-// One start, never throwing: a numerical failure is a `failed` StartResult.
+// One LM start from guess `index` (MakeStart), never throwing: a numerical
+// failure is a `failed` StartResult.
 StartResult OptimizeStart(const RunSpec& spec, int index);
+
+// LM (with `stages` continuation stages) from x, then judged by a fresh
+// double simulation; `s` carries the row's index, origin and guess.
+StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s, int stages);
+
+// LM polish (one stage) of a global-stage candidate.
+StartResult PolishCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
+                            const std::string& what);
+
+// x (clamped free points) simulated and judged as is, no optimization.
+StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index);
 
 // Picks the winner among `starts` and fills the run's summary and samples.
 RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts);

@@ -30,6 +30,9 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r) {
       {"max_penetration_m", s.feasibility.max_penetration_m},
       {"torque_ratio", s.feasibility.torque_ratio},
       {"velocity_ratio", s.feasibility.velocity_ratio},
+      {"jumps", static_cast<double>(s.jumps)},
+      {"unweightings", static_cast<double>(s.unweightings)},
+      {"min_clearance_m", s.min_clearance_m},
       {"objective", r.objective},
       {"best_start", static_cast<double>(r.best_start)},
   };
@@ -37,7 +40,12 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r) {
 
 nlohmann::json StartToJson(const StartResult& s) {
   return {{"index", s.index},
+          {"origin", s.origin},
           {"guess", s.guess},
+          {"evaluations", s.evaluations},
+          {"donor_key", s.donor_key.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.donor_key)},
+          {"pass", s.pass},
+          {"violation", s.violation},
           {"status", s.status},
           {"error", s.error},
           {"initial_cost", s.initial_cost},
@@ -66,6 +74,8 @@ nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
   j["peak_velocity_radps"] = r.summary.peak_velocity_radps;
   j["spring"] = SpringSummaryJson(r.summary);
   j["violations"] = r.summary.feasibility.violations;
+  j["min_clearance_point"] = r.summary.min_clearance_point;
+  j["flights"] = FlightsJson(r.summary);
   j["starts"] = nlohmann::json::array();
   for (const auto& s : r.starts) j["starts"].push_back(StartToJson(s));
   j["free_points"] = r.free_points;

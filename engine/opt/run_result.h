@@ -12,9 +12,18 @@
 namespace jumpsweep {
 
 // Run and start status: "ok" (feasible), "infeasible", "failed" (numerical failure).
+// One row of a run's search: a global-stage restart, a local (LM) start, a
+// polish of a global candidate, or a cross-seeded replay of another run's
+// winner, with where it came from.
 struct StartResult {
   int index = 0;
-  std::string guess;            // linear, hold-extend, sequenced, or perturbed:<base>
+  std::string origin = "local"; // global | local | polish | cross-seed
+  std::string guess;            // what it started from: linear, hold-extend, sequenced,
+                                // perturbed:<base>, cmaes restart r, polish of start i, ...
+  int64_t evaluations = 0;      // double simulations (global) or Ceres iterations + 1 (LM)
+  std::string donor_key;        // cross-seed: the run whose winner was replayed
+  int pass = 0;                 // cross-seed pass (0: the run's own search)
+  double violation = 0;         // graded §7 violation of the final point (0: feasible)
   std::string status;           // ok | infeasible | failed
   std::string error;            // failed: why; infeasible: the violations, "; "-joined
   double initial_cost = 0;      // Ceres cost 0.5 |r|^2 at the start
@@ -23,8 +32,8 @@ struct StartResult {
   double jump_height_m = 0;
   double jump_distance_m = 0;
   bool feasible = false;
-  int iterations = 0;
-  std::string termination;      // Ceres termination type (CONVERGENCE, NO_CONVERGENCE, FAILURE, ...)
+  int iterations = 0;           // Ceres iterations, or CMA-ES generations
+  std::string termination;      // Ceres termination type (CONVERGENCE, ...), or CMA-ES stop reason
   std::string message;          // Ceres' message
   double wall_time_s = 0;
   std::vector<double> free_points;  // final control points, 3 x num_free
@@ -34,7 +43,7 @@ struct StartResult {
 struct RunResult {
   std::string status;           // ok | infeasible | failed
   std::string error;            // reason when not ok
-  int best_start = -1;          // the winner (ok), or the closest start (infeasible)
+  int best_start = -1;          // the winner (ok), or the least violating start (infeasible)
   MotionSummary summary;        // of best_start's final trajectory
   double objective = 0;         // best start's final cost
   std::vector<double> free_points;

@@ -103,6 +103,17 @@ const RunRow* FindRun(const std::vector<RunRow>& runs, const Want& w) {
 
 // ---- cell values ----
 
+// What a cell's number means (the README's "A run's value").
+const char* const kValueDefinition =
+    "Value: each cell is the best task performance among the motions its search found that are "
+    "feasible: |tau| <= 1.01 x 20 N m and |qdot| <= 1.01 x 20 rad/s at every step, trunk within "
+    "10 deg of upright at t_f, penetration <= 2 mm, exactly one jump (a flight of >= 20 ms "
+    "entered with upward COM velocity; lift-offs entered moving down are unweighting), and every "
+    "body point other than heel and toe at or above the ground. Penalty and regularizing terms "
+    "steer the search only; they never rank two feasible motions. A sweep's cells are "
+    "cross-seeded: every cell also tried every other cell's winner (the motion does not depend "
+    "on the spring).";
+
 std::string Fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -166,12 +177,15 @@ class Lookup {
   std::vector<std::string> SettingsNotes(const std::string& engine_version) const {
     std::set<std::string> settings, versions;
     for (const RunRow* r : used_) {
-      settings.insert("starts " + Get(r->spec, "starts") + ", solver.max_iterations " +
+      settings.insert("search.evaluations " + Get(r->spec, "search.evaluations") +
+                      ", search.polish " + Get(r->spec, "search.polish") + ", starts " +
+                      Get(r->spec, "starts") + ", solver.max_iterations " +
                       Get(r->spec, "solver.max_iterations") + ", solver.function_tolerance " +
                       Get(r->spec, "solver.function_tolerance"));
       if (!r->engine_version.empty()) versions.insert(r->engine_version);
     }
     std::vector<std::string> notes;
+    notes.push_back(kValueDefinition);
     notes.push_back("Settings: " + (settings.empty() ? std::string("no runs found") : Join(settings)));
     notes.push_back("Engine version of the runs: " +
                     (versions.empty() ? std::string("none finished") : Join(versions)) +

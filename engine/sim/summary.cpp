@@ -5,6 +5,30 @@
 #include <sstream>
 
 namespace jumpsweep {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// Normalization of the graded clearance violation: 1 per this depth, m.
+constexpr double kClearanceScale_m = 0.01;
+// Graded violation of a motion whose simulation failed.
+constexpr double kFailedViolation = 1e3;
+
+const char* kBodyPointNames[] = {"ankle", "knee", "hip", "trunk top"};
+
+// Heights (m) of the non-contact body points at configuration q: the ankle
+// (the foot's top; the foot's other points are the sole between heel and
+// toe, never lower than both), knee, hip (the trunk's lower end) and the
+// trunk's top. A point at (0, L) in a link frame is at height z + L cos(alpha).
+std::array<double, 4> BodyPointHeights(const RobotModel& m, const Vec6<double>& q) {
+  const double a_calf = q(2) - q(5), a_thigh = a_calf - q(4), a_trunk = a_thigh - q(3);
+  const double ankle = q(1);
+  const double knee = ankle + m.c_m * std::cos(a_calf);
+  const double hip = knee + m.b_m * std::cos(a_thigh);
+  const double top = hip + m.a_m * std::cos(a_trunk);
+  return {ankle, knee, hip, top};
+}
+
+}  // namespace
 
 double StandingComHeight(const RobotModel& m) {
   const double z[kNumLinks] = {m.d_m / 2, m.d_m + m.c_m / 2, m.d_m + m.c_m + m.b_m / 2,
@@ -12,6 +36,16 @@ double StandingComHeight(const RobotModel& m) {
   double sum = 0;
   for (int i = 0; i < kNumLinks; ++i) sum += m.mass_kg[i] * z[i];
   return sum / m.TotalMass();
+}
+
+FeasibilityLimits LimitsOf(const RunSpec& spec) {
+  FeasibilityLimits lim;
+  lim.torque_Nm = spec.torque_limit_Nm;
+  lim.velocity_radps = spec.velocity_limit_radps;
+  lim.broad = spec.task == Task::kBroad;
+  lim.jumps = spec.jumps;
+  lim.body_clearance_m = spec.body_clearance_m;
+  return lim;
 }
 
 nlohmann::json SpringSummaryJson(const MotionSummary& s) {
@@ -22,22 +56,43 @@ nlohmann::json SpringSummaryJson(const MotionSummary& s) {
           {"energy_stored_J", s.peak_spring_energy_J}};
 }
 
-MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr) {
-  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+nlohmann::json FlightsJson(const MotionSummary& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Flight& f : s.flights) {
+    a.push_back({{"takeoff_time_s", f.takeoff_time_s},
+                 {"duration_s", f.duration_s},
+                 {"takeoff_vz_mps", f.takeoff_vz_mps},
+                 {"kind", f.jump ? "jump" : (f.unweighting ? "unweighting" : "hop")}});
+  }
+  return a;
+}
+
+MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
+                        bool describe) {
+  MotionSummary s = Summarize(LimitsOf(spec), model, tr, describe);
+  return s;
+}
+
+MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
+                        const Trajectory<double>& tr, bool describe) {
   MotionSummary s;
-  FeasibilityLimits lim;
-  lim.torque_Nm = spec.torque_limit_Nm;
-  lim.velocity_radps = spec.velocity_limit_radps;
   Feasibility& f = s.feasibility;
-  auto violate = [&](const std::string& why) {
+  std::ostringstream os;
+  // Records a broken rule: `amount` > 0 is how far, in units of its limit.
+  auto violate = [&](double amount, auto&& sentence) {
     f.feasible = false;
-    f.violations.push_back(why);
+    f.violation += amount;
+    if (describe) {
+      os.str("");
+      sentence(os);
+      f.violations.push_back(os.str());
+    }
   };
   s.standing_com_height_m = StandingComHeight(model);
-  if (!tr.ok) violate("simulation failed: " + tr.error);
+  if (!tr.ok) violate(kFailedViolation, [&](std::ostream& o) { o << "simulation failed: " << tr.error; });
   // The series are complete up to the failed step.
   const int last_state = tr.ok ? tr.num_steps : std::max(tr.failed_step, 0);
-  const int last_step = tr.ok ? tr.num_steps : std::max(tr.failed_step, 0);
+  const int last_step = last_state;
   const double h = tr.dt_s;
   for (int k = 0; k < last_step; ++k) {
     for (int j = 0; j < 3; ++j) {
@@ -47,19 +102,49 @@ MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Traj
     if (tr.spring_engaged[k]) {
       const double T = tr.spring_tension[k];
       s.peak_spring_tension_N = std::max(s.peak_spring_tension_N, std::abs(T));
-      if (spec.spring.stiffness_N_per_m > 0) {
+      if (model.spring.stiffness_N_per_m > 0) {
         s.peak_spring_energy_J =
-            std::max(s.peak_spring_energy_J, T * T / (2 * spec.spring.stiffness_N_per_m));
+            std::max(s.peak_spring_energy_J, T * T / (2 * model.spring.stiffness_N_per_m));
       }
     }
   }
+  s.min_clearance_m = INFINITY;
   for (int k = 0; k <= last_state; ++k) {
     for (int j = 0; j < 3; ++j) {
       s.peak_velocity_radps[j] = std::max(s.peak_velocity_radps[j], std::abs(tr.v[k](3 + j)));
     }
     f.max_penetration_m = std::max(f.max_penetration_m, -std::min(tr.gap[k](0), tr.gap[k](1)));
+    const auto z = BodyPointHeights(model, tr.q[k]);
+    for (int p = 0; p < 4; ++p) {
+      if (z[p] < s.min_clearance_m) {
+        s.min_clearance_m = z[p];
+        s.min_clearance_point = kBodyPointNames[p];
+        s.min_clearance_time_s = k * h;
+      }
+    }
   }
-  if (tr.takeoff_step >= 0) s.takeoff_time_s = tr.takeoff_step * h;
+
+  // Flight phases: maximal runs of steps with both normal impulses zero.
+  for (int k = 0; k < last_step;) {
+    if (tr.impulse[k](0) != 0.0 || tr.impulse[k](2) != 0.0) {
+      ++k;
+      continue;
+    }
+    int end = k;
+    while (end < last_step && tr.impulse[end](0) == 0.0 && tr.impulse[end](2) == 0.0) ++end;
+    Flight fl;
+    fl.takeoff_time_s = k * h;
+    fl.duration_s = (end - k) * h;
+    fl.takeoff_vz_mps = tr.com_vel[k](1);
+    fl.unweighting = fl.takeoff_vz_mps <= 0.0;
+    fl.jump = !fl.unweighting && fl.duration_s >= lim.min_flight_s - 1e-9;
+    s.jumps += fl.jump;
+    s.unweightings += fl.unweighting;
+    if (fl.jump && s.takeoff_time_s < 0) s.takeoff_time_s = fl.takeoff_time_s;
+    s.flights.push_back(fl);
+    k = end;
+  }
+
   s.spring_engaged = tr.engages;
   if (tr.engages) {
     s.engage_time_s = tr.engage_time_s;
@@ -68,44 +153,58 @@ MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Traj
   const int n = last_state;
   s.jump_height_m = tr.com[n](1) - s.standing_com_height_m;
   s.jump_distance_m = tr.com[n](0) - tr.com[0](0);
-  s.performance = spec.task == Task::kVertical ? s.jump_height_m : s.jump_distance_m;
+  s.performance = lim.broad ? s.jump_distance_m : s.jump_height_m;
 
-  // MODEL.md §7.
-  std::ostringstream os;
+  // MODEL.md §7. Each rule adds how far it is broken, relative to its limit.
   f.torque_ratio = *std::max_element(s.peak_torque_Nm.begin(), s.peak_torque_Nm.end()) / lim.torque_Nm;
   f.velocity_ratio =
       *std::max_element(s.peak_velocity_radps.begin(), s.peak_velocity_radps.end()) / lim.velocity_radps;
   f.final_trunk_angle_deg = tr.trunk_angle[n] * kRadToDeg;
   const char* names[3] = {"hip", "knee", "ankle"};
+  const double tau_bound = lim.limit_slack * lim.torque_Nm;
+  const double vel_bound = lim.limit_slack * lim.velocity_radps;
   for (int j = 0; j < 3; ++j) {
-    if (s.peak_torque_Nm[j] > lim.limit_slack * lim.torque_Nm) {
-      os.str("");
-      os << names[j] << " torque " << s.peak_torque_Nm[j] << " N m exceeds 1.01 x " << lim.torque_Nm;
-      violate(os.str());
+    if (s.peak_torque_Nm[j] > tau_bound) {
+      violate(s.peak_torque_Nm[j] / tau_bound - 1, [&](std::ostream& o) {
+        o << names[j] << " torque " << s.peak_torque_Nm[j] << " N m exceeds 1.01 x " << lim.torque_Nm;
+      });
     }
-    if (s.peak_velocity_radps[j] > lim.limit_slack * lim.velocity_radps) {
-      os.str("");
-      os << names[j] << " velocity " << s.peak_velocity_radps[j] << " rad/s exceeds 1.01 x "
-         << lim.velocity_radps;
-      violate(os.str());
+    if (s.peak_velocity_radps[j] > vel_bound) {
+      violate(s.peak_velocity_radps[j] / vel_bound - 1, [&](std::ostream& o) {
+        o << names[j] << " velocity " << s.peak_velocity_radps[j] << " rad/s exceeds 1.01 x "
+          << lim.velocity_radps;
+      });
     }
   }
   if (std::abs(f.final_trunk_angle_deg) > lim.trunk_angle_deg) {
-    os.str("");
-    os << "trunk angle at t_f " << f.final_trunk_angle_deg << " deg exceeds " << lim.trunk_angle_deg;
-    violate(os.str());
+    violate(std::abs(f.final_trunk_angle_deg) / lim.trunk_angle_deg - 1, [&](std::ostream& o) {
+      o << "trunk angle at t_f " << f.final_trunk_angle_deg << " deg exceeds " << lim.trunk_angle_deg;
+    });
   }
   if (f.max_penetration_m > lim.penetration_m) {
-    os.str("");
-    os << "penetration " << f.max_penetration_m * 1000 << " mm exceeds " << lim.penetration_m * 1000;
-    violate(os.str());
+    violate(f.max_penetration_m / lim.penetration_m - 1, [&](std::ostream& o) {
+      o << "penetration " << f.max_penetration_m * 1000 << " mm exceeds " << lim.penetration_m * 1000;
+    });
   }
-  if (spec.task == Task::kBroad &&
-      tr.com[n](1) < lim.broad_min_height_ratio * s.standing_com_height_m) {
-    os.str("");
-    os << "COM height at t_f " << tr.com[n](1) << " m is below 0.8 x standing "
-       << s.standing_com_height_m;
-    violate(os.str());
+  const double min_z = lim.broad_min_height_ratio * s.standing_com_height_m;
+  if (lim.broad && tr.com[n](1) < min_z) {
+    violate(1 - tr.com[n](1) / min_z, [&](std::ostream& o) {
+      o << "COM height at t_f " << tr.com[n](1) << " m is below 0.8 x standing "
+        << s.standing_com_height_m;
+    });
+  }
+  if (s.jumps != lim.jumps) {
+    violate(std::abs(s.jumps - lim.jumps), [&](std::ostream& o) {
+      o << s.jumps << " jump(s) (flights of >= " << lim.min_flight_s * 1000
+        << " ms entered with upward COM velocity), expected exactly " << lim.jumps;
+    });
+  }
+  if (s.min_clearance_m < lim.body_clearance_m) {
+    violate((lim.body_clearance_m - s.min_clearance_m) / kClearanceScale_m, [&](std::ostream& o) {
+      o << s.min_clearance_point << " at " << s.min_clearance_m * 1000 << " mm (t = "
+        << s.min_clearance_time_s << " s) is below the ground clearance "
+        << lim.body_clearance_m * 1000 << " mm";
+    });
   }
   return s;
 }

@@ -31,6 +31,26 @@ struct FinishedRun {
   std::string engine_version, git_commit, shard;  // shard "I/N", or "" (NULL)
 };
 
+// A run's winner at some point of cross-seeding.
+struct Winner {
+  std::string key;
+  std::string status;                 // the run's status (ok, infeasible, failed, ...)
+  std::optional<double> performance;  // its value; nullopt: no feasible motion
+  std::vector<double> free_points;    // empty: none
+};
+
+// One run's outcome of one cross-seeding pass (a cross_seed row).
+struct CrossSeedRecord {
+  std::string sweep, run_key;
+  int pass = 0;
+  Winner before, after;
+  bool improved = false;
+  std::string donor_key;   // improved: whose winner gave it
+  int replays = 0, feasible_replays = 0, polished = 0;
+  double wall_time_s = 0;
+  RunResult result;        // improved: the new result; starts are the rows to append
+};
+
 // `jumpsweep status` for one sweep (name "" = runs that are in no sweep).
 struct SweepStatus {
   struct Failure {
@@ -130,6 +150,24 @@ class Store {
                    const std::string& git_commit, const std::string& shard);
   // Several finished runs in one transaction (all or nothing).
   void WriteResults(const std::vector<FinishedRun>& batch);
+  // ---- cross-seeding (engine/crossseed/) ----
+  // The sweep's runs' winners as of the end of pass `pass` (0: before any
+  // pass, i.e. each run's own search), in sweep order. Pass >= 1 needs every
+  // run's cross_seed row of that pass.
+  std::vector<Winner> FrozenWinners(const std::string& sweep, int pass) const;
+  // Keys of the sweep's runs that have a cross_seed row for `pass`.
+  std::vector<std::string> CrossSeedDone(const std::string& sweep, int pass) const;
+  // The highest finished pass of the sweep (0: none), and its max gain.
+  std::pair<int, double> LastCrossSeedPass(const std::string& sweep) const;
+  // One transaction: the cross_seed row, and when improved the run's new
+  // result (status ok, results, appended starts, samples).
+  void WriteCrossSeed(const CrossSeedRecord& record);
+  void WriteCrossSeedPass(const std::string& sweep, int pass, int improved_runs, double max_gain_m);
+  // Claims the sweep's cross-seeding for (host, pid) until now + lease_s,
+  // unless another live claim holds it; renewing is claiming again.
+  bool ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid, double lease_s);
+  void ReleaseCrossSeed(const std::string& sweep, const std::string& host, int64_t pid);
+
   // The run's samples by k, in TimeSeriesColumns() order; NULL -> NaN.
   std::vector<std::vector<double>> Samples(const std::string& key) const;
 

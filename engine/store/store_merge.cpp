@@ -86,6 +86,7 @@ class InputMerger {
         out_(out),
         run_cols_(ColumnsOf(out, "runs")),
         result_cols_(ColumnsOf(out, "results")),
+        own_cols_(OwnSearchColumns(out)),
         out_status_(out, "SELECT status FROM runs WHERE key = ?"),
         upsert_run_(out, UpsertRunSql()),
         insert_pending_(out,
@@ -95,7 +96,8 @@ class InputMerger {
         out_result_(out, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
         results_(in, out, "results"),
         starts_(in, out, "starts"),
-        samples_(in, out, "samples") {}
+        samples_(in, out, "samples"),
+        cross_seed_(in, out, "cross_seed") {}
 
   void Merge(MergeReport* report, std::vector<std::string>* conflicts) {
     MergeSweeps(report);
@@ -160,13 +162,23 @@ class InputMerger {
         ++report->runs_unchanged;
         return;
       }
-      if (out_status != "failed") {  // both have results: they must agree
-        if (out_status != status || !SameResults(key)) {
+      if (out_status != "failed") {
+        // Both have results. The run's own search (its pass-0 starts) is a
+        // function of its spec and must agree; cross-seeding may since have
+        // improved either copy, and the better value is kept.
+        if (!SameOwnSearch(key)) {
           conflicts->push_back(key);
-        } else {
-          ++report->runs_unchanged;
+          return;
         }
-        return;
+        if (out_status == status && SameResults(key)) {
+          ++report->runs_unchanged;
+          return;
+        }
+        if (!(InputIsBetter(key))) {
+          ++report->runs_unchanged;
+          return;
+        }
+        // The input's copy was improved further: take it.
       }
       // OUT failed, the input has a result: take it.
     }
@@ -178,7 +190,38 @@ class InputMerger {
     results_.Copy(key);
     starts_.Copy(key);
     samples_.Copy(key);
+    cross_seed_.Copy(key);
     ++report->runs_copied;
+  }
+
+  // The pass-0 starts rows, all columns but the wall time, in index order.
+  bool SameOwnSearch(const std::string& key) {
+    const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 ORDER BY idx";
+    Statement a(in_, sql), b(out_, sql);
+    a.Bind(1, key);
+    b.Bind(1, key);
+    for (;;) {
+      const bool ra = a.Step(), rb = b.Step();
+      if (ra != rb) return false;
+      if (!ra) return true;
+      for (size_t c = 0; c < own_cols_.size(); ++c) {
+        if (!Identical(a.RawColumn(static_cast<int>(c)), b.RawColumn(static_cast<int>(c)))) return false;
+      }
+    }
+  }
+
+  // The input's value beats OUT's (an ok run beats an infeasible one).
+  bool InputIsBetter(const std::string& key) {
+    const std::string sql =
+        "SELECT CASE WHEN r.status = 'ok' THEN s.performance_m END FROM runs AS r "
+        "LEFT JOIN results AS s ON s.run_key = r.key WHERE r.key = ?";
+    Statement a(in_, sql), b(out_, sql);
+    a.Bind(1, key);
+    b.Bind(1, key);
+    a.Step();
+    b.Step();
+    if (a.IsNull(0)) return false;
+    return b.IsNull(0) || a.ColumnDouble(0) > b.ColumnDouble(0);
   }
 
   bool SameResults(const std::string& key) {
@@ -207,9 +250,17 @@ class InputMerger {
 
   const Database& in_;
   Database& out_;
-  std::vector<std::string> run_cols_, result_cols_;
+  static std::vector<std::string> OwnSearchColumns(const Database& db) {
+    std::vector<std::string> cols;
+    for (const std::string& c : ColumnsOf(db, "starts")) {
+      if (c != "wall_time_s") cols.push_back(c);
+    }
+    return cols;
+  }
+
+  std::vector<std::string> run_cols_, result_cols_, own_cols_;
   Statement out_status_, upsert_run_, insert_pending_, in_result_, out_result_;
-  RowCopier results_, starts_, samples_;
+  RowCopier results_, starts_, samples_, cross_seed_;
 };
 
 }  // namespace

@@ -26,6 +26,9 @@ std::vector<std::string> ResultColumnNames() {
   for (const auto& [name, value] : ResultScalars(RunResult{})) names.push_back(name);
   names.push_back("free_points_json");
   names.push_back("violations_json");
+  names.push_back("min_clearance_point");
+  names.push_back("flights_json");
+  names.push_back("best_origin");
   return names;
 }
 
@@ -47,8 +50,8 @@ class ResultWriter {
                       "INSERT INTO starts (run_key, idx, guess, status, error, initial_cost, "
                       "final_cost, performance_m, jump_height_m, jump_distance_m, feasible, "
                       "iterations, termination, message, wall_time_s, lcp_fallbacks, "
-                      "free_points_json) VALUES (" +
-                          Placeholders(17) + ")"),
+                      "free_points_json, origin, evaluations, donor_key, pass, violation) VALUES (" +
+                          Placeholders(22) + ")"),
         insert_sample_(db, "INSERT INTO samples (run_key, k, " + ColumnList(TimeSeriesColumns()) +
                                ") VALUES (" + Placeholders(TimeSeriesColumns().size() + 2) + ")") {}
 
@@ -68,6 +71,33 @@ class ResultWriter {
     }
     if (r.status != "failed") WriteScalars(key, r);
     for (const StartResult& s : r.starts) WriteStart(key, s);
+    WriteSamples(key, r);
+  }
+
+  // Cross-seeding: `r` replaces the run's result (status ok, results row and
+  // samples); its starts are appended after the existing ones, with
+  // r.best_start relative to the first appended row.
+  void WriteImprovement(const std::string& key, RunResult r) {
+    Statement base(db_, "SELECT COALESCE(MAX(idx) + 1, 0) FROM starts WHERE run_key = ?");
+    base.Bind(1, key);
+    base.Step();
+    const int first = static_cast<int>(base.ColumnInt64(0));
+    for (StartResult& s : r.starts) s.index += first;
+    r.best_start += first;
+    Statement run(db_, "UPDATE runs SET status = 'ok', error = NULL WHERE key = ?");
+    run.Bind(1, key).Run();
+    if (db_.Changes() == 0) throw DbError("run " + key + " is not in the database " + db_.path());
+    for (Statement* del : {&delete_results_, &delete_samples_}) {
+      del->Reset();
+      del->Bind(1, key).Run();
+    }
+    WriteScalars(key, r);
+    for (const StartResult& s : r.starts) WriteStart(key, s);
+    WriteSamples(key, r);
+  }
+
+ private:
+  void WriteSamples(const std::string& key, const RunResult& r) {
     const size_t width = TimeSeriesColumns().size();
     for (size_t k = 0; k < r.samples.size(); ++k) {
       const std::vector<double>& row = r.samples[k];
@@ -82,7 +112,6 @@ class ResultWriter {
     }
   }
 
- private:
   void WriteScalars(const std::string& key, const RunResult& r) {
     insert_result_.Reset();
     int i = 1;
@@ -90,6 +119,10 @@ class ResultWriter {
     for (const auto& [name, value] : ResultScalars(r)) insert_result_.Bind(i++, value);
     insert_result_.Bind(i++, nlohmann::json(r.free_points).dump());
     insert_result_.Bind(i++, nlohmann::json(r.summary.feasibility.violations).dump());
+    insert_result_.Bind(i++, r.summary.min_clearance_point);
+    insert_result_.Bind(i++, FlightsJson(r.summary).dump());
+    const bool have = r.best_start >= 0 && r.best_start < static_cast<int>(r.starts.size());
+    insert_result_.BindTextOrNull(i++, have ? r.starts[r.best_start].origin : "");
     insert_result_.Run();
   }
 
@@ -101,7 +134,8 @@ class ResultWriter {
     st.Bind(9, s.jump_height_m).Bind(10, s.jump_distance_m).Bind(11, s.feasible ? 1 : 0);
     st.Bind(12, s.iterations).Bind(13, s.termination).Bind(14, s.message);
     st.Bind(15, s.wall_time_s).Bind(16, s.lcp_fallbacks);
-    st.Bind(17, nlohmann::json(s.free_points).dump()).Run();
+    st.Bind(17, nlohmann::json(s.free_points).dump()).Bind(18, s.origin).Bind(19, s.evaluations);
+    st.BindTextOrNull(20, s.donor_key).Bind(21, s.pass).Bind(22, s.violation).Run();
   }
 
   Database& db_;
@@ -127,6 +161,39 @@ void Store::WriteResults(const std::vector<FinishedRun>& batch) {
   for (const FinishedRun& f : batch) {
     writer.Write(f.key, f.result, f.engine_version, f.git_commit, f.shard, now);
   }
+  tx.Commit();
+}
+
+void Store::WriteCrossSeed(const CrossSeedRecord& c) {
+  Transaction tx(db_);
+  const double now = NowUnix();
+  if (c.improved) ResultWriter(db_).WriteImprovement(c.run_key, c.result);
+  Statement st(db_,
+               "INSERT OR REPLACE INTO cross_seed (sweep_name, run_key, pass, before_performance_m, "
+               "before_free_points_json, after_performance_m, after_free_points_json, improved, "
+               "donor_key, replays, feasible_replays, polished, wall_time_s, finished_at) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  st.Bind(1, c.sweep).Bind(2, c.run_key).Bind(3, c.pass);
+  auto perf = [&](int i, const std::optional<double>& v) {
+    if (v) st.Bind(i, *v); else st.BindNull(i);
+  };
+  perf(4, c.before.performance);
+  st.Bind(5, nlohmann::json(c.before.free_points).dump());
+  perf(6, c.after.performance);
+  st.Bind(7, nlohmann::json(c.after.free_points).dump());
+  st.Bind(8, c.improved ? 1 : 0).BindTextOrNull(9, c.donor_key);
+  st.Bind(10, c.replays).Bind(11, c.feasible_replays).Bind(12, c.polished);
+  st.Bind(13, c.wall_time_s).Bind(14, now).Run();
+  tx.Commit();
+}
+
+void Store::WriteCrossSeedPass(const std::string& sweep, int pass, int improved_runs,
+                               double max_gain_m) {
+  Transaction tx(db_);
+  Statement st(db_,
+               "INSERT OR REPLACE INTO cross_seed_passes (sweep_name, pass, improved_runs, "
+               "max_gain_m, finished_at) VALUES (?, ?, ?, ?, ?)");
+  st.Bind(1, sweep).Bind(2, pass).Bind(3, improved_runs).Bind(4, max_gain_m).Bind(5, NowUnix()).Run();
   tx.Commit();
 }
 

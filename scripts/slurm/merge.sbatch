@@ -4,12 +4,13 @@
 # by hand:
 #
 #   sbatch --output="$OUT/logs/merge_%j.out" \
-#          --export=ALL,JUMPSWEEP=/abs/jumpsweep,OUT=/abs/out,SHARDS=$SHARDS \
+#          --export=ALL,JUMPSWEEP=/abs/jumpsweep,SWEEP=/abs/sweep.json,OUT=/abs/out,SHARDS=$SHARDS \
 #          scripts/slurm/merge.sbatch
 #
 # The merge is keyed by run key (content hash) and idempotent: rerunning it,
 # e.g. after resubmitting a failed shard, only adds what changed; it refuses
-# (exit 2) when the same run has different results in two databases.
+# (exit 2) when the same run's own search differs between two databases.
+# With SWEEP set, the sweep is then cross-seeded on the merged database.
 #
 #SBATCH --job-name=jumpsweep-merge
 #SBATCH --ntasks=1
@@ -38,4 +39,10 @@ if [ -n "${SHARDS:-}" ]; then
 fi
 
 "$JUMPSWEEP" merge "$OUT/merged.db" "${shards[@]}" || exit $?
+# Cross-seeding needs every run of the sweep, so it runs here, on the merged
+# database: `run` finds every run finished and does only the passes.
+if [ -n "${SWEEP:-}" ]; then
+  "$JUMPSWEEP" run "$SWEEP" --db "$OUT/merged.db" --jobs "${SLURM_CPUS_PER_TASK:-1}"; rc=$?
+  if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then exit $rc; fi
+fi
 "$JUMPSWEEP" status --db "$OUT/merged.db"

@@ -30,11 +30,11 @@ bad "spring.activation_angle_deg=30" "spring.activation_angle_deg"
 bad "robot=3" "robot"
 bad "init=jump" "init"
 # optimize --db stores the run; a second call finds it finished.
-"$JS" optimize --set starts=1 --set solver.max_iterations=2 --db "$tmp/o.db" --json > "$tmp/o.json"; rc=$?
+"$JS" optimize --set starts=1 --set search.evaluations=0 --set solver.max_iterations=2 --db "$tmp/o.db" --json > "$tmp/o.json"; rc=$?
 check "optimize --db exits 0" "[ $rc -eq 0 ]"
 check "optimize --db stored one finished run with samples" "[ \$(sqlite3 '$tmp/o.db' \"select count(*) from runs where status in ('ok','infeasible')\") -eq 1 ] && [ \$(sqlite3 '$tmp/o.db' 'select count(*) from samples') -eq 101 ]"
 check "optimize --json has the DESIGN.md keys" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); [d[k] for k in (\"status\",\"jump_height_m\",\"takeoff_time_s\",\"peak_torque_Nm\",\"peak_velocity_radps\",\"spring\",\"starts\",\"free_points\",\"wall_time_s\")]' '$tmp/o.json'"
-msg=$("$JS" optimize --set starts=0 2>&1); rc=$?
+msg=$("$JS" optimize --set starts=0 --set search.evaluations=0 2>&1); rc=$?
 check "optimize starts=0 exits 2 naming starts" "[ $rc -eq 2 ] && grep -q starts <<<\"\$msg\""
 
 "$JS" simulate --bogus >/dev/null 2>&1; rc=$?

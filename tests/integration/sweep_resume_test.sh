@@ -41,7 +41,7 @@ check "no duplicated samples" "[ \$(sqlite3 '$tmp/k.db' 'select count(*) from (s
 
 # Ctrl-C: exit 130, finished runs kept, in-flight runs back to pending.
 # (a slower sweep, so that runs are in flight when the signal comes)
-printf '{"name": "slow", "base": {"starts": 4, "solver.max_iterations": 150}, "grid": {"spring.stiffness": [3000, 6000, 9000, 12000, 15000, 18000]}}' > "$tmp/slow.json"
+printf '{"name": "slow", "base": {"starts": 4, "solver.max_iterations": 150, "search.evaluations": 0}, "grid": {"spring.stiffness": [3000, 6000, 9000, 12000, 15000, 18000]}}' > "$tmp/slow.json"
 "$JS" run "$tmp/slow.json" --db "$tmp/ref_slow.db" --jobs 2 >/dev/null 2>&1
 "$JS" run "$tmp/slow.json" --db "$tmp/int.db" --jobs 2 >/dev/null 2>&1 &
 pid=$!

@@ -15,7 +15,7 @@ namespace {
 // (infeasible only by its 12 degree trunk tilt at t_f) and the optimum of its
 // basin (a feasible 4 cm "no jump").
 std::vector<double> PoorFeasibleStart(const std::string& robot) {
-  const RunSpec s = ResolveRunSpec({{"robot", robot}, {"starts", 1}, {"solver.max_iterations", 40}});
+  const RunSpec s = ResolveRunSpec({{"robot", robot}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 40}});
   const auto best = Optimize(s).free_points;
   const auto lin = MakeInitialGuess(InitialGuess::kLinear, s.sim.layout, s.sim.q_start, s.sim.q_final);
   // The largest share of the linear guess (from 30% down) that keeps it feasible.
@@ -29,7 +29,7 @@ std::vector<double> PoorFeasibleStart(const std::string& robot) {
 }  // namespace
 
 TEST_CASE("the optimizer strictly improves a poor feasible start, and the result is feasible") {
-  RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"solver.max_iterations", 15}});
+  RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 15}});
   const auto x0 = PoorFeasibleStart("biarticular");
   REQUIRE(x0.size() == 15);
   spec.free_points = x0;
@@ -84,8 +84,8 @@ TEST_CASE("feasibility detects planted torque, velocity and posture violations")
 }
 
 TEST_CASE("same spec, same result: repeated and concurrently with other runs") {
-  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 4}, {"solver.max_iterations", 5}});
-  const RunSpec other = ResolveRunSpec({{"robot", "conventional"}, {"starts", 4}, {"solver.max_iterations", 5}});
+  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 4}, {"search.evaluations", 0}, {"solver.max_iterations", 5}});
+  const RunSpec other = ResolveRunSpec({{"robot", "conventional"}, {"starts", 4}, {"search.evaluations", 0}, {"solver.max_iterations", 5}});
   const RunResult a = Optimize(spec);
   RunResult b, c;
   std::thread t1([&] { b = Optimize(spec, [](int n, const std::function<void(int)>& fn) {
@@ -105,7 +105,7 @@ TEST_CASE("same spec, same result: repeated and concurrently with other runs") {
     CHECK(a.starts[i].final_cost == b.starts[i].final_cost);
   }
   // Perturbed starts depend on the run's content, not on `starts`.
-  const RunSpec more = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 5}, {"solver.max_iterations", 5}});
+  const RunSpec more = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 5}, {"search.evaluations", 0}, {"solver.max_iterations", 5}});
   CHECK(Optimize(more).starts[3].free_points == a.starts[3].free_points);
 }
 
@@ -115,7 +115,7 @@ TEST_CASE("a numerical failure is a failed start with a reason, not a crash") {
   const RunSpec spec = ResolveRunSpec(
       {{"robot", "biarticular"},
        {"masses", {{"trunk", 1e-300}, {"thigh", 1e-300}, {"calf", 1e-300}, {"foot", 1e-300}}},
-       {"starts", 2}, {"solver.max_iterations", 3}});
+       {"starts", 2}, {"search.evaluations", 0}, {"solver.max_iterations", 3}});
   const RunResult r = Optimize(spec);
   REQUIRE(r.starts.size() == 2);
   bool any_failed = false;
@@ -131,7 +131,7 @@ TEST_CASE("a numerical failure is a failed start with a reason, not a crash") {
 }
 
 TEST_CASE("solver.max_iterations = 0 evaluates the starts without failing") {
-  const RunSpec spec = ResolveRunSpec({{"starts", 2}, {"solver.max_iterations", 0}});
+  const RunSpec spec = ResolveRunSpec({{"starts", 2}, {"search.evaluations", 0}, {"solver.max_iterations", 0}});
   const RunResult r = Optimize(spec);
   for (const auto& s : r.starts) {
     CHECK(s.status != "failed");

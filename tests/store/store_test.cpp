@@ -6,6 +6,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -142,7 +143,12 @@ TEST_CASE("migrations create the schema and track user_version") {
     for (const auto& [name, v] : ResultScalars(RunResult{})) expect.push_back(name);
     expect.push_back("free_points_json");
     expect.push_back("violations_json");
-    CHECK(Names(s.Select("SELECT name FROM pragma_table_info('results')")) == expect);
+    for (const char* c : {"min_clearance_point", "flights_json", "best_origin"}) expect.push_back(c);
+    // Later migrations append columns: compare as sets.
+    auto have = Names(s.Select("SELECT name FROM pragma_table_info('results')"));
+    std::sort(have.begin(), have.end());
+    std::sort(expect.begin(), expect.end());
+    CHECK(have == expect);
     expect = {"run_key", "k"};
     for (const auto& c : TimeSeriesColumns()) expect.push_back(c);
     CHECK(Names(s.Select("SELECT name FROM pragma_table_info('samples')")) == expect);
@@ -477,7 +483,7 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     Store s = Store::Open(c);
     s.RegisterSweep("v", "V", "v.json", {runs[0]});
     RunResult r = MakeResult("ok", 0.1);
-    r.summary.peak_torque_Nm[2] = 7.000000001;
+    r.starts[0].final_cost += 1e-12;  // the run's own search differs
     s.WriteResult(runs[0].first, r, "v", "c", "");
   }
   try {
@@ -489,10 +495,34 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   }
   CHECK(Dump(out) == merged);
 
+  // The same own search with a better (cross-seeded) result: the better
+  // copy wins, whichever side it is on; a worse copy changes nothing.
+  const std::string better = dir.File("better.db"), worse = dir.File("worse.db");
+  for (const auto& [path, height] : {std::pair{better, 0.5}, std::pair{worse, 0.05}}) {
+    Store s = Store::Open(path);
+    s.RegisterSweep("t", "T", "t.json", {runs[0]});
+    RunResult r = MakeResult("ok", height);
+    for (StartResult& st : r.starts) st.jump_height_m = 0.1;  // the same own search as a's
+    r.summary.peak_torque_Nm[2] = 7.5;
+    s.WriteResult(runs[0].first, r, "v", "c", "");
+  }
+  const MergeReport rep_worse = Store::Merge(out, {worse});
+  CHECK(rep_worse.runs_copied == 0);
+  CHECK(Dump(out) == merged);
+  Store::Merge(out, {better});
+  {
+    Store s = Store::Open(out);
+    CHECK(s.Select("SELECT performance_m FROM results WHERE run_key = ?", {runs[0].first}).rows[0][0] ==
+          Value(0.5));
+  }
+  const std::string with_better = Dump(out);
+  Store::Merge(out, {a, b});
+  CHECK(Dump(out) == with_better);
+
   // An input of another schema version: refused, OUT unchanged.
   SetUserVersion(c, LatestSchemaVersion() + 1);
   CHECK(ErrorOf([&] { Store::Merge(out, {a, c}); }).find("schema version") != std::string::npos);
-  CHECK(Dump(out) == merged);
+  CHECK(Dump(out) == with_better);
   CHECK_THROWS_AS(Store::Merge(out, {dir.File("missing.db")}), DbError);
 }
 

@@ -1,0 +1,218 @@
+#include "engine/crossseed/cross_seed.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "engine/opt/optimizer.h"
+#include "engine/search/motion_score.h"
+#include "engine/sim/simulate_double.h"
+#include "engine/sim/timeseries.h"
+
+namespace jumpsweep::crossseed {
+namespace {
+
+double ValueOf(const store::Winner& w) { return w.performance ? *w.performance : -INFINITY; }
+
+// One run's pass: replays, polishes, and the better winner if any.
+store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& self,
+                                    const std::vector<const store::Winner*>& donors, int pass,
+                                    const CrossSeedOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  store::CrossSeedRecord rec;
+  rec.run_key = run.key;
+  rec.pass = pass;
+  rec.before = self;
+  rec.after = self;
+  const RunSpec& spec = run.spec;
+  const search::ScoreContext ctx(spec);
+  struct Replay {
+    const store::Winner* donor;
+    search::MotionScore score;
+  };
+  std::vector<Replay> feasible;
+  for (const store::Winner* d : donors) {
+    if (d->free_points.size() != static_cast<size_t>(3 * spec.sim.layout.num_free)) continue;
+    if (d->free_points == self.free_points) continue;
+    ++rec.replays;
+    const search::MotionScore s = search::ScoreMotion(ctx, d->free_points);
+    if (s.feasible) feasible.push_back({d, s});
+  }
+  rec.feasible_replays = static_cast<int>(feasible.size());
+  // Best first; ties by donor order (sweep order): deterministic.
+  std::stable_sort(feasible.begin(), feasible.end(), [](const Replay& a, const Replay& b) {
+    return a.score.performance > b.score.performance;
+  });
+  std::vector<StartResult> rows;
+  for (size_t i = 0; i < feasible.size() && static_cast<int>(i) < opt.polish; ++i) {
+    const store::Winner* d = feasible[i].donor;
+    StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()));
+    replay.origin = "cross-seed";
+    replay.guess = "replay of " + d->key.substr(0, 12);
+    replay.donor_key = d->key;
+    replay.pass = pass;
+    rows.push_back(replay);
+    StartResult polished = PolishCandidate(spec, d->free_points, static_cast<int>(rows.size()),
+                                           "replay of " + d->key.substr(0, 12));
+    polished.origin = "cross-seed";
+    polished.donor_key = d->key;
+    polished.pass = pass;
+    rows.push_back(polished);
+    ++rec.polished;
+  }
+  int best = -1;
+  for (const StartResult& s : rows) {
+    if (s.status == "ok" && (best < 0 || s.performance > rows[best].performance)) best = s.index;
+  }
+  if (best >= 0 && rows[best].performance > ValueOf(self) + opt.tolerance_m) {
+    rec.improved = true;
+    rec.donor_key = rows[best].donor_key;
+    rec.after.performance = rows[best].performance;
+    rec.after.free_points = rows[best].free_points;
+    rec.after.status = "ok";
+    RunResult& r = rec.result;
+    r.status = "ok";
+    r.best_start = best;
+    r.free_points = rows[best].free_points;
+    r.objective = rows[best].final_cost;
+    const Trajectory<double> tr = SimulateMotion(spec, r.free_points);
+    r.summary = Summarize(spec, spec.Model(), tr);
+    r.samples = TimeSeriesRows(tr);
+    r.starts = std::move(rows);
+  }
+  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rec;
+}
+
+}  // namespace
+
+std::string GroupKey(const nlohmann::json& canonical) {
+  nlohmann::json j = canonical;
+  for (auto it = canonical.begin(); it != canonical.end(); ++it) {
+    const std::string& k = it.key();
+    const bool search_only = k == "robot" || k == "starts" || k == "seed" || k == "spline.free_points" ||
+                             k.rfind("spring.", 0) == 0 || k.rfind("weights.", 0) == 0 ||
+                             k.rfind("solver.", 0) == 0 || k.rfind("search.", 0) == 0;
+    if (search_only) j.erase(k);
+  }
+  return j.dump();
+}
+
+CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std::vector<SweepRun>& runs,
+                          const CrossSeedOptions& opt, const std::atomic<bool>* stop) {
+  CrossSeedReport rep;
+  // Every run must be finished: a pass replays every run's winner.
+  std::vector<std::string> keys;
+  for (const SweepRun& r : runs) keys.push_back(r.key);
+  int unfinished = 0;
+  for (const auto& [k, st] : db.Statuses(keys)) unfinished += st == "pending" || st == "running";
+  if (unfinished > 0) {
+    rep.skipped = std::to_string(unfinished) + " run(s) of the sweep are not finished";
+    return rep;
+  }
+  const std::string host = opt.host;
+  if (!db.ClaimCrossSeed(sweep, host, opt.pid, opt.lease_s)) {
+    rep.skipped = "another process is cross-seeding this sweep";
+    return rep;
+  }
+  std::map<std::string, const SweepRun*> run_of;
+  for (const SweepRun& r : runs) run_of[r.key] = &r;
+  const int jobs = std::max(opt.jobs, 1);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
+  tbb::task_arena arena(jobs);
+  std::mutex db_mutex;
+  auto [last, last_gain] = db.LastCrossSeedPass(sweep);
+  rep.passes = last;
+  for (int pass = last + 1; pass <= opt.max_passes; ++pass) {
+    if (pass > 1) {
+      // Did the previous pass improve anything?
+      const auto prev = db.LastCrossSeedPass(sweep);
+      if (prev.first == pass - 1 && prev.second <= 0) {
+        rep.converged = true;
+        break;
+      }
+    }
+    const std::vector<store::Winner> frozen = db.FrozenWinners(sweep, pass - 1);
+    std::map<std::string, std::vector<const store::Winner*>> group;
+    for (const store::Winner& w : frozen) {
+      if (run_of.count(w.key)) group[GroupKey(run_of.at(w.key)->canonical)].push_back(&w);
+    }
+    const std::vector<std::string> done_list = db.CrossSeedDone(sweep, pass);
+    const std::set<std::string> done(done_list.begin(), done_list.end());
+    std::vector<const store::Winner*> todo;
+    for (const store::Winner& w : frozen) {
+      if (!done.count(w.key) && run_of.count(w.key)) todo.push_back(&w);
+    }
+    if (opt.log) {
+      *opt.log << "cross-seed pass " << pass << ": " << todo.size() << " run(s) to do, "
+               << done.size() << " done before\n" << std::flush;
+    }
+    std::atomic<int> finished{0};
+    arena.execute([&] {
+      tbb::parallel_for(0, static_cast<int>(todo.size()), [&](int i) {
+        if (stop && stop->load()) return;
+        const store::Winner& self = *todo[i];
+        const SweepRun& run = *run_of.at(self.key);
+        store::CrossSeedRecord rec;
+        if (self.status == "failed" || self.status == "pending" || self.status == "running") {
+          rec.run_key = self.key;  // not a target: recorded as done, unchanged
+          rec.pass = pass;
+          rec.before = rec.after = self;
+        } else {
+          std::vector<const store::Winner*> donors;
+          for (const store::Winner* d : group.at(GroupKey(run.canonical))) {
+            if (d->key != self.key) donors.push_back(d);
+          }
+          rec = CrossSeedRun(run, self, donors, pass, opt);
+        }
+        rec.sweep = sweep;
+        std::lock_guard<std::mutex> lock(db_mutex);
+        db.WriteCrossSeed(rec);
+        db.ClaimCrossSeed(sweep, host, opt.pid, opt.lease_s);  // renew
+        ++finished;
+        if (rec.improved) ++rep.improved;
+      });
+    });
+    if (stop && stop->load()) {
+      rep.interrupted = true;
+      db.ReleaseCrossSeed(sweep, host, opt.pid);
+      return rep;
+    }
+    // The pass is complete: summarize it from its rows.
+    const std::vector<store::Winner> after = db.FrozenWinners(sweep, pass);
+    int improved_runs = 0;
+    double max_gain = 0;
+    for (size_t i = 0; i < after.size(); ++i) {
+      const double gain = ValueOf(after[i]) - ValueOf(frozen[i]);
+      if (gain > 0) {
+        ++improved_runs;
+        max_gain = std::max(max_gain, std::isfinite(gain) ? gain : 1e9);
+      }
+    }
+    db.WriteCrossSeedPass(sweep, pass, improved_runs, max_gain);
+    rep.passes = pass;
+    if (opt.log) {
+      *opt.log << "cross-seed pass " << pass << ": " << improved_runs << " run(s) improved, largest gain "
+               << (max_gain >= 1e9 ? std::string("(first feasible)") : std::to_string(max_gain * 1000) + " mm")
+               << "\n" << std::flush;
+    }
+    if (improved_runs == 0) {
+      rep.converged = true;
+      break;
+    }
+  }
+  if (!rep.converged && rep.passes == last && last > 0) {
+    rep.converged = last_gain <= 0;  // converged in an earlier process
+  }
+  db.ReleaseCrossSeed(sweep, host, opt.pid);
+  return rep;
+}
+
+}  // namespace jumpsweep::crossseed

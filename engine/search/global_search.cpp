@@ -1,0 +1,125 @@
+#include "engine/search/global_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engine/search/cmaes.h"
+#include "engine/sim/initial_guess.h"
+
+namespace jumpsweep::search {
+namespace {
+
+// The seed of restart r: splitmix64 of the run's seed and r.
+uint64_t RestartSeed(uint64_t seed, int r) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(r + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+bool Better(const MotionScore& a, const MotionScore& b) { return a.fitness < b.fitness; }
+
+}  // namespace
+
+GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, uint64_t seed,
+                                const BatchRunner& for_each) {
+  GlobalSearchResult result;
+  const SearchSettings& g = spec.search;
+  const SplineLayout& layout = spec.sim.layout;
+  const int F = layout.num_free, n = 3 * F;
+  result.best.score.fitness = INFINITY;
+  const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
+    if (for_each) {
+      for_each(count, fn);
+    } else {
+      for (int i = 0; i < count; ++i) fn(i);
+    }
+  };
+  for (int r = 0; result.evaluations < g.evaluations; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RestartRecord rec;
+    rec.restart = r;
+    rec.best.score.fitness = INFINITY;
+    const uint64_t rseed = RestartSeed(seed, r);
+    Eigen::VectorXd mean(n);
+    if (r < 3) {
+      const InitialGuess guess = r == 0 ? InitialGuess::kHoldExtend
+                                 : r == 1 ? InitialGuess::kSequenced
+                                          : InitialGuess::kLinear;
+      rec.start = InitialGuessName(guess);
+      const auto x0 = MakeInitialGuess(guess, layout, spec.sim.q_start, spec.sim.q_final);
+      for (int i = 0; i < n; ++i) mean(i) = x0[i];
+    } else {
+      rec.start = "uniform";
+      Rng rng(rseed ^ 0x5851F42D4C957F2Dull);
+      for (int i = 0; i < n; ++i) {
+        const int j = i / F;
+        const double lo = std::max(std::min(spec.sim.q_start[j], spec.sim.q_final[j]) - g.sigma0, ctx.lower[j]);
+        const double hi = std::min(std::max(spec.sim.q_start[j], spec.sim.q_final[j]) + g.sigma0, ctx.upper[j]);
+        mean(i) = lo + (hi - lo) * rng.Uniform();
+      }
+    }
+    CmaesOptions opt;
+    const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
+    opt.lambda = lambda0 << std::min(r, 10);
+    Cmaes es(mean, g.sigma0, rseed, opt);
+    rec.lambda = es.lambda();
+    std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
+    std::vector<MotionScore> scores(es.lambda());
+    std::vector<double> fitness(es.lambda());
+    while (es.stop().empty()) {
+      if (result.evaluations + es.lambda() > g.evaluations) {
+        rec.stop = "budget";
+        break;
+      }
+      const auto& pop = es.Ask();
+      for (int k = 0; k < es.lambda(); ++k) {
+        for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
+      }
+      run_batch(es.lambda(), [&](int k) { scores[k] = ScoreMotion(ctx, xs[k]); });
+      for (int k = 0; k < es.lambda(); ++k) {
+        fitness[k] = scores[k].fitness;
+        if (Better(scores[k], rec.best.score)) {
+          rec.best.score = scores[k];
+          rec.best.x = ClampToLimits(ctx, xs[k]);
+        }
+      }
+      es.Tell(fitness);
+      result.evaluations += es.lambda();
+      rec.evaluations += es.lambda();
+    }
+    if (rec.stop.empty()) rec.stop = es.stop();
+    rec.generations = es.generation();
+    rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rec.evaluations == 0) break;  // the budget cannot afford one more generation
+    if (Better(rec.best.score, result.best.score)) result.best = rec.best;
+    result.restarts.push_back(std::move(rec));
+  }
+  return result;
+}
+
+std::vector<const RestartRecord*> DistinctBest(const GlobalSearchResult& result, int count,
+                                               double min_distance) {
+  std::vector<const RestartRecord*> order;
+  for (const auto& r : result.restarts) {
+    if (!r.best.x.empty()) order.push_back(&r);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const RestartRecord* a, const RestartRecord* b) {
+    return a->best.score.fitness < b->best.score.fitness;
+  });
+  std::vector<const RestartRecord*> picked;
+  for (const RestartRecord* r : order) {
+    if (static_cast<int>(picked.size()) >= count) break;
+    bool distinct = true;
+    for (const RestartRecord* p : picked) {
+      double d = 0;
+      for (size_t i = 0; i < r->best.x.size(); ++i) d = std::max(d, std::abs(r->best.x[i] - p->best.x[i]));
+      distinct = distinct && d >= min_distance;
+    }
+    if (distinct) picked.push_back(r);
+  }
+  return picked;
+}
+
+}  // namespace jumpsweep::search

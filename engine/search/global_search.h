@@ -1,0 +1,61 @@
+// The global stage of a run's search: IPOP-CMA-ES (Auger & Hansen, "A
+// restart CMA evolution strategy with increasing population size", CEC
+// 2005) over the 3 x num_free free control points, on the double
+// simulation, ranked by MotionScore (feasibility first, then J_perf).
+//
+// Restart r runs CMA-ES with population lambda_0 2^r from mean m_r and step
+// sigma0 until a termination criterion of Cmaes holds or the evaluation
+// budget is spent. m_0, m_1, m_2 are the hold-extend, sequenced and linear
+// guesses (MODEL.md §5); later means are uniform in the box spanned by
+// q_start and q_final, widened by sigma0 on each side and clipped to the
+// joint limits. Every random number comes from `seed` (derived from the
+// run's content) and the restart index.
+//
+// Each generation's candidates are evaluated through `for_each` (e.g. in
+// parallel), each into its own slot, and told in order: the result is the
+// same for any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/search/motion_score.h"
+
+namespace jumpsweep::search {
+
+// for_each(n, fn) calls fn(0..n-1), in any order and on any threads.
+using BatchRunner = std::function<void(int, const std::function<void(int)>&)>;
+
+struct Candidate {
+  std::vector<double> x;  // clamped free control points, rad
+  MotionScore score;
+};
+
+struct RestartRecord {
+  int restart = 0;
+  int lambda = 0;
+  int generations = 0;
+  int64_t evaluations = 0;
+  std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
+  std::string stop;   // Cmaes::stop(), or "budget"
+  Candidate best;     // best candidate of this restart
+  double wall_time_s = 0;
+};
+
+struct GlobalSearchResult {
+  std::vector<RestartRecord> restarts;
+  int64_t evaluations = 0;
+  Candidate best;  // best over all restarts
+};
+
+GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& context, uint64_t seed,
+                                const BatchRunner& for_each = {});
+
+// Up to `count` restart bests in rank order, each at least `min_distance`
+// (rad, max norm) from those before it: the candidates worth polishing.
+std::vector<const RestartRecord*> DistinctBest(const GlobalSearchResult& result, int count,
+                                               double min_distance = 0.05);
+
+}  // namespace jumpsweep::search

@@ -1,0 +1,42 @@
+#include "engine/search/motion_score.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/sim/initial_guess.h"
+#include "engine/sim/simulate.h"
+#include "engine/sim/simulate_double.h"
+
+namespace jumpsweep::search {
+
+ScoreContext::ScoreContext(const RunSpec& spec)
+    : model(spec.Model()),
+      sim(spec.sim),
+      splines(MakeJointSplines(spec.sim)),
+      limits(LimitsOf(spec)),
+      lower(JointLowerLimits()),
+      upper(JointUpperLimits()) {}
+
+std::vector<double> ClampToLimits(const ScoreContext& c, std::vector<double> x) {
+  const int F = c.sim.layout.num_free;
+  for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], c.lower[i / F], c.upper[i / F]);
+  return x;
+}
+
+MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
+  const std::vector<double> clamped = ClampToLimits(c, x);
+  double box = 0;
+  for (size_t i = 0; i < x.size(); ++i) box += std::abs(x[i] - clamped[i]);
+  thread_local Trajectory<double> tr;  // reused: the inner loop of the search
+  Simulate<double>(c.model, c.sim, c.splines, clamped.data(), &tr);
+  const MotionSummary s = Summarize(c.limits, c.model, tr, /*describe=*/false);
+  MotionScore m;
+  m.feasible = s.feasibility.feasible;
+  m.performance = s.performance;
+  m.violation = s.feasibility.violation;
+  m.fitness = (m.feasible ? -m.performance : kInfeasibleOffset + m.violation) + box;
+  if (!std::isfinite(m.fitness)) m.fitness = kInfeasibleOffset * 10;
+  return m;
+}
+
+}  // namespace jumpsweep::search

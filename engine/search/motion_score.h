@@ -1,0 +1,48 @@
+// The search's ranking of a motion (MODEL.md §7): feasibility first, then
+// task performance. A run's value is the best J_perf among feasible motions,
+// so the regularizing residuals of the least-squares problem (posture,
+// rate, drift) play no part here.
+//
+//   fitness = -J_perf + box                    if feasible
+//           = kInfeasibleOffset + violation + box   otherwise
+// where `violation` is the graded §7 violation of Summarize() (0 iff
+// feasible) and box = sum_i |x_i - clamp(x_i)| (rad) the distance of the
+// point outside the joint limits (the motion simulated is always that of
+// the clamped point). Lower is better. |J_perf| < kInfeasibleOffset, so every
+// feasible motion ranks ahead of every infeasible one.
+#pragma once
+
+#include <vector>
+
+#include "engine/model/run_spec.h"
+#include "engine/sim/summary.h"
+#include "engine/spline/joint_splines.h"
+
+namespace jumpsweep::search {
+
+inline constexpr double kInfeasibleOffset = 100.0;
+
+struct MotionScore {
+  double fitness = 0;
+  bool feasible = false;
+  double performance = 0;  // J_perf, m
+  double violation = 0;    // graded §7 violation
+};
+
+// What a score needs, built once per run and shared read-only.
+struct ScoreContext {
+  explicit ScoreContext(const RunSpec& spec);
+  RobotModel model;
+  SimSettings sim;
+  JointSplines splines;
+  FeasibilityLimits limits;
+  std::array<double, 3> lower, upper;  // joint limits on the free points, rad
+};
+
+// Simulates clamp(x) in double precision and ranks it. Thread-safe.
+MotionScore ScoreMotion(const ScoreContext& context, const std::vector<double>& x);
+
+// clamp(x) to the joint limits.
+std::vector<double> ClampToLimits(const ScoreContext& context, std::vector<double> x);
+
+}  // namespace jumpsweep::search

@@ -1,0 +1,99 @@
+// Store: reading the frozen winners and progress of cross-seeding.
+#include <nlohmann/json.hpp>
+
+#include "engine/store/store.h"
+
+namespace jumpsweep::store {
+namespace {
+
+std::vector<double> PointsOf(const std::string& text) {
+  if (text.empty()) return {};
+  return nlohmann::json::parse(text).get<std::vector<double>>();
+}
+
+std::optional<double> PerformanceOf(const Statement& st, int col) {
+  if (st.IsNull(col)) return std::nullopt;
+  return st.ColumnDouble(col);
+}
+
+}  // namespace
+
+std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) const {
+  // Pass 0: the run's value before its first pass (cross_seed row 1's
+  // `before`), else its current result; pass p >= 1: row p's `after`.
+  const std::string sql =
+      pass == 0
+          ? "SELECT r.key, r.status, "
+            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_performance_m "
+            "       WHEN r.status = 'ok' THEN s.performance_m END, "
+            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_free_points_json "
+            "       ELSE s.free_points_json END "
+            "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
+            "LEFT JOIN results AS s ON s.run_key = r.key "
+            "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = 1 "
+            "WHERE m.sweep_name = ? ORDER BY m.position"
+          : "SELECT r.key, r.status, c.after_performance_m, c.after_free_points_json "
+            "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
+            "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = ? "
+            "WHERE m.sweep_name = ? ORDER BY m.position";
+  Statement st(db_, sql);
+  if (pass == 0) {
+    st.Bind(1, sweep);
+  } else {
+    st.Bind(1, pass).Bind(2, sweep);
+  }
+  std::vector<Winner> out;
+  while (st.Step()) {
+    Winner w;
+    w.key = st.ColumnText(0);
+    w.status = st.ColumnText(1);
+    w.performance = PerformanceOf(st, 2);
+    w.free_points = PointsOf(st.ColumnText(3));
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::vector<std::string> Store::CrossSeedDone(const std::string& sweep, int pass) const {
+  Statement st(db_, "SELECT run_key FROM cross_seed WHERE sweep_name = ? AND pass = ? ORDER BY run_key");
+  st.Bind(1, sweep).Bind(2, pass);
+  std::vector<std::string> keys;
+  while (st.Step()) keys.push_back(st.ColumnText(0));
+  return keys;
+}
+
+std::pair<int, double> Store::LastCrossSeedPass(const std::string& sweep) const {
+  Statement st(db_,
+               "SELECT pass, max_gain_m FROM cross_seed_passes WHERE sweep_name = ? "
+               "ORDER BY pass DESC LIMIT 1");
+  st.Bind(1, sweep);
+  if (!st.Step()) return {0, 0.0};
+  return {static_cast<int>(st.ColumnInt64(0)), st.ColumnDouble(1)};
+}
+
+bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid,
+                           double lease_s) {
+  Transaction tx(db_);
+  const double now = NowUnix();
+  Statement sel(db_, "SELECT host, pid, lease_expires_at FROM cross_seed_claims WHERE sweep_name = ?");
+  sel.Bind(1, sweep);
+  if (sel.Step()) {
+    const bool mine = sel.ColumnText(0) == host && sel.ColumnInt64(1) == pid;
+    if (!mine && sel.ColumnDouble(2) > now) return false;  // held by a live claim
+  }
+  Statement up(db_,
+               "INSERT OR REPLACE INTO cross_seed_claims (sweep_name, host, pid, lease_expires_at) "
+               "VALUES (?, ?, ?, ?)");
+  up.Bind(1, sweep).Bind(2, host).Bind(3, pid).Bind(4, now + lease_s).Run();
+  tx.Commit();
+  return true;
+}
+
+void Store::ReleaseCrossSeed(const std::string& sweep, const std::string& host, int64_t pid) {
+  Transaction tx(db_);
+  Statement del(db_, "DELETE FROM cross_seed_claims WHERE sweep_name = ? AND host = ? AND pid = ?");
+  del.Bind(1, sweep).Bind(2, host).Bind(3, pid).Run();
+  tx.Commit();
+}
+
+}  // namespace jumpsweep::store
