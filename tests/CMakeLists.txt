@@ -25,6 +25,7 @@ target_link_libraries(jumpsweep_bench PRIVATE js_opt js_sched benchmark::benchma
 jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
 jumpsweep_test(sim_test sim/simulate_test.cpp js_sim)
+jumpsweep_test(summary_test sim/summary_test.cpp js_sim)
 jumpsweep_test(spec_test model/run_spec_test.cpp js_model)
 
 add_test(NAME simulate_cli_test
@@ -42,3 +43,5 @@ add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+jumpsweep_test(search_test search/search_test.cpp js_search)
+jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sched)

@@ -1,0 +1,138 @@
+// Cross-seeding on a real SQLite file: after the passes no run is beaten by
+// another run's winner replayed on it, improvements say where they came
+// from, values only improve, and a rerun does nothing.
+#include <doctest/doctest.h>
+
+#include "engine/crossseed/cross_seed.h"
+#include "engine/sched/scheduler.h"
+#include "engine/search/motion_score.h"
+#include "tests/temp_dir.h"
+
+using namespace jumpsweep;
+using jumpsweep::testing::TempDir;
+
+namespace {
+
+// A small sweep of one group (vertical, paper masses) with cheap searches,
+// plus a broad-jump run, which is in another group.
+std::vector<SweepRun> SmallSweep() {
+  const nlohmann::json base = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
+                               {"solver.max_iterations", 20}};
+  std::vector<nlohmann::json> cases = {
+      {{"robot", "conventional"}},
+      {{"robot", "biarticular"}, {"spring.stiffness", 5000}, {"spring.activation_angle_deg", -100}},
+      {{"robot", "biarticular"}, {"spring.stiffness", 15000}, {"spring.activation_angle_deg", -80}},
+      {{"robot", "monoarticular"}, {"spring.stiffness", 10000}},
+      {{"robot", "conventional"}, {"task", "broad"}}};
+  std::vector<SweepRun> runs;
+  for (auto keys : cases) {
+    for (auto& [k, v] : base.items()) keys[k] = v;
+    SweepRun r;
+    r.spec = ResolveRunSpec(keys);
+    r.canonical = CanonicalJson(r.spec);
+    r.key = RunKey(r.spec);
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+double ValueOf(const store::Winner& w) { return w.performance ? *w.performance : -INFINITY; }
+
+// The largest amount by which a winner replayed on another run of its group,
+// feasible there, beats that run's value (m); 0 if none.
+double WorstReplayGap(const std::vector<SweepRun>& runs, const std::vector<store::Winner>& winners,
+                      int* beaten) {
+  double worst = 0;
+  *beaten = 0;
+  for (size_t c = 0; c < runs.size(); ++c) {
+    const search::ScoreContext ctx(runs[c].spec);
+    bool is_beaten = false;
+    for (size_t d = 0; d < runs.size(); ++d) {
+      if (d == c || winners[d].free_points.empty()) continue;
+      if (crossseed::GroupKey(runs[c].canonical) != crossseed::GroupKey(runs[d].canonical)) continue;
+      const search::MotionScore s = search::ScoreMotion(ctx, winners[d].free_points);
+      if (!s.feasible) continue;
+      const double gap = s.performance - ValueOf(winners[c]);
+      worst = std::max(worst, gap);
+      is_beaten |= gap > 1e-3;
+    }
+    *beaten += is_beaten;
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("groups: the spring and the search do not split a group; task and masses do") {
+  const auto runs = SmallSweep();
+  CHECK(crossseed::GroupKey(runs[0].canonical) == crossseed::GroupKey(runs[1].canonical));
+  CHECK(crossseed::GroupKey(runs[0].canonical) == crossseed::GroupKey(runs[3].canonical));
+  CHECK(crossseed::GroupKey(runs[0].canonical) != crossseed::GroupKey(runs[4].canonical));
+  auto masses = runs[0].canonical;
+  masses["masses"] = "II";
+  CHECK(crossseed::GroupKey(runs[0].canonical) != crossseed::GroupKey(masses));
+}
+
+TEST_CASE("after cross-seeding no run is beaten by another run's winner by more than 1 mm") {
+  TempDir dir;
+  const auto runs = SmallSweep();
+  store::Store db = store::Store::Open(dir.File("x.db"));
+  store::RunList list;
+  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
+  db.RegisterSweep("small", "", "", list);
+  sched::SchedulerOptions sopt;
+  sopt.jobs = 2;
+  sched::RunAll(db, runs, sopt, nullptr);
+
+  const auto before = db.FrozenWinners("small", 0);
+  int beaten_before = 0;
+  const double gap_before = WorstReplayGap(runs, before, &beaten_before);
+  MESSAGE("before cross-seeding: " << beaten_before << " of " << runs.size()
+                                   << " runs beaten by a replay, worst by " << gap_before << " m");
+
+  crossseed::CrossSeedOptions opt;
+  opt.jobs = 2;
+  opt.host = "test";
+  opt.pid = 1;
+  const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "small", runs, opt, nullptr);
+  CHECK(rep.skipped.empty());
+  CHECK(rep.converged);
+  CHECK(rep.passes >= 1);
+
+  // The stored results, re-read: the winners now.
+  std::vector<store::Winner> after = db.FrozenWinners("small", rep.passes);
+  int beaten_after = 0;
+  const double gap_after = WorstReplayGap(runs, after, &beaten_after);
+  MESSAGE("after " << rep.passes << " pass(es): " << beaten_after << " beaten, worst gap " << gap_after << " m");
+  CHECK(gap_after <= 1e-3);
+
+  for (size_t i = 0; i < runs.size(); ++i) {
+    CHECK(ValueOf(after[i]) >= ValueOf(before[i]));  // only ever improves
+    // The results table holds the final winner.
+    const auto t = db.Select("SELECT performance_m, free_points_json, best_origin FROM results WHERE run_key = ?",
+                             {runs[i].key});
+    if (after[i].performance) {
+      CHECK(std::get<double>(t.rows.at(0).at(0)) == *after[i].performance);
+    }
+  }
+  // Every improvement names its donor and pass, and its rows are in `starts`.
+  const auto imp = db.Select(
+      "SELECT c.run_key, c.donor_key, c.pass, r.best_origin FROM cross_seed AS c "
+      "JOIN results AS r ON r.run_key = c.run_key WHERE c.improved = 1");
+  MESSAGE(imp.rows.size() << " improvement(s)");
+  for (const auto& row : imp.rows) {
+    CHECK(std::holds_alternative<std::string>(row[1]));
+    CHECK(std::get<int64_t>(row[2]) >= 1);
+    const auto rows = db.Select(
+        "SELECT count(*) FROM starts WHERE run_key = ? AND origin = 'cross-seed' AND donor_key = ? AND pass = ?",
+        {row[0], row[1], row[2]});
+    CHECK(std::get<int64_t>(rows.rows[0][0]) >= 1);
+  }
+  // A rerun finds the sweep converged and changes nothing.
+  const auto snapshot = db.Select("SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key");
+  const crossseed::CrossSeedReport again = crossseed::CrossSeed(db, "small", runs, opt, nullptr);
+  CHECK(again.converged);
+  CHECK(again.improved == 0);
+  CHECK(db.Select("SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key").rows ==
+        snapshot.rows);
+}

@@ -1,0 +1,131 @@
+// The global stage: CMA-ES on known functions, reproducibility from the
+// seed, independence from the evaluation schedule, and the motion score.
+#include <doctest/doctest.h>
+
+#include <thread>
+
+#include "engine/search/cmaes.h"
+#include "engine/search/global_search.h"
+#include "engine/sim/initial_guess.h"
+
+using namespace jumpsweep;
+using namespace jumpsweep::search;
+
+namespace {
+
+// Minimizes f from `x0` with CMA-ES; returns the best value and the evaluations.
+template <typename F>
+std::pair<double, int> Minimize(F f, Eigen::VectorXd x0, double sigma, uint64_t seed, int budget) {
+  Cmaes es(x0, sigma, seed);
+  double best = INFINITY;
+  int evals = 0;
+  std::vector<double> fit(es.lambda());
+  while (es.stop().empty() && evals < budget) {
+    const auto& pop = es.Ask();
+    for (int k = 0; k < es.lambda(); ++k) {
+      fit[k] = f(pop[k]);
+      best = std::min(best, fit[k]);
+    }
+    es.Tell(fit);
+    evals += es.lambda();
+  }
+  return {best, evals};
+}
+
+double Rosenbrock(const Eigen::VectorXd& x) {
+  double s = 0;
+  for (int i = 0; i + 1 < x.size(); ++i) {
+    s += 100 * std::pow(x(i + 1) - x(i) * x(i), 2) + std::pow(1 - x(i), 2);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("CMA-ES converges on an ill-conditioned ellipsoid and on Rosenbrock") {
+  const int n = 10;
+  auto ellipsoid = [&](const Eigen::VectorXd& x) {
+    double s = 0;
+    for (int i = 0; i < n; ++i) s += std::pow(1e6, i / (n - 1.0)) * x(i) * x(i);
+    return s;
+  };
+  const auto [e, e_evals] = Minimize(ellipsoid, Eigen::VectorXd::Constant(n, 1.0), 0.5, 7, 100000);
+  MESSAGE("ellipsoid (cond 1e6, n 10): " << e << " after " << e_evals << " evaluations");
+  CHECK(e < 1e-8);
+  // Hansen's reported cost on this function is ~6000 evaluations for n = 10;
+  // far more would mean the covariance update is broken.
+  CHECK(e_evals < 15000);
+  const auto [r, r_evals] = Minimize(Rosenbrock, Eigen::VectorXd::Zero(n), 0.5, 11, 100000);
+  MESSAGE("Rosenbrock (n 10): " << r << " after " << r_evals << " evaluations");
+  CHECK(r < 1e-8);
+}
+
+TEST_CASE("the same seed gives the same search, another seed another one") {
+  auto sphere = [](const Eigen::VectorXd& x) { return x.squaredNorm(); };
+  Cmaes a(Eigen::VectorXd::Constant(5, 1.0), 0.3, 42), b(Eigen::VectorXd::Constant(5, 1.0), 0.3, 42),
+      c(Eigen::VectorXd::Constant(5, 1.0), 0.3, 43);
+  std::vector<double> fa(a.lambda()), fb(b.lambda()), fc(c.lambda());
+  for (int g = 0; g < 20; ++g) {
+    const auto pa = a.Ask(), pb = b.Ask(), pc = c.Ask();
+    for (int k = 0; k < a.lambda(); ++k) fa[k] = sphere(pa[k]), fb[k] = sphere(pb[k]), fc[k] = sphere(pc[k]);
+    a.Tell(fa), b.Tell(fb), c.Tell(fc);
+  }
+  CHECK(a.mean() == b.mean());  // bit for bit
+  CHECK(a.sigma() == b.sigma());
+  CHECK(a.mean() != c.mean());
+}
+
+TEST_CASE("the normal variates are standard normal") {
+  Rng rng(1);
+  const int n = 200000;
+  double sum = 0, sq = 0;
+  int within1 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = rng.Normal();
+    sum += z, sq += z * z;
+    within1 += std::abs(z) < 1;
+  }
+  CHECK(std::abs(sum / n) < 0.01);
+  CHECK(std::abs(sq / n - 1) < 0.01);
+  CHECK(within1 / double(n) == doctest::Approx(0.6827).epsilon(0.01));
+}
+
+TEST_CASE("a seeded global search of a jump reproduces itself on any number of threads") {
+  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"search.evaluations", 1200}});
+  const ScoreContext ctx(spec);
+  const GlobalSearchResult a = GlobalSearch(spec, ctx, 123);
+  const GlobalSearchResult b = GlobalSearch(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {
+    std::vector<std::thread> ts;  // every candidate on its own thread, in reverse order
+    for (int i = n - 1; i >= 0; --i) ts.emplace_back(fn, i);
+    for (auto& t : ts) t.join();
+  });
+  const GlobalSearchResult c = GlobalSearch(spec, ctx, 124);
+  REQUIRE(a.restarts.size() >= 2);
+  CHECK(a.evaluations <= 1200);
+  CHECK(a.evaluations == b.evaluations);
+  REQUIRE(a.restarts.size() == b.restarts.size());
+  for (size_t r = 0; r < a.restarts.size(); ++r) {
+    CHECK(a.restarts[r].best.x == b.restarts[r].best.x);
+    CHECK(a.restarts[r].best.score.fitness == b.restarts[r].best.score.fitness);
+  }
+  CHECK(a.best.x != c.best.x);
+  // The best candidate's score is what a fresh simulation of it says.
+  const MotionScore again = ScoreMotion(ctx, a.best.x);
+  CHECK(again.fitness == a.best.score.fitness);
+}
+
+TEST_CASE("the score ranks every feasible motion ahead of every infeasible one") {
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}});
+  const ScoreContext ctx(spec);
+  const auto linear = MakeInitialGuess(InitialGuess::kLinear, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+  const MotionScore s = ScoreMotion(ctx, linear);  // never leaves the ground: 0 jumps
+  CHECK_FALSE(s.feasible);
+  CHECK(s.violation >= 1);
+  CHECK(s.fitness >= kInfeasibleOffset);
+  // Outside the joint limits: the clamped motion plus the distance.
+  auto out = linear;
+  out[spec.sim.layout.num_free] = 0.5;  // knee above its upper limit 0
+  auto clamped = out;
+  clamped[spec.sim.layout.num_free] = 0.0;
+  CHECK(ScoreMotion(ctx, out).fitness == doctest::Approx(ScoreMotion(ctx, clamped).fitness + 0.5));
+}
