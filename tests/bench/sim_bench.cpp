@@ -11,6 +11,7 @@
 #include "engine/sim/initial_guess.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
+#include "engine/sim/summary.h"
 
 using namespace jumpsweep;
 
@@ -29,8 +30,29 @@ static void BM_SimulateDouble(benchmark::State& state) {
     Simulate<double>(model, spec.sim, splines, x.data(), &tr);
     benchmark::DoNotOptimize(tr.com.back());
   }
+  state.counters["sims_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulateDouble)->Unit(benchmark::kMicrosecond);
+
+// One evaluation of a global search's objective: the simulation above plus
+// its summary (jump height, peaks, feasibility). evals_per_s is per core
+// (single thread, CPU time).
+static void BM_EvaluateDouble(benchmark::State& state) {
+  const RunSpec spec = BenchSpec();
+  const RobotModel model = spec.Model();
+  const JointSplines splines = MakeJointSplines(spec.sim);
+  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+  Trajectory<double> tr;
+  for (auto _ : state) {
+    Simulate<double>(model, spec.sim, splines, x.data(), &tr);
+    const MotionSummary summary = Summarize(spec, model, tr);
+    benchmark::DoNotOptimize(summary.performance);
+  }
+  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EvaluateDouble)->Unit(benchmark::kMicrosecond);
 
 // The same with 15-dimensional Jets: value and full gradient.
 static void BM_SimulateJet15(benchmark::State& state) {
