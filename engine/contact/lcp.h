@@ -64,6 +64,7 @@
 #include <type_traits>
 
 #include "engine/common/scalar.h"
+#include "engine/common/small_dense.h"
 
 namespace jumpsweep::contact {
 
@@ -252,14 +253,14 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
   }
   // Singular basis: a pivot of the LU factors (diagonal of U) negligible next
   // to the largest one. Cheaper than an rcond estimate, adequate for N <= 8.
-  const Eigen::PartialPivLU<MatD> lu_d(Bd);
-  const auto u_diag = lu_d.matrixLU().diagonal().cwiseAbs();
+  const dense::PartialPivLu<N> lu_d(Bd);  // Eigen's PartialPivLU arithmetic, fixed-size loops
+  const VecD u_diag = lu_d.AbsPivots();
   if (!(u_diag.minCoeff() > kSingularRelTol * u_diag.maxCoeff())) {
     return fail(LcpStatus::kSingularBasis);
   }
   Eigen::Matrix<T, N, 1> x;
   if constexpr (std::is_same_v<T, double>) {
-    x = lu_d.solve(q);
+    x = lu_d.Solve(q);
   } else {
     // Same basis in T arithmetic: derivatives by the implicit function theorem.
     Eigen::Matrix<T, N, N> B = Eigen::Matrix<T, N, N>::Identity();

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include "engine/common/scalar.h"
+#include "engine/common/small_dense.h"
 #include "engine/contact/lcp.h"
 
 namespace jumpsweep::contact {
@@ -38,11 +39,11 @@ LcpInfo SolveLcpByEnumeration(const Eigen::Matrix<T, N, N>& M, const Eigen::Matr
     for (int i = 0; i < N; ++i) {
       if (mask & (1 << i)) B.col(i) = -Md.col(i);
     }
-    const Eigen::PartialPivLU<MatD> lu(B);
-    const auto d = lu.matrixLU().diagonal().cwiseAbs();
+    const dense::PartialPivLu<N> lu(B);  // Eigen's PartialPivLU arithmetic
+    const VecD d = lu.AbsPivots();
     const double quality = d.minCoeff() / d.maxCoeff();
     if (!(quality > 1e-13) || quality <= best_quality) continue;
-    const VecD x = lu.solve(qd);
+    const VecD x = lu.Solve(qd);
     if (x.minCoeff() >= -options.check_tolerance * scale) {
       best_mask = mask;
       best_quality = quality;

@@ -22,6 +22,12 @@ struct Dynamics {
   T angmom_com;         // angular momentum about the COM, kg m^2/s
 };
 
+// Link i's Jacobian is J = [I_2 | j_2 .. j_5] (kinematics.h), so
+// m J^T J has m on (0,0), (1,1), m J(k, c) on (k, c) and (c, k) for k < 2 <= c,
+// and m (J(0,r) J(0,c) + J(1,r) J(1,c)) on the 4 x 4 angle block; the
+// rotational term I_i G_i^T G_i touches the angle block only. M is filled link
+// by link in that order (the angle block symmetric, computed once per pair),
+// the same sums as M += (J^T J) m + G_i^T G_i I_i over the full 6 x 6.
 template <typename T>
 void ComputeDynamics(const RobotModel& model, const Kinematics<T>& kin, const Vec6<T>& v,
                      Dynamics<T>* dyn) {
@@ -34,16 +40,37 @@ void ComputeDynamics(const RobotModel& model, const Kinematics<T>& kin, const Ve
   dyn->J_com.setZero();
   for (int i = 0; i < kNumLinks; ++i) {
     const double m = model.mass_kg[i];
+    const double I = model.inertia_kgm2[i];
     const auto& pk = kin.com[i];
-    const Eigen::Matrix<double, 1, kNq> Gi = G.row(i);
-    dyn->M.noalias() += (pk.J.transpose() * pk.J) * T(m);
-    dyn->M += (Gi.transpose() * Gi * model.inertia_kgm2[i]).template cast<T>();
+    const auto& J = pk.J;
+    const T tm = T(m);
+    dyn->M(0, 0) += T(1.0) * tm;
+    dyn->M(1, 1) += T(1.0) * tm;
+    for (int c = 2; c < kNq; ++c) {
+      dyn->M(0, c) += J(0, c) * tm;
+      dyn->M(1, c) += J(1, c) * tm;
+      for (int r = 2; r <= c; ++r) {
+        dyn->M(r, c) += (J(0, r) * J(0, c) + J(1, r) * J(1, c)) * tm;
+        dyn->M(r, c) += T(G(i, r) * G(i, c) * I);
+      }
+    }
     Vec2<T> acc = pk.jdot_v;
     acc(1) += T(g);
-    dyn->b.noalias() += pk.J.transpose() * (acc * T(m));
+    const Vec2<T> f = acc * tm;
+    dyn->b(0) += f(0);
+    dyn->b(1) += f(1);
+    for (int c = 2; c < kNq; ++c) dyn->b(c) += J(0, c) * f(0) + J(1, c) * f(1);
     dyn->com += pk.p * T(m / m_total);
     dyn->J_com += pk.J * T(m / m_total);
   }
+  // Mirror; the cross terms (0, c), (1, c) last received + 0 from the
+  // rotational term in the full-matrix sum, which turns a -0 into +0.
+  for (int c = 2; c < kNq; ++c) {
+    dyn->M(0, c) += T(0.0);
+    dyn->M(1, c) += T(0.0);
+    for (int r = 0; r < c; ++r) dyn->M(c, r) = dyn->M(r, c);
+  }
+  dyn->M(1, 0) = dyn->M(0, 1);
   dyn->com_vel = dyn->J_com * v;
   // H_com = sum_i I_i omega_i + m_i (p_i - p_com) x (pdot_i - v_com), planar cross.
   dyn->angmom_com = T(0.0);

@@ -82,35 +82,78 @@ PointKinematics<T> ChainPoint(const Kinematics<T>& kin, const Vec6<T>& q,
 
 }  // namespace internal
 
+namespace internal {
+
+// A point on the chain ending in link `last`: p = base + sum of the rotated
+// link vectors rw_l, in chain order (ankle outwards). With the rows of G
+// (foot: +1 on alpha_foot; calf: also -1 on q_ankle; thigh: also -1 on
+// q_knee; trunk: also -1 on q_hip), column c of J is the sum, over the chain
+// links l with G(l, c) != 0, of G(l, c) S rw_l, S rw = (-rw_z, rw_x), in chain
+// order; Jdot v = -sum_l omega_l^2 rw_l. Sums start from zero, so these are
+// the operations of ChainPoint above in the same order.
+template <typename T, int L>
+PointKinematics<T> ChainPointFixed(const Kinematics<T>& kin, const Vec6<T>& q,
+                                   const std::array<int, L>& links,
+                                   const std::array<Vec2<T>, L>& rw) {
+  PointKinematics<T> pk;
+  pk.p = Vec2<T>(q(0), q(1));
+  pk.J.setZero();
+  pk.J(0, 0) = T(1.0);
+  pk.J(1, 1) = T(1.0);
+  pk.jdot_v.setZero();
+  for (int i = 0; i < L; ++i) {
+    const int link = links[i];
+    const Vec2<T> drw(-rw[i](1), rw[i](0));
+    pk.p += rw[i];
+    pk.J.col(2) += drw;
+    if (link == kTrunk) pk.J.col(3) += -drw;
+    if (link >= kThigh) pk.J.col(4) += -drw;
+    if (link >= kCalf) pk.J.col(5) += -drw;
+    pk.jdot_v -= rw[i] * (kin.omega[link] * kin.omega[link]);
+  }
+  return pk;
+}
+
+}  // namespace internal
+
 // Kinematics at (q, v). q, v: (kNq).
+//   alpha_foot = q2, alpha_calf = q2 - q_ankle, alpha_thigh = (q2 - q_knee) - q_ankle,
+//   alpha_trunk = ((q2 - q_hip) - q_knee) - q_ankle (the sums of G row by row);
+// one sin/cos pair per link; the vectors shared by several points (the knee
+// R_calf (0, c), the hip R_thigh (0, b), the heel and toe on the foot) are
+// rotated once.
 template <typename T>
 void ComputeKinematics(const RobotModel& model, const Vec6<T>& q, const Vec6<T>& v,
                        Kinematics<T>* kin) {
   using std::cos;
   using std::sin;
-  static const Eigen::Matrix<double, kNumLinks, kNq> G = AngularJacobian();
+  const T zero = T(0.0);
+  kin->alpha[kFoot] = zero + q(2);
+  kin->alpha[kCalf] = (zero + q(2)) + -q(5);
+  kin->alpha[kThigh] = ((zero + q(2)) + -q(4)) + -q(5);
+  kin->alpha[kTrunk] = (((zero + q(2)) + -q(3)) + -q(4)) + -q(5);
+  kin->omega[kFoot] = zero + v(2);
+  kin->omega[kCalf] = (zero + v(2)) + -v(5);
+  kin->omega[kThigh] = ((zero + v(2)) + -v(4)) + -v(5);
+  kin->omega[kTrunk] = (((zero + v(2)) + -v(3)) + -v(4)) + -v(5);
   for (int l = 0; l < kNumLinks; ++l) {
-    T a = T(0.0), w = T(0.0);
-    for (int col = 2; col < kNq; ++col) {
-      if (G(l, col) != 0.0) {
-        a += q(col) * G(l, col);
-        w += v(col) * G(l, col);
-      }
-    }
-    kin->alpha[l] = a;
-    kin->omega[l] = w;
-    kin->cos_a[l] = cos(a);
-    kin->sin_a[l] = sin(a);
+    kin->cos_a[l] = cos(kin->alpha[l]);
+    kin->sin_a[l] = sin(kin->alpha[l]);
   }
+  const auto rot = [&](int link, double rx, double rz) {
+    return internal::Rotate(kin->cos_a[link], kin->sin_a[link], rx, rz);
+  };
   const auto& com = model.com_local_m;
-  const std::array<double, 2> knee{0.0, model.c_m}, hip{0.0, model.b_m};
-  kin->com[kFoot] = internal::ChainPoint(*kin, q, {{kFoot, com[kFoot]}});
-  kin->com[kCalf] = internal::ChainPoint(*kin, q, {{kCalf, com[kCalf]}});
-  kin->com[kThigh] = internal::ChainPoint(*kin, q, {{kCalf, knee}, {kThigh, com[kThigh]}});
-  kin->com[kTrunk] =
-      internal::ChainPoint(*kin, q, {{kCalf, knee}, {kThigh, hip}, {kTrunk, com[kTrunk]}});
-  kin->heel = internal::ChainPoint(*kin, q, {{kFoot, {-model.e_m / 2, -model.d_m}}});
-  kin->toe = internal::ChainPoint(*kin, q, {{kFoot, {model.e_m / 2, -model.d_m}}});
+  const Vec2<T> knee = rot(kCalf, 0.0, model.c_m), hip = rot(kThigh, 0.0, model.b_m);
+  using internal::ChainPointFixed;
+  kin->com[kFoot] = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, com[kFoot][0], com[kFoot][1])});
+  kin->com[kCalf] = ChainPointFixed<T, 1>(*kin, q, {kCalf}, {rot(kCalf, com[kCalf][0], com[kCalf][1])});
+  kin->com[kThigh] = ChainPointFixed<T, 2>(*kin, q, {kCalf, kThigh},
+                                           {knee, rot(kThigh, com[kThigh][0], com[kThigh][1])});
+  kin->com[kTrunk] = ChainPointFixed<T, 3>(*kin, q, {kCalf, kThigh, kTrunk},
+                                           {knee, hip, rot(kTrunk, com[kTrunk][0], com[kTrunk][1])});
+  kin->heel = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, -model.e_m / 2, -model.d_m)});
+  kin->toe = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, model.e_m / 2, -model.d_m)});
 }
 
 }  // namespace jumpsweep

@@ -20,6 +20,9 @@ namespace jumpsweep {
 std::optional<double> FindEngagementTime(const BSplineBasis& basis,
                                          const std::vector<double>& knee_ctrl,
                                          double theta0_rad, double grid_dt_s);
+// The same for knee_ctrl[0 .. basis.num_ctrl()).
+std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double* knee_ctrl,
+                                         double theta0_rad, double grid_dt_s);
 
 template <typename T>
 std::vector<double> ValuesOf(const std::vector<T>& x) {
@@ -30,7 +33,7 @@ std::vector<double> ValuesOf(const std::vector<T>& x) {
 
 // t* in T, given the double root t_star. q(0) >= theta0 gives t* = 0 exactly.
 template <typename T>
-T EngagementTimeT(const BSplineBasis& basis, const std::vector<T>& knee_ctrl, double theta0_rad,
+T EngagementTimeT(const BSplineBasis& basis, const T* knee_ctrl, double theta0_rad,
                   double t_star) {
   if (t_star == 0.0) return T(0.0);
   const T f = basis.Value(knee_ctrl, t_star, 0) - T(theta0_rad);
@@ -41,8 +44,18 @@ T EngagementTimeT(const BSplineBasis& basis, const std::vector<T>& knee_ctrl, do
 // q_j(t) for T-valued t = t0 + delta, delta with a zero value part: the
 // first-order expansion q_j(t0) + qdot_j(t0) delta is exact for derivatives.
 template <typename T>
-T SplineAtTime(const BSplineBasis& basis, const std::vector<T>& ctrl, double t0, const T& t) {
+T SplineAtTime(const BSplineBasis& basis, const T* ctrl, double t0, const T& t) {
   return basis.Value(ctrl, t0, 0) + basis.Value(ctrl, t0, 1) * (t - T(t0));
+}
+
+template <typename T>
+T EngagementTimeT(const BSplineBasis& basis, const std::vector<T>& knee_ctrl, double theta0_rad,
+                  double t_star) {
+  return EngagementTimeT(basis, knee_ctrl.data(), theta0_rad, t_star);
+}
+template <typename T>
+T SplineAtTime(const BSplineBasis& basis, const std::vector<T>& ctrl, double t0, const T& t) {
+  return SplineAtTime(basis, ctrl.data(), t0, t);
 }
 
 }  // namespace jumpsweep

@@ -19,8 +19,11 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <type_traits>
+#include <vector>
 
 #include "engine/common/scalar.h"
+#include "engine/common/small_dense.h"
 #include "engine/contact/stewart_trinkle.h"
 #include "engine/dynamics/dynamics.h"
 #include "engine/dynamics/spring.h"
@@ -47,33 +50,34 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
   const int N = splines.num_steps();
   const double h = splines.dt();
   Trajectory<T>& tr = *out;
-  tr = Trajectory<T>();
-  tr.num_steps = N;
-  tr.dt_s = h;
-  tr.q.resize(N + 1);
-  tr.v.resize(N + 1);
-  tr.gap.resize(N + 1);
-  tr.com.resize(N + 1);
-  tr.com_vel.resize(N + 1);
-  tr.angmom.resize(N + 1);
-  tr.trunk_angle.resize(N + 1);
-  tr.trunk_rate.resize(N + 1);
-  tr.tau.resize(N);
-  tr.impulse.resize(N);
-  tr.spring_length.resize(N);
-  tr.spring_tension.resize(N);
-  tr.spring_engaged.assign(N, 0);
-  tr.power.resize(N);
+  tr.Reset(N, h);
 
-  // Joint control points and the spring's engagement time t*.
-  std::array<std::vector<T>, kNa> ctrl;
+  // Joint control points (joint j at ctrl[j * n_ctrl]), in inline storage for
+  // the usual layouts, and the spring's engagement time t*.
+  constexpr int kInlineCtrl = 24;
+  const int n_ctrl = splines.layout().NumCtrl();
+  std::array<T, kNa * kInlineCtrl> ctrl_inline;
+  std::vector<T> ctrl_heap;
+  T* ctrl_all = ctrl_inline.data();
+  if (n_ctrl > kInlineCtrl) {
+    ctrl_heap.resize(kNa * n_ctrl);
+    ctrl_all = ctrl_heap.data();
+  }
+  const std::array<const T*, kNa> ctrl{ctrl_all, ctrl_all + n_ctrl, ctrl_all + 2 * n_ctrl};
   for (int j = 0; j < kNa; ++j) {
-    ctrl[j] = splines.ControlPoints(j, settings.q_start, free, settings.q_final);
+    splines.ControlPoints(j, settings.q_start, free, settings.q_final, ctrl_all + j * n_ctrl);
   }
   std::optional<double> t_star;
   if (model.HasSpring()) {
-    t_star = FindEngagementTime(splines.basis(), ValuesOf(ctrl[kKnee]),
-                                model.spring.activation_angle_rad, h);
+    std::array<double, kInlineCtrl> knee_inline;
+    std::vector<double> knee_heap;
+    double* knee = knee_inline.data();
+    if (n_ctrl > kInlineCtrl) {
+      knee_heap.resize(n_ctrl);
+      knee = knee_heap.data();
+    }
+    for (int i = 0; i < n_ctrl; ++i) knee[i] = ScalarValue(ctrl[kKnee][i]);
+    t_star = FindEngagementTime(splines.basis(), knee, model.spring.activation_angle_rad, h);
   }
   if (t_star) {
     tr.engages = true;
@@ -135,15 +139,23 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
     // 2. Free passive velocity and the Delassus operator.
     const Mat3<T> Mpp = dyn.M.template block<3, 3>(0, 0);
     const Mat3<T> Mpa = dyn.M.template block<3, 3>(0, 3);
-    const Eigen::LLT<Mat3<T>> llt(Mpp);
     const Vec3<T> rhs = -dyn.b.template head<3>() * T(h) - Mpa * dva;
-    const Vec3<T> vp_free = v.template head<3>() + llt.solve(rhs);
     Eigen::Matrix<T, 4, 3> Jc;  // rows: n heel, n toe, t heel, t toe (passive columns)
     Jc.row(0) = kin.heel.J.row(1).template head<3>();
     Jc.row(1) = kin.toe.J.row(1).template head<3>();
     Jc.row(2) = kin.heel.J.row(0).template head<3>();
     Jc.row(3) = kin.toe.J.row(0).template head<3>();
-    const Eigen::Matrix<T, 3, 4> A = llt.solve(Jc.transpose());
+    Vec3<T> vp_free;
+    Eigen::Matrix<T, 3, 4> A;  // M_pp^-1 J^T
+    if constexpr (std::is_same_v<T, double>) {
+      const dense::Llt3 llt(Mpp);  // Eigen's LLT arithmetic, fixed-size kernels
+      vp_free = v.template head<3>() + llt.Solve(rhs);
+      A = llt.SolveBlock<4>(Jc.transpose());
+    } else {
+      const Eigen::LLT<Mat3<T>> llt(Mpp);
+      vp_free = v.template head<3>() + llt.solve(rhs);
+      A = llt.solve(Jc.transpose());
+    }
     const Eigen::Matrix<T, 4, 4> D = Jc * A;
     const Vec4<T> c = Jc * vp_free;
 

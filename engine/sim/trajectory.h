@@ -44,6 +44,44 @@ struct Trajectory {
   bool ok = true;
   int failed_step = -1;
   std::string error;
+
+  // The state of a default-constructed Trajectory with every series sized for
+  // `steps` steps of `dt` s, reusing the vectors' storage (a trajectory
+  // simulated into again and again allocates only the first time).
+  void Reset(int steps, double dt) {
+    const auto size = [](auto& series, int n) {
+      series.clear();
+      series.resize(n);
+    };
+    num_steps = steps;
+    dt_s = dt;
+    size(q, steps + 1);
+    size(v, steps + 1);
+    size(gap, steps + 1);
+    size(com, steps + 1);
+    size(com_vel, steps + 1);
+    size(angmom, steps + 1);
+    size(trunk_angle, steps + 1);
+    size(trunk_rate, steps + 1);
+    size(tau, steps);
+    size(impulse, steps);
+    size(spring_length, steps);
+    size(spring_tension, steps);
+    size(spring_engaged, steps);
+    size(power, steps);
+    engages = false;
+    engage_time_s = T(0.0);
+    rest_length_m = T(0.0);
+    takeoff_step = -1;
+    release_step = -1;
+    lcp_solves = 0;
+    lcp_fallbacks = 0;
+    lcp_max_pivots = 0;
+    lcp_max_complementarity = 0.0;
+    ok = true;
+    failed_step = -1;
+    error.clear();
+  }
 };
 
 }  // namespace jumpsweep

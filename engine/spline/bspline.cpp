@@ -26,13 +26,14 @@ int BSplineBasis::FindSpan(double t) const {
   return static_cast<int>(it - knots_.begin()) - 1;
 }
 
-int BSplineBasis::Evaluate(double t, int order, Eigen::MatrixXd* ders_out) const {
-  const int p = degree_;
-  const int span = FindSpan(t);
-  const auto& U = knots_;
-  // ndu: basis functions (upper triangle) and knot differences (lower), A2.3.
-  Eigen::MatrixXd ndu(p + 1, p + 1), a(2, p + 1);
-  Eigen::VectorXd left(p + 1), right(p + 1);
+namespace {
+
+// Piegl & Tiller A2.3 with the storage types as parameters: Mat is MatrixXd,
+// or a matrix with inline storage of at most (kMaxDegree + 1)^2 (no allocation).
+template <typename Mat, typename Vec>
+int EvaluateBasis(const std::vector<double>& U, int p, int span, double t, int order, Mat* ders_out) {
+  Mat ndu(p + 1, p + 1), a(2, p + 1);
+  Vec left(p + 1), right(p + 1);
   ndu(0, 0) = 1.0;
   for (int j = 1; j <= p; ++j) {
     left(j) = t - U[span + 1 - j];
@@ -46,7 +47,7 @@ int BSplineBasis::Evaluate(double t, int order, Eigen::MatrixXd* ders_out) const
     }
     ndu(j, j) = saved;
   }
-  Eigen::MatrixXd& ders = *ders_out;
+  Mat& ders = *ders_out;
   ders.setZero(order + 1, p + 1);
   for (int j = 0; j <= p; ++j) ders(0, j) = ndu(j, p);
   for (int r = 0; r <= p; ++r) {
@@ -77,6 +78,40 @@ int BSplineBasis::Evaluate(double t, int order, Eigen::MatrixXd* ders_out) const
   for (int k = 1; k <= order; ++k) {
     ders.row(k) *= factor;
     factor *= (p - k);
+  }
+  return span - p;
+}
+
+}  // namespace
+
+int BSplineBasis::Evaluate(double t, int order, Eigen::MatrixXd* ders) const {
+  return EvaluateBasis<Eigen::MatrixXd, Eigen::VectorXd>(knots_, degree_, FindSpan(t), t, order, ders);
+}
+
+int BSplineBasis::Evaluate(double t, int order, Ders* ders) const {
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDegree + 1, 1>;
+  if (degree_ > kMaxDegree || order > kMaxDegree) {
+    throw std::invalid_argument("B-spline degree above kMaxDegree: use the MatrixXd overload");
+  }
+  return EvaluateBasis<Ders, Vec>(knots_, degree_, FindSpan(t), t, order, ders);
+}
+
+int BSplineBasis::BasisFunctions(double t, double* N) const {
+  const int p = degree_;
+  const int span = FindSpan(t);
+  const auto& U = knots_;
+  double left[kMaxDegree + 1], right[kMaxDegree + 1];
+  N[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - U[span + 1 - j];
+    right[j] = U[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = N[r] / (right[r + 1] + left[j - r]);
+      N[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    N[j] = saved;
   }
   return span - p;
 }

@@ -19,6 +19,12 @@ namespace jumpsweep {
 
 class BSplineBasis {
  public:
+  // Largest degree evaluated without heap allocation (fixed-capacity storage).
+  static constexpr int kMaxDegree = 9;
+  // ders of Evaluate, with inline storage: (order + 1) x (degree + 1).
+  using Ders = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                             kMaxDegree + 1, kMaxDegree + 1>;
+
   // degree p >= 1, num_ctrl >= p + 1, t_final > 0 (s).
   BSplineBasis(int degree, int num_ctrl, double t_final);
 
@@ -31,6 +37,12 @@ class BSplineBasis {
   // Returns the index of the first nonzero basis function, `first`; then
   // ders(k, j) = d^k/dt^k N_{first + j}(t), k = 0..order, j = 0..degree.
   int Evaluate(double t, int order, Eigen::MatrixXd* ders) const;
+  // The same into inline storage (no allocation); degree <= kMaxDegree.
+  int Evaluate(double t, int order, Ders* ders) const;
+
+  // Basis functions only (order 0; Piegl & Tiller A2.2, the same arithmetic
+  // as row 0 of Evaluate): N[j] = N_{first + j}(t), j = 0..degree <= kMaxDegree.
+  int BasisFunctions(double t, double* N) const;
 
   // Dense rows of the basis at t: row k holds d^k N_i / dt^k for all i (1/s^k).
   Eigen::MatrixXd DenseRows(double t, int order) const;
@@ -50,10 +62,24 @@ class BSplineBasis {
   // d^order q / dt^order at t for control points `ctrl` (size num_ctrl).
   template <typename T>
   T Value(const std::vector<T>& ctrl, double t, int order = 0) const {
-    Eigen::MatrixXd ders;
-    const int first = Evaluate(t, order, &ders);
+    return Value(ctrl.data(), t, order);
+  }
+  template <typename T>
+  T Value(const T* ctrl, double t, int order = 0) const {
     T sum = T(0.0);
-    for (int j = 0; j <= degree_; ++j) sum += ctrl[first + j] * ders(order, j);
+    if (order == 0 && degree_ <= kMaxDegree) {
+      double N[kMaxDegree + 1];
+      const int first = BasisFunctions(t, N);
+      for (int j = 0; j <= degree_; ++j) sum += ctrl[first + j] * N[j];
+    } else if (degree_ <= kMaxDegree) {
+      Ders ders;
+      const int first = Evaluate(t, order, &ders);
+      for (int j = 0; j <= degree_; ++j) sum += ctrl[first + j] * ders(order, j);
+    } else {
+      Eigen::MatrixXd ders;
+      const int first = Evaluate(t, order, &ders);
+      for (int j = 0; j <= degree_; ++j) sum += ctrl[first + j] * ders(order, j);
+    }
     return sum;
   }
 

@@ -5,6 +5,11 @@
 // Control points of joint j: clamp_start copies of q_start[j], the `free`
 // decision variables, clamp_end copies of q_final[j]. Free points are stored
 // joint-major: free[j * num_free + i].
+//
+// On the grid, a degree-p B-spline has at most p + 1 = 6 nonzero basis
+// functions (those of the knot span containing t_k), so each grid row is kept
+// as (first, 6 weights) as well: q^(order)(t_k) = sum_j w_j P_{first + j}, the
+// same terms in the same order as the dense row (exact zeros skipped).
 #pragma once
 
 #include <Eigen/Core>
@@ -35,6 +40,23 @@ class JointSplines {
   // (N+1 x num_ctrl): row k is d^order N_i/dt^order at t_k.
   const Eigen::MatrixXd& Grid(int order) const { return grid_[order]; }
 
+  // Nonzero span of a grid row: w[j] = d^order N_{first + j}/dt^order at t_k.
+  struct SpanRow {
+    int first = 0;
+    std::array<double, kDegree + 1> w{};
+  };
+  const SpanRow& Span(int order, int k) const { return span_[order][k]; }
+
+  // Joint j's control points written to out[0 .. NumCtrl()).
+  template <typename T>
+  void ControlPoints(int joint, const std::array<double, 3>& q_start, const T* free,
+                     const std::array<double, 3>& q_final, T* out) const {
+    int n = 0;
+    for (int i = 0; i < layout_.clamp_start; ++i) out[n++] = T(q_start[joint]);
+    for (int i = 0; i < layout_.num_free; ++i) out[n++] = free[joint * layout_.num_free + i];
+    for (int i = 0; i < layout_.clamp_end; ++i) out[n++] = T(q_final[joint]);
+  }
+
   // All control points of joint j (size NumCtrl()).
   template <typename T>
   std::vector<T> ControlPoints(int joint, const std::array<double, 3>& q_start,
@@ -50,10 +72,15 @@ class JointSplines {
   // d^order q / dt^order at grid time t_k for control points ctrl.
   template <typename T>
   T AtStep(const std::vector<T>& ctrl, int k, int order) const {
+    return AtStep(ctrl.data(), k, order);
+  }
+  template <typename T>
+  T AtStep(const T* ctrl, int k, int order) const {
+    const SpanRow& row = span_[order][k];
+    const T* P = ctrl + row.first;
     T sum = T(0.0);
-    const auto& row = grid_[order];
-    for (int i = 0; i < layout_.NumCtrl(); ++i) {
-      if (row(k, i) != 0.0) sum += ctrl[i] * row(k, i);
+    for (int j = 0; j <= kDegree; ++j) {
+      if (row.w[j] != 0.0) sum += P[j] * row.w[j];
     }
     return sum;
   }
@@ -64,6 +91,7 @@ class JointSplines {
   int num_steps_;
   double dt_;
   std::array<Eigen::MatrixXd, 3> grid_;
+  std::array<std::vector<SpanRow>, 3> span_;
 };
 
 }  // namespace jumpsweep
