@@ -293,6 +293,9 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   starts.resize(first_local + jobs.size());
   run(static_cast<int>(jobs.size()), [&](int j) { starts[first_local + j] = jobs[j](first_local + j); });
   RunResult r = CombineStarts(spec, std::move(starts));
+  for (const auto& p : global.progress) {
+    r.search_progress.push_back({static_cast<double>(p.evaluations), p.wall_time_s, p.performance});
+  }
   r.wall_time_s = Seconds(t0);
   return r;
 }

@@ -3,6 +3,7 @@
 // writes in one transaction and what `optimize --json` prints.
 #pragma once
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ struct RunResult {
   std::vector<StartResult> starts;
   std::vector<std::vector<double>> samples;  // TimeSeriesRows of the best start
   double wall_time_s = 0;
+  // The global stage's best feasible J_perf as it improved:
+  // (evaluations, wall time s since the run began, m). Not stored.
+  std::vector<std::array<double, 3>> search_progress;
 };
 
 // The scalars of a result by name (the results table's columns and

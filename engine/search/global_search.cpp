@@ -29,6 +29,8 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
   const SplineLayout& layout = spec.sim.layout;
   const int F = layout.num_free, n = 3 * F;
   result.best.score.fitness = INFINITY;
+  const auto start = std::chrono::steady_clock::now();
+  double best_feasible = -INFINITY;
   const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
     if (for_each) {
       for_each(count, fn);
@@ -79,6 +81,13 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
       }
       run_batch(es.lambda(), [&](int k) { scores[k] = ScoreMotion(ctx, xs[k]); });
       for (int k = 0; k < es.lambda(); ++k) {
+        if (scores[k].feasible && scores[k].performance > best_feasible) {
+          best_feasible = scores[k].performance;
+          result.progress.push_back(
+              {result.evaluations + k + 1,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               best_feasible});
+        }
         fitness[k] = scores[k].fitness;
         if (Better(scores[k], rec.best.score)) {
           rec.best.score = scores[k];

@@ -44,10 +44,18 @@ struct RestartRecord {
   double wall_time_s = 0;
 };
 
+// The best feasible performance found so far, each time it improves.
+struct ProgressPoint {
+  int64_t evaluations = 0;
+  double wall_time_s = 0;   // since the search began
+  double performance = 0;   // J_perf of the best feasible candidate, m
+};
+
 struct GlobalSearchResult {
   std::vector<RestartRecord> restarts;
   int64_t evaluations = 0;
   Candidate best;  // best over all restarts
+  std::vector<ProgressPoint> progress;
 };
 
 GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& context, uint64_t seed,

@@ -82,6 +82,7 @@ class ResultWriter {
     base.Bind(1, key);
     base.Step();
     const int first = static_cast<int>(base.ColumnInt64(0));
+    const std::string origin = r.starts.at(r.best_start).origin;
     for (StartResult& s : r.starts) s.index += first;
     r.best_start += first;
     Statement run(db_, "UPDATE runs SET status = 'ok', error = NULL WHERE key = ?");
@@ -91,7 +92,7 @@ class ResultWriter {
       del->Reset();
       del->Bind(1, key).Run();
     }
-    WriteScalars(key, r);
+    WriteScalars(key, r, origin);
     for (const StartResult& s : r.starts) WriteStart(key, s);
     WriteSamples(key, r);
   }
@@ -112,7 +113,8 @@ class ResultWriter {
     }
   }
 
-  void WriteScalars(const std::string& key, const RunResult& r) {
+  // `origin`: the winning row's origin (default: looked up in r.starts).
+  void WriteScalars(const std::string& key, const RunResult& r, std::string origin = "") {
     insert_result_.Reset();
     int i = 1;
     insert_result_.Bind(i++, key);
@@ -121,8 +123,10 @@ class ResultWriter {
     insert_result_.Bind(i++, nlohmann::json(r.summary.feasibility.violations).dump());
     insert_result_.Bind(i++, r.summary.min_clearance_point);
     insert_result_.Bind(i++, FlightsJson(r.summary).dump());
-    const bool have = r.best_start >= 0 && r.best_start < static_cast<int>(r.starts.size());
-    insert_result_.BindTextOrNull(i++, have ? r.starts[r.best_start].origin : "");
+    if (origin.empty() && r.best_start >= 0 && r.best_start < static_cast<int>(r.starts.size())) {
+      origin = r.starts[r.best_start].origin;
+    }
+    insert_result_.BindTextOrNull(i++, origin);
     insert_result_.Run();
   }
 

@@ -122,6 +122,7 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   MESSAGE(imp.rows.size() << " improvement(s)");
   for (const auto& row : imp.rows) {
     CHECK(std::holds_alternative<std::string>(row[1]));
+    CHECK(row[3] == store::Value(std::string("cross-seed")));
     CHECK(std::get<int64_t>(row[2]) >= 1);
     const auto rows = db.Select(
         "SELECT count(*) FROM starts WHERE run_key = ? AND origin = 'cross-seed' AND donor_key = ? AND pass = ?",

@@ -69,6 +69,20 @@ check "two processes: same results" "[ \"\$(rows '$tmp/two.db')\" = \"\$(rows '$
 "$JS" run "$SWEEP" --db "$tmp/j1.db" --jobs 1 >/dev/null 2>&1
 check "--jobs 1 equals --jobs 2" "[ \"\$(rows '$tmp/j1.db')\" = \"\$(rows '$tmp/ref.db')\" ]"
 
+# Shard layouts: shards merged, then cross-seeded on the merged database
+# (as the Slurm merge job does), equal the unsharded run bit for bit.
+for n in 2 3; do
+  parts=()
+  for ((i = 0; i < n; i++)); do
+    "$JS" run "$SWEEP" --shard "$i/$n" --db "$tmp/sh${n}_$i.db" --jobs $((1 + i % 2)) >/dev/null 2>&1
+    parts+=("$tmp/sh${n}_$i.db")
+  done
+  "$JS" merge "$tmp/sh$n.db" "${parts[@]}" >/dev/null
+  "$JS" run "$SWEEP" --db "$tmp/sh$n.db" --jobs 2 >/dev/null 2>&1
+  check "$n shards + merge + cross-seed equal the unsharded run" "[ \"\$(rows '$tmp/sh$n.db')\" = \"\$(rows '$tmp/ref.db')\" ]"
+done
+check "the reference sweep was cross-seeded to convergence" "[ \$(sqlite3 '$tmp/ref.db' 'select count(*) from cross_seed_passes where improved_runs = 0') -eq 1 ]"
+
 # A rerun skips everything.
 out=$("$JS" run "$SWEEP" --db "$tmp/ref.db" --dry-run)
 check "dry run: all cached" "grep -q '0 to run, $N cached' <<<\"\$out\""

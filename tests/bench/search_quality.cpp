@@ -1,0 +1,181 @@
+// Search quality per unit of time (not a test: minutes to hours).
+//
+//   jumpsweep_search_bench best-known [--scale 10] [--seeds 5] [--jobs 2] [--out FILE]
+//     Long runs (scale x the default search.evaluations, several seeds) of
+//     the benchmark cells; every winner is also replayed on every other
+//     cell (the motion does not depend on the spring). Writes the best
+//     known value of each cell with its free points, so that anyone can
+//     check it by simulating them (tests/opt/best_known_test.cpp does).
+//   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--set KEY=VALUE ...]
+//     Default-budget runs against those values: per cell the median value,
+//     its gap to best known, the success rate (feasible and within 1 %),
+//     and the median time to reach within 1 %.
+//
+// Cells: Table III's three and five of Table IV.
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+#include "engine/opt/optimizer.h"
+#include "engine/search/motion_score.h"
+
+using namespace jumpsweep;
+using nlohmann::json;
+
+namespace {
+
+struct Cell {
+  std::string name;
+  json keys;
+};
+
+std::vector<Cell> Cells() {
+  auto bi = [](double k, double t) {
+    return json{{"robot", "biarticular"}, {"spring.stiffness", k}, {"spring.activation_angle_deg", t}};
+  };
+  return {{"III conventional", {{"robot", "conventional"}}},
+          {"III mono k=10000 t0=-90", {{"robot", "monoarticular"}, {"spring.stiffness", 10000}, {"spring.activation_angle_deg", -90}}},
+          {"III bi k=10000 t0=-90", bi(10000, -90)},
+          {"IV bi k=5000 t0=-70", bi(5000, -70)},
+          {"IV bi k=5000 t0=-100", bi(5000, -100)},
+          {"IV bi k=10000 t0=-100", bi(10000, -100)},
+          {"IV bi k=15000 t0=-90", bi(15000, -90)},
+          {"IV bi k=10000 t0=-110", bi(10000, -110)}};
+}
+
+StartRunner Parallel() {
+  return [](int n, const std::function<void(int)>& fn) { tbb::parallel_for(0, n, [&](int i) { fn(i); }); };
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string Arg(const std::vector<std::string>& a, const std::string& name, const std::string& def) {
+  for (size_t i = 0; i + 1 < a.size(); ++i) {
+    if (a[i] == name) return a[i + 1];
+  }
+  return def;
+}
+
+int BestKnown(const std::vector<std::string>& args) {
+  const int scale = std::stoi(Arg(args, "--scale", "10"));
+  const int seeds = std::stoi(Arg(args, "--seeds", "5"));
+  const std::string out = Arg(args, "--out", "reports/best_known.json");
+  const std::vector<Cell> cells = Cells();
+  struct Found {
+    double value = -INFINITY;
+    std::vector<double> x;
+    std::string source;
+  };
+  std::vector<Found> best(cells.size());
+  std::vector<std::vector<double>> values(cells.size());
+  std::vector<std::pair<std::vector<double>, std::string>> winners;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    for (int seed = 0; seed < seeds; ++seed) {
+      json keys = cells[c].keys;
+      keys["seed"] = seed;
+      keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
+      const RunSpec spec = ResolveRunSpec(keys);
+      const RunResult r = Optimize(spec, Parallel());
+      const double v = r.status == "ok" ? r.summary.performance : -INFINITY;
+      values[c].push_back(v);
+      std::cerr << cells[c].name << " seed " << seed << ": " << r.status << " " << v << " m in "
+                << r.wall_time_s << " s\n";
+      if (r.status == "ok") {
+        winners.emplace_back(r.free_points, cells[c].name + " seed " + std::to_string(seed));
+        if (v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
+      }
+    }
+  }
+  // Cross-replay: every winner on every cell (all cells share a group).
+  for (size_t c = 0; c < cells.size(); ++c) {
+    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys));
+    for (const auto& [x, source] : winners) {
+      const search::MotionScore s = search::ScoreMotion(ctx, x);
+      if (s.feasible && s.performance > best[c].value) best[c] = {s.performance, x, "replay of " + source};
+    }
+  }
+  json j = json::object();
+  j["_about"] = "Best known vertical-jump values of the search-quality cells: the best of " +
+                std::to_string(seeds) + " seeds at " + std::to_string(scale) +
+                "x the default search.evaluations, and of every winner replayed on every cell. "
+                "Written by jumpsweep_search_bench best-known.";
+  j["_model_version"] = kModelVersion;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    j[cells[c].name] = {{"keys", cells[c].keys}, {"value_m", best[c].value},
+                        {"free_points", best[c].x}, {"source", best[c].source},
+                        {"own_runs_m", values[c]}};
+  }
+  std::ofstream(out) << j.dump(2) << "\n";
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+int Quality(const std::vector<std::string>& args) {
+  const int seeds = std::stoi(Arg(args, "--seeds", "5"));
+  const std::string path = Arg(args, "--best", "reports/best_known.json");
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << " (run best-known first)\n";
+    return 2;
+  }
+  const json known = json::parse(in);
+  json extra = json::object();
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
+  }
+  std::cout << "| cell | best known (m) | median (m) | median gap | success (feasible, within 1 %) | "
+               "median time to 1 % (s) | median wall (s) |\n|---|---|---|---|---|---|---|\n";
+  for (const Cell& cell : Cells()) {
+    const double bk = known.at(cell.name).at("value_m").get<double>();
+    std::vector<double> v, t1, wall;
+    int success = 0;
+    for (int seed = 0; seed < seeds; ++seed) {
+      json keys = cell.keys;
+      keys["seed"] = seed;
+      for (auto& [k, x] : extra.items()) keys[k] = x;
+      const RunResult r = Optimize(ResolveRunSpec(keys), Parallel());
+      const double value = r.status == "ok" ? r.summary.performance : -INFINITY;
+      v.push_back(value);
+      wall.push_back(r.wall_time_s);
+      double reach = INFINITY;
+      for (const auto& p : r.search_progress) {
+        if (p[2] >= 0.99 * bk) {
+          reach = p[1];
+          break;
+        }
+      }
+      if (!std::isfinite(reach) && value >= 0.99 * bk) reach = r.wall_time_s;  // reached by the polish
+      t1.push_back(reach);
+      success += value >= 0.99 * bk;
+    }
+    const double med = Median(v);
+    std::cout << std::fixed << std::setprecision(4) << "| " << cell.name << " | " << bk << " | " << med
+              << " | " << std::setprecision(1) << (med / bk - 1) * 100 << " % | " << success << "/"
+              << seeds << " | " << std::setprecision(1) << Median(t1) << " | " << Median(wall)
+              << " |\n" << std::flush;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  const int jobs = std::stoi(Arg(args, "--jobs", "2"));
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
+  if (!args.empty() && args[0] == "best-known") return BestKnown(args);
+  if (!args.empty() && args[0] == "quality") return Quality(args);
+  std::cerr << "usage: jumpsweep_search_bench best-known|quality [options] (see the source's header)\n";
+  return 2;
+}
