@@ -75,6 +75,7 @@ const std::vector<KeyDef>& KeyTable() {
         {"search.sigma0", Kind::kNumber, g.sigma0, 0.0, 10.0, true},
         {"search.popsize", Kind::kInteger, g.popsize, 0, 100000},
         {"search.polish", Kind::kInteger, g.polish, 0, 256},
+        {"search.penalty", Kind::kNumber, g.penalty, 0.0, 1e6},
     };
     return t;
   }();
@@ -339,7 +340,8 @@ RunSpec ResolveRunSpec(const json& given) {
               Num(keys, "solver.gradient_tolerance"), Num(keys, "solver.parameter_tolerance"),
               Int(keys, "solver.continuation_stages")};
   s.search = {Int(keys, "search.evaluations"), Num(keys, "search.sigma0"),
-              Int(keys, "search.popsize"), Int(keys, "search.polish")};
+              Int(keys, "search.popsize"), Int(keys, "search.polish"),
+              Num(keys, "search.penalty")};
 
   // Cross-key checks.
   const double ratio = s.sim.t_final_s / s.sim.dt_s;
@@ -430,6 +432,7 @@ json CanonicalJson(const RunSpec& s) {
   j["search.sigma0"] = s.search.sigma0;
   j["search.popsize"] = s.search.popsize;
   j["search.polish"] = s.search.polish;
+  j["search.penalty"] = s.search.penalty;
   return j;
 }
 

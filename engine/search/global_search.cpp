@@ -18,7 +18,13 @@ uint64_t RestartSeed(uint64_t seed, int r) {
   return z ^ (z >> 31);
 }
 
-bool Better(const MotionScore& a, const MotionScore& b) { return a.fitness < b.fitness; }
+// The candidate to keep (its clamped point is stored): feasible before
+// infeasible; among feasible ones the value, J_perf; else by fitness.
+bool Better(const MotionScore& a, const MotionScore& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  if (a.feasible) return a.performance > b.performance;
+  return a.fitness < b.fitness;
+}
 
 }  // namespace
 
@@ -115,7 +121,7 @@ std::vector<const RestartRecord*> DistinctBest(const GlobalSearchResult& result,
     if (!r.best.x.empty()) order.push_back(&r);
   }
   std::stable_sort(order.begin(), order.end(), [](const RestartRecord* a, const RestartRecord* b) {
-    return a->best.score.fitness < b->best.score.fitness;
+    return Better(a->best.score, b->best.score);
   });
   std::vector<const RestartRecord*> picked;
   for (const RestartRecord* r : order) {

@@ -14,6 +14,7 @@ ScoreContext::ScoreContext(const RunSpec& spec)
       sim(spec.sim),
       splines(MakeJointSplines(spec.sim)),
       limits(LimitsOf(spec)),
+      penalty(spec.search.penalty),
       lower(JointLowerLimits()),
       upper(JointUpperLimits()) {}
 
@@ -34,7 +35,13 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
   m.feasible = s.feasibility.feasible;
   m.performance = s.performance;
   m.violation = s.feasibility.violation;
-  m.fitness = (m.feasible ? -m.performance : kInfeasibleOffset + m.violation) + box;
+  if (m.feasible) {
+    m.fitness = -m.performance + box;
+  } else if (c.penalty > 0 && m.violation < kInfeasibleOffset) {
+    m.fitness = -m.performance + c.penalty * m.violation + box;
+  } else {
+    m.fitness = kInfeasibleOffset + m.violation + box;
+  }
   if (!std::isfinite(m.fitness)) m.fitness = kInfeasibleOffset * 10;
   return m;
 }

@@ -4,12 +4,17 @@
 // rate, drift) play no part here.
 //
 //   fitness = -J_perf + box                    if feasible
-//           = kInfeasibleOffset + violation + box   otherwise
+//           = kInfeasibleOffset + violation + box   otherwise (search.penalty = 0)
+//           = -J_perf + penalty violation + box     otherwise (search.penalty > 0)
 // where `violation` is the graded §7 violation of Summarize() (0 iff
 // feasible) and box = sum_i |x_i - clamp(x_i)| (rad) the distance of the
 // point outside the joint limits (the motion simulated is always that of
-// the clamped point). Lower is better. |J_perf| < kInfeasibleOffset, so every
-// feasible motion ranks ahead of every infeasible one.
+// the clamped point). Lower is better. With search.penalty = 0 (strict
+// feasibility first), |J_perf| < kInfeasibleOffset, so every feasible motion
+// ranks ahead of every infeasible one. A penalty > 0 (m per unit of graded
+// violation) lets the population straddle the constraint boundary, where
+// the best jumps ride their torque limits; the best *feasible* candidate is
+// what the search keeps either way.
 #pragma once
 
 #include <vector>
@@ -36,6 +41,7 @@ struct ScoreContext {
   SimSettings sim;
   JointSplines splines;
   FeasibilityLimits limits;
+  double penalty = 0;  // search.penalty
   std::array<double, 3> lower, upper;  // joint limits on the free points, rad
 };
 

@@ -91,7 +91,9 @@ TEST_CASE("the normal variates are standard normal") {
 }
 
 TEST_CASE("a seeded global search of a jump reproduces itself on any number of threads") {
-  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"search.evaluations", 1200}});
+  // Strict feasibility-first ranking stops restarts early: several within the budget.
+  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"search.evaluations", 1200},
+                                       {"search.penalty", 0}});
   const ScoreContext ctx(spec);
   const GlobalSearchResult a = GlobalSearch(spec, ctx, 123);
   const GlobalSearchResult b = GlobalSearch(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {
@@ -109,13 +111,15 @@ TEST_CASE("a seeded global search of a jump reproduces itself on any number of t
     CHECK(a.restarts[r].best.score.fitness == b.restarts[r].best.score.fitness);
   }
   CHECK(a.best.x != c.best.x);
-  // The best candidate's score is what a fresh simulation of it says.
+  // The best candidate (its clamped point) is what a fresh simulation of it says.
   const MotionScore again = ScoreMotion(ctx, a.best.x);
-  CHECK(again.fitness == a.best.score.fitness);
+  CHECK(again.feasible == a.best.score.feasible);
+  CHECK(again.performance == a.best.score.performance);
+  CHECK(again.violation == a.best.score.violation);
 }
 
-TEST_CASE("the score ranks every feasible motion ahead of every infeasible one") {
-  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}});
+TEST_CASE("the score: strictly feasible first, or a graded penalty") {
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.penalty", 0}});
   const ScoreContext ctx(spec);
   const auto linear = MakeInitialGuess(InitialGuess::kLinear, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
   const MotionScore s = ScoreMotion(ctx, linear);  // never leaves the ground: 0 jumps
@@ -128,4 +132,24 @@ TEST_CASE("the score ranks every feasible motion ahead of every infeasible one")
   auto clamped = out;
   clamped[spec.sim.layout.num_free] = 0.0;
   CHECK(ScoreMotion(ctx, out).fitness == doctest::Approx(ScoreMotion(ctx, clamped).fitness + 0.5));
+  // With a penalty of 3 m per unit of violation: -J_perf + 3 violation.
+  const ScoreContext pen(ResolveRunSpec({{"robot", "conventional"}, {"search.penalty", 3}}));
+  const MotionScore p = ScoreMotion(pen, linear);
+  CHECK(p.fitness == doctest::Approx(-p.performance + 3 * p.violation));
+  CHECK(p.violation == s.violation);
+}
+
+TEST_CASE("with a penalty the search still keeps only feasible motions as its best") {
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
+  REQUIRE(spec.search.penalty > 0);
+  const ScoreContext ctx(spec);
+  const GlobalSearchResult r = GlobalSearch(spec, ctx, 5);
+  REQUIRE(r.best.score.feasible);
+  CHECK(ScoreMotion(ctx, r.best.x).feasible);
+  for (size_t i = 1; i < r.progress.size(); ++i) {
+    CHECK(r.progress[i].performance > r.progress[i - 1].performance);
+    CHECK(r.progress[i].evaluations >= r.progress[i - 1].evaluations);
+  }
+  REQUIRE_FALSE(r.progress.empty());
+  CHECK(r.progress.back().performance == r.best.score.performance);
 }
