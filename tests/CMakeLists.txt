@@ -49,3 +49,5 @@ jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sch
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
 target_link_libraries(jumpsweep_search_bench PRIVATE js_opt TBB::tbb)
+jumpsweep_test(best_known_test opt/best_known_test.cpp js_sim)
+target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")

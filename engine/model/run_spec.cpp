@@ -51,7 +51,7 @@ const std::vector<KeyDef>& KeyTable() {
         {"limits.torque", Kind::kNumber, 20.0, 0.0, 1e6, true},
         {"limits.velocity", Kind::kNumber, 20.0, 0.0, 1e6, true},
         {"limits.velocity_on", Kind::kChoice, "samples", 0, 0, false, {"samples", "control_points"}},
-        {"limits.jumps", Kind::kInteger, 1, 0, 100},
+        {"limits.jumps", Kind::kInteger, 1, -1, 100},  // -1: any number (the rule is off)
         {"limits.body_clearance_m", Kind::kNumber, 0.0, -10.0, 10.0},
         {"spline.free", Kind::kInteger, 5, 1, 30},
         {"spline.clamp_start", Kind::kInteger, 3, 3, 10},

@@ -67,7 +67,7 @@ struct RunSpec {
   double torque_limit_Nm = 20.0;
   double velocity_limit_radps = 20.0;
   VelocityOn velocity_on = VelocityOn::kSamples;
-  int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7)
+  int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7); -1: any
   double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
   std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
   int starts = 3;                     // LM starts from the three initial guesses and perturbations

@@ -25,6 +25,9 @@ struct RunRow {
   json spec;
   std::optional<double> wall_time_s, height_m, distance_m;
   double finished_at = 0;
+  // The winner's flights, lowest body point and spring.
+  std::optional<double> jumps, unweightings, min_clearance_m, peak_tension_N;
+  std::string min_clearance_point, best_origin;
 };
 
 std::optional<double> AsDouble(const store::Value& v) {
@@ -40,7 +43,8 @@ std::string AsText(const store::Value& v) {
 std::vector<RunRow> LoadRuns(store::Store& store) {
   const store::Table t = store.Select(
       "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "
-      "s.jump_height_m, s.jump_distance_m "
+      "s.jump_height_m, s.jump_distance_m, s.jumps, s.unweightings, s.min_clearance_m, "
+      "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin "
       "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key ORDER BY r.key");
   std::vector<RunRow> runs;
   for (const auto& row : t.rows) {
@@ -54,6 +58,12 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
     r.finished_at = AsDouble(row[5]).value_or(0);
     r.height_m = AsDouble(row[6]);
     r.distance_m = AsDouble(row[7]);
+    r.jumps = AsDouble(row[8]);
+    r.unweightings = AsDouble(row[9]);
+    r.min_clearance_m = AsDouble(row[10]);
+    r.min_clearance_point = AsText(row[11]);
+    r.peak_tension_N = AsDouble(row[12]);
+    r.best_origin = AsText(row[13]);
     runs.push_back(std::move(r));
   }
   return runs;
@@ -190,6 +200,32 @@ class Lookup {
     notes.push_back("Engine version of the runs: " +
                     (versions.empty() ? std::string("none finished") : Join(versions)) +
                     "; report by " + engine_version);
+    // The physical-jump rules over the ok cells used.
+    int ok = 0, one_jump = 0, unweighting = 0, cross = 0;
+    double lowest = INFINITY, tension = 0;
+    std::string lowest_point;
+    for (const RunRow* r : used_) {
+      if (r->status != "ok") continue;
+      ++ok;
+      one_jump += r->jumps.value_or(-1) == 1;
+      unweighting += r->unweightings.value_or(0) > 0;
+      cross += r->best_origin == "cross-seed";
+      tension = std::max(tension, r->peak_tension_N.value_or(0));
+      if (r->min_clearance_m && *r->min_clearance_m < lowest) {
+        lowest = *r->min_clearance_m;
+        lowest_point = r->min_clearance_point;
+      }
+    }
+    if (ok > 0) {
+      notes.push_back("Physical jump: " + std::to_string(one_jump) + " of " + std::to_string(ok) +
+                      " ok cells jump exactly once (" + std::to_string(unweighting) +
+                      " after an unweighting lift-off); lowest body point over the cells " +
+                      Fixed(lowest * 1000, 1) + " mm (" + lowest_point + ")");
+      notes.push_back("Winners: " + std::to_string(cross) + " of " + std::to_string(ok) +
+                      " cells hold a motion found by cross-seeding (another cell's winner, "
+                      "replayed and polished); largest peak spring tension " + Fixed(tension, 1) +
+                      " N");
+    }
     std::string cells = "Cells:";
     for (const char* s : {"ok", "infeasible", "failed", "missing"}) {
       const auto it = counts_.find(s);

@@ -193,7 +193,7 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
         << s.standing_com_height_m;
     });
   }
-  if (s.jumps != lim.jumps) {
+  if (lim.jumps >= 0 && s.jumps != lim.jumps) {
     violate(std::abs(s.jumps - lim.jumps), [&](std::ostream& o) {
       o << s.jumps << " jump(s) (flights of >= " << lim.min_flight_s * 1000
         << " ms entered with upward COM velocity), expected exactly " << lim.jumps;

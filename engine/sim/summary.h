@@ -48,7 +48,7 @@ struct FeasibilityLimits {
   double penetration_m = 0.002;
   double broad_min_height_ratio = 0.8;  // z_com(t_f) >= 0.8 z_stand (broad jump)
   bool broad = false;
-  int jumps = 1;                      // exactly this many jumps (limits.jumps)
+  int jumps = 1;                      // exactly this many jumps (limits.jumps; -1: any)
   double min_flight_s = 0.020;        // a flight shorter than this is not a jump
   double body_clearance_m = 0.0;      // every non-contact body point z >= this (limits.body_clearance_m)
 };

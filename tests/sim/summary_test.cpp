@@ -65,6 +65,10 @@ TEST_CASE("two hops are two jumps, and infeasible") {
   CHECK(s.takeoff_time_s == doctest::Approx(0.100));  // the first jump's
   CHECK_FALSE(s.feasibility.feasible);
   CHECK(Mentions(s.feasibility, "2 jump(s)"));
+  // limits.jumps = -1 turns the rule off.
+  RunSpec any = spec;
+  any.jumps = -1;
+  CHECK_FALSE(Mentions(Summarize(any, any.Model(), tr).feasibility, "jump(s)"));
   // Graded: three hops violate more than two.
   PlantFlight(&tr, 85, 95, 0.3);
   const MotionSummary three = Summarize(spec, spec.Model(), tr);
