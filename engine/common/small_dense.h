@@ -131,9 +131,17 @@ struct PartialPivLu {
         const double pivot = lu(k, k);
         for (int i = k + 1; i < N; ++i) lu(i, k) /= pivot;
       }
+      // Rows with a zero multiplier l_ik are skipped: a_ij - 0 * u_kj = a_ij
+      // for finite u_kj, except that -0 may become +0, so the factors and
+      // every nonzero of the solution are bitwise Eigen's, zeros up to sign.
+      int rows[N];
+      int n_rows = 0;
+      for (int i = k + 1; i < N; ++i) {
+        if (lu(i, k) != 0.0) rows[n_rows++] = i;
+      }
       for (int j = k + 1; j < N; ++j) {
         const double ukj = lu(k, j);
-        for (int i = k + 1; i < N; ++i) lu(i, j) -= lu(i, k) * ukj;
+        for (int r = 0; r < n_rows; ++r) lu(rows[r], j) -= lu(rows[r], k) * ukj;
       }
     }
     swap_row[N - 1] = N - 1;

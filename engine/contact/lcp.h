@@ -108,25 +108,30 @@ namespace lcp_internal {
 // below tie_tol) are broken by the next column. If row `prefer` (z0's row)
 // ties for the minimum ratio itself (column 0), it wins. Returns -1 if empty.
 template <int N>
-int LexMinRatioRow(const Eigen::Matrix<double, N, N + 1>& V,
+using Tableau = Eigen::Matrix<double, N, N + 1>;  // [x_B, B^{-1}]
+
+template <int N>
+int LexMinRatioRow(const Tableau<N>& V,
                    const Eigen::Matrix<double, N, 1>& divisor, Eigen::Matrix<bool, N, 1> candidate,
                    int prefer, double tie_tol) {
+  double ratio[N];  // V(i, col) / divisor(i), one division per candidate and column
   for (int col = 0; col <= N; ++col) {
     double best = 0;
     int count = 0;
     for (int i = 0; i < N; ++i) {
       if (!candidate(i)) continue;
       const double r = V(i, col) / divisor(i);
+      ratio[i] = r;
       if (count == 0 || r < best) best = r;
       ++count;
     }
     if (count == 0) return -1;
     int last = -1;
     count = 0;
+    const double gap = tie_tol * (1.0 + std::abs(best));
     for (int i = 0; i < N; ++i) {
       if (!candidate(i)) continue;
-      const double r = V(i, col) / divisor(i);
-      if (r - best > tie_tol * (1.0 + std::abs(best))) {
+      if (ratio[i] - best > gap) {
         candidate(i) = false;
       } else {
         last = i;
@@ -156,7 +161,13 @@ void CheckSolution(const Eigen::Matrix<double, N, N>& Md, const Eigen::Matrix<do
     zd(i) = ScalarValue(z(i));
     wd(i) = ScalarValue(w(i));
   }
-  const VecD w_chk = Md * zd + qd;
+  // w_chk = M z + q; each row summed from 0 in column order (Eigen's gemv).
+  VecD w_chk;
+  for (int i = 0; i < N; ++i) {
+    double acc = 0.0;
+    for (int j = 0; j < N; ++j) acc += Md(i, j) * zd(j);
+    w_chk(i) = acc + qd(i);
+  }
   const double z_max = zd.cwiseAbs().maxCoeff();
   const double tol_w =
       options.check_tolerance * (1.0 + qd.cwiseAbs().maxCoeff() + Md.cwiseAbs().maxCoeff() * z_max);
@@ -202,7 +213,7 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
 
   if (qd.minCoeff() < 0) {
     // Tableau V = [x_B, B^{-1}], starting from B = I, x_B = q.
-    Eigen::Matrix<double, N, N + 1> V;
+    lcp_internal::Tableau<N> V;
     V.col(0) = qd;
     V.template rightCols<N>().setIdentity();
     const VecD ones = VecD::Ones();
@@ -216,11 +227,14 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
     VecD column = -ones;  // B^{-1} a for a = -d, with B = I
     for (;;) {
       if (info.pivots >= options.max_pivots) return fail(LcpStatus::kMaxPivots);
-      // Pivot on (row, column): V_row /= column_row; V_i -= column_i V_row.
+      // Pivot on (row, column): V_row /= column_row; V_i -= column_i V_row
+      // (i != row), done column by column with the multiplier of row `row`
+      // set to 0, which leaves V_row unchanged up to the sign of a zero (no
+      // decision of the ratio test sees the sign of a zero).
       V.row(row) /= column(row);
-      for (int i = 0; i < N; ++i) {
-        if (i != row) V.row(i) -= column(i) * V.row(row);
-      }
+      VecD multiplier = column;
+      multiplier(row) = 0.0;
+      for (int c = 0; c <= N; ++c) V.col(c) -= multiplier * V(row, c);
       const int leaving = basis(row);
       basis(row) = entering;
       ++info.pivots;
@@ -230,8 +244,19 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
       // for w_i and -M.col(i) for z_i.
       entering = leaving < N ? leaving + N : leaving - N;
       const int k = entering % N;
-      column = entering < N ? VecD(V.template rightCols<N>().col(k))
-                            : VecD(-(V.template rightCols<N>() * Md.col(k)));
+      // B^{-1} a: column k of B^{-1} = V(:, 1 + k), or -B^{-1} M.col(k), each
+      // row summed from 0 in column order (Eigen's gemv order), skipping the
+      // zeros of M.col(k) (they change at most the sign of a zero).
+      if (entering < N) {
+        column = V.col(1 + k);
+      } else {
+        VecD acc = VecD::Zero();
+        for (int j = 0; j < N; ++j) {
+          const double m_jk = Md(j, k);
+          if (m_jk != 0.0) acc += V.col(1 + j) * m_jk;
+        }
+        column = -acc;
+      }
       // Minimum ratio test over rows that block the increase (column_i > 0).
       Eigen::Matrix<bool, N, 1> blocking;
       int z0_row = -1;
