@@ -12,8 +12,13 @@ std::optional<double> FindEngagementTime(const BSplineBasis& basis,
   return FindEngagementTime(basis, knee_ctrl.data(), theta0_rad, grid_dt_s);
 }
 
-std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double* knee_ctrl,
-                                         double theta0_rad, double grid_dt_s) {
+namespace {
+
+// The root search of engagement.h; scan_value(n, b) = q(b) at the n-th scan
+// point b (n = 0, 1, ...), the points b = h/4, b + h/4, ... of the loop below.
+template <typename ScanValue>
+std::optional<double> FindRoot(const BSplineBasis& basis, const double* knee_ctrl,
+                               double theta0_rad, double grid_dt_s, const ScanValue& scan_value) {
   auto f = [&](double t) { return basis.Value(knee_ctrl, t, 0) - theta0_rad; };
   if (f(0.0) >= 0.0) return 0.0;
   const double t_final = basis.t_final();
@@ -40,9 +45,10 @@ std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double
     }
   }
   double a = 0.0;
-  for (double b = scan;; b += scan) {
+  int n = 0;
+  for (double b = scan;; b += scan, ++n) {
     if (b > t_final) b = t_final;
-    const double fb = b < t_safe ? -1.0 : f(b);
+    const double fb = b < t_safe ? -1.0 : scan_value(n, b) - theta0_rad;
     if (fb >= 0.0) {
       // Safeguarded Newton on [a, b] with f(a) < 0 <= f(b).
       double t = b;
@@ -60,6 +66,28 @@ std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double
     if (b >= t_final) return std::nullopt;
     a = b;
   }
+}
+
+}  // namespace
+
+std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double* knee_ctrl,
+                                         double theta0_rad, double grid_dt_s) {
+  return FindRoot(basis, knee_ctrl, theta0_rad, grid_dt_s,
+                  [&](int, double b) { return basis.Value(knee_ctrl, b, 0); });
+}
+
+std::optional<double> FindEngagementTime(const JointSplines& splines, const double* knee_ctrl,
+                                         double theta0_rad) {
+  const BSplineBasis& basis = splines.basis();
+  const auto& table = splines.QuarterStepScan();
+  return FindRoot(basis, knee_ctrl, theta0_rad, splines.dt(), [&](int n, double b) {
+    if (n >= static_cast<int>(table.size()) || table[n].t != b) return basis.Value(knee_ctrl, b, 0);
+    // sum_j N_j(b) P_{first + j} from 0 in j order: BSplineBasis::Value's sum.
+    const JointSplines::SpanRow& row = table[n].row;
+    double sum = 0.0;
+    for (int j = 0; j <= JointSplines::kDegree; ++j) sum += knee_ctrl[row.first + j] * row.w[j];
+    return sum;
+  });
 }
 
 }  // namespace jumpsweep

@@ -12,6 +12,7 @@
 
 #include "engine/common/scalar.h"
 #include "engine/spline/bspline.h"
+#include "engine/spline/joint_splines.h"
 
 namespace jumpsweep {
 
@@ -23,6 +24,10 @@ std::optional<double> FindEngagementTime(const BSplineBasis& basis,
 // The same for knee_ctrl[0 .. basis.num_ctrl()).
 std::optional<double> FindEngagementTime(const BSplineBasis& basis, const double* knee_ctrl,
                                          double theta0_rad, double grid_dt_s);
+// The same on splines.basis() with grid_dt_s = splines.dt(), the scan points'
+// basis read from splines.QuarterStepScan() (bitwise the same root).
+std::optional<double> FindEngagementTime(const JointSplines& splines, const double* knee_ctrl,
+                                         double theta0_rad);
 
 template <typename T>
 std::vector<double> ValuesOf(const std::vector<T>& x) {

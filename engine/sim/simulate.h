@@ -77,7 +77,7 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
       knee = knee_heap.data();
     }
     for (int i = 0; i < n_ctrl; ++i) knee[i] = ScalarValue(ctrl[kKnee][i]);
-    t_star = FindEngagementTime(splines.basis(), knee, model.spring.activation_angle_rad, h);
+    t_star = FindEngagementTime(splines, knee, model.spring.activation_angle_rad);
   }
   if (t_star) {
     tr.engages = true;

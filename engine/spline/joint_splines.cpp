@@ -21,6 +21,16 @@ JointSplines::JointSplines(const SplineLayout& layout, double t_final_s, int num
       for (int j = 0; j <= kDegree; ++j) span_[order][k].w[j] = ders(order, j);
     }
   }
+  const double scan = dt_ / 4;
+  const double t_final = basis_.t_final();
+  for (double b = scan;; b += scan) {
+    if (b > t_final) b = t_final;
+    ScanPoint point;
+    point.t = b;
+    point.row.first = basis_.BasisFunctions(b, point.row.w.data());
+    scan_.push_back(point);
+    if (b >= t_final) break;
+  }
 }
 
 }  // namespace jumpsweep

@@ -47,6 +47,17 @@ class JointSplines {
   };
   const SpanRow& Span(int order, int k) const { return span_[order][k]; }
 
+  // The basis at the quarter-step points b_1 = h/4, b_{n+1} = b_n + h/4
+  // (accumulated in double, the last one clamped to t_final, as the spring's
+  // engagement scan steps them): w[j] = N_{first + j}(b_n), from
+  // BSplineBasis::BasisFunctions, so sum_j w_j P_{first + j} is bitwise
+  // BSplineBasis::Value(P, b_n, 0).
+  struct ScanPoint {
+    double t = 0.0;  // b_n, s
+    SpanRow row;
+  };
+  const std::vector<ScanPoint>& QuarterStepScan() const { return scan_; }
+
   // Joint j's control points written to out[0 .. NumCtrl()).
   template <typename T>
   void ControlPoints(int joint, const std::array<double, 3>& q_start, const T* free,
@@ -92,6 +103,7 @@ class JointSplines {
   double dt_;
   std::array<Eigen::MatrixXd, 3> grid_;
   std::array<std::vector<SpanRow>, 3> span_;
+  std::vector<ScanPoint> scan_;
 };
 
 }  // namespace jumpsweep
