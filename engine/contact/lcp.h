@@ -55,6 +55,25 @@
 // set to NaN, so a failure can never pass for a solution. Basic variables at
 // a degenerate zero may come back as tiny negatives (>= -tol); they are not
 // clamped, so that their derivatives are kept.
+//
+// Warm start (double only, LcpWarmStart). Consecutive time steps mostly have
+// the same contact state, i.e. the same complementary basis. Given the basis
+// of a previous solve, SolveLcp first solves B x = q with it (the same LU and
+// the same singular-basis test as after Lemke) and accepts it, without
+// pivoting, when every basic variable is exactly nonnegative (x >= 0, no
+// tolerance) and the post-solve check passes. Then (z, w) is a complementary
+// solution of LCP(q, M) up to the round-off of the solve. Where the solution
+// is unique and nondegenerate (every basic x_i > 0) Lemke ends on the same
+// basis, and the result is bitwise the one of a cold solve (x depends on the
+// basis only, through B's columns in pair order). Otherwise, at a degenerate
+// contact (some basic x_i = 0, so two complementary bases describe the same
+// solution), the accepted basis may differ from Lemke's; the solution is the
+// same in exact arithmetic and differs in the last bits. If the warm basis is
+// rejected, Lemke runs from B = I as without a warm start; on kSolved the
+// basis found is stored for the next call. For T = Jet the warm basis is
+// never tried (the derivatives follow Lemke's own basis choice), so at such a
+// degenerate step a Jet's value part and the warm-started double solve may
+// differ in the last bits.
 #pragma once
 
 #include <Eigen/Dense>
@@ -99,6 +118,14 @@ struct LcpInfo {
   double complementarity = 0;  // max_i |z_i (M z + q)_i|
   double min_z = 0;            // min_i z_i
   double min_w = 0;            // min_i (M z + q)_i
+};
+
+// A complementary basis carried between solves: z_basic(k) says that z_k (else
+// w_k) is basic. valid = false: no basis yet (solve cold).
+template <int N>
+struct LcpWarmStart {
+  bool valid = false;
+  Eigen::Matrix<bool, N, 1> z_basic;
 };
 
 namespace lcp_internal {
@@ -186,7 +213,7 @@ void CheckSolution(const Eigen::Matrix<double, N, N>& Md, const Eigen::Matrix<do
 template <typename T, int N>
 LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& q,
                  Eigen::Matrix<T, N, 1>* z, Eigen::Matrix<T, N, 1>* w,
-                 const LcpOptions& options = {}) {
+                 const LcpOptions& options = {}, LcpWarmStart<N>* warm = nullptr) {
   static_assert(N > 0, "SolveLcp needs a fixed positive size");
   using MatD = Eigen::Matrix<double, N, N>;
   using VecD = Eigen::Matrix<double, N, 1>;
@@ -210,6 +237,33 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
   };
   Eigen::Matrix<int, N, 1> basis;  // basis(i): variable basic in row i
   for (int i = 0; i < N; ++i) basis(i) = i;
+
+  // Warm start: the previous complementary basis, accepted when it is
+  // exactly feasible and passes the post-solve check (header comment).
+  if constexpr (std::is_same_v<T, double>) {
+    if (warm != nullptr && warm->valid && qd.minCoeff() < 0) {
+      MatD Bd = MatD::Identity();
+      for (int k = 0; k < N; ++k) {
+        if (warm->z_basic(k)) Bd.col(k) = -Md.col(k);
+      }
+      const dense::PartialPivLu<N> lu_d(Bd);
+      const VecD u_diag = lu_d.AbsPivots();
+      if (u_diag.minCoeff() > kSingularRelTol * u_diag.maxCoeff()) {
+        const VecD x = lu_d.Solve(q);
+        if (x.minCoeff() >= 0.0) {
+          for (int k = 0; k < N; ++k) {
+            (*z)(k) = warm->z_basic(k) ? x(k) : 0.0;
+            (*w)(k) = warm->z_basic(k) ? 0.0 : x(k);
+          }
+          lcp_internal::CheckSolution<T, N>(Md, qd, *z, *w, options, &info);
+          if (info.status == LcpStatus::kSolved) return info;
+          info = LcpInfo{};
+        }
+      }
+    }
+  }
+
+  if (warm != nullptr) warm->valid = false;  // until a cold solve succeeds
 
   if (qd.minCoeff() < 0) {
     // Tableau V = [x_B, B^{-1}], starting from B = I, x_B = q.
@@ -307,6 +361,10 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
 
   // Post-solve check on double values (see header comment).
   lcp_internal::CheckSolution<T, N>(Md, qd, *z, *w, options, &info);
+  if (warm != nullptr) {
+    warm->valid = info.status == LcpStatus::kSolved;
+    for (int i = 0; i < N; ++i) warm->z_basic(basis(i) % N) = basis(i) >= N;
+  }
   return info;
 }
 

@@ -32,10 +32,13 @@ struct ContactSolution {
 
 // D: (4 x 4) Delassus matrix in (n heel, n toe, t heel, t toe) order, 1/kg.
 // c: (4) free contact velocities, m/s. phi: (2) gaps, m. h: step, s.
+// warm (double only, may be null): the complementary basis of the last
+// Lemke solve, tried first and updated (engine/contact/lcp.h, "Warm start").
 template <typename T>
 ContactSolution<T> SolveContactLcp(const Eigen::Matrix<T, 4, 4>& D_in, const Vec4<T>& c,
                                    const Vec2<T>& phi, double h, double mu,
-                                   double regularization, const LcpOptions& options) {
+                                   double regularization, const LcpOptions& options,
+                                   LcpWarmStart<kLcpSize>* warm = nullptr) {
   using std::abs;
   ContactSolution<T> sol;
   sol.impulse.setZero();
@@ -72,7 +75,7 @@ ContactSolution<T> SolveContactLcp(const Eigen::Matrix<T, 4, 4>& D_in, const Vec
   Eigen::Matrix<T, kLcpSize, 1> r;
   r << rn(0), rn(1), c(2), c(3), -c(2), -c(3), T(0.0), T(0.0);
   Eigen::Matrix<T, kLcpSize, 1> z, w;
-  sol.info = SolveLcp<T, kLcpSize>(Q, r, &z, &w, options);
+  sol.info = SolveLcp<T, kLcpSize>(Q, r, &z, &w, options, warm);
   if (sol.info.status != LcpStatus::kSolved) {
     // Lemke ended on a singular basis (degenerate sticking contact): fall
     // back to enumerating the 256 complementary bases.

@@ -95,6 +95,11 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
   v(1) = T(settings.initial_vz_mps);
   Kinematics<T> kin;
   Dynamics<T> dyn;
+  // The contact LCP's basis from step to step (double only: the Jet path
+  // keeps the cold Lemke solve, whose basis choice its derivatives follow).
+  contact::LcpWarmStart<contact::kLcpSize> lcp_warm;
+  contact::LcpWarmStart<contact::kLcpSize>* const lcp_warm_ptr =
+      std::is_same_v<T, double> ? &lcp_warm : nullptr;
   auto record_state = [&](int k) {
     tr.q[k] = q;
     tr.v[k] = v;
@@ -162,7 +167,7 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
     // 3. Contact impulses.
     const auto contact = contact::SolveContactLcp<T>(D, c, tr.gap[k], h, settings.friction,
                                                      settings.delassus_regularization,
-                                                     settings.lcp);
+                                                     settings.lcp, lcp_warm_ptr);
     if (!contact.trivial) {
       ++tr.lcp_solves;
       if (contact.fallback) ++tr.lcp_fallbacks;

@@ -456,5 +456,40 @@ TEST_CASE("production size N = 8 compiles and solves with Jet<double, 15>") {
   for (int i = 0; i < 8; ++i) CHECK(zj(i).a == doctest::Approx(z(i)).epsilon(1e-14));
 }
 
+TEST_CASE("warm start: the previous basis is accepted without pivoting, a wrong one falls back to Lemke") {
+  std::mt19937 rng(4242);
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Mat<6> M = RandomPMatrix<6>(rng, trial % 3);
+    const Vec<6> q = RandomVec<6>(rng);
+    Vec<6> z_cold, w_cold;
+    LcpWarmStart<6> warm;
+    const LcpInfo cold = SolveLcp<double, 6>(M, q, &z_cold, &w_cold, {}, &warm);
+    REQUIRE(cold.status == LcpStatus::kSolved);
+    REQUIRE(warm.valid);
+    // Same problem, warm: the stored basis solves it with zero pivots and the
+    // same basis system, so the result is bitwise the cold one.
+    Vec<6> z, w;
+    const LcpInfo again = SolveLcp<double, 6>(M, q, &z, &w, {}, &warm);
+    CHECK(again.status == LcpStatus::kSolved);
+    if (q.minCoeff() < 0) CHECK(again.pivots == 0);
+    CHECK(z == z_cold);
+    CHECK(w == w_cold);
+    // A different q: the warm basis is either exactly feasible (accepted) or
+    // rejected, and Lemke's unique P-matrix solution is returned either way.
+    const Vec<6> q2 = RandomVec<6>(rng);
+    Vec<6> z2, w2, z2_ref, w2_ref;
+    const LcpInfo ref = SolveLcp<double, 6>(M, q2, &z2_ref, &w2_ref);
+    const LcpInfo warm2 = SolveLcp<double, 6>(M, q2, &z2, &w2, {}, &warm);
+    REQUIRE(ref.status == LcpStatus::kSolved);
+    CHECK(warm2.status == LcpStatus::kSolved);
+    CHECK((z2 - z2_ref).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + z2_ref.cwiseAbs().maxCoeff()));
+    CHECK((w2 - w2_ref).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + w2_ref.cwiseAbs().maxCoeff()));
+    if (q2.minCoeff() < 0) (warm2.pivots == 0 ? accepted : rejected)++;
+  }
+  MESSAGE("warm basis accepted " << accepted << ", rejected " << rejected);
+  CHECK(rejected > 0);
+}
+
 }  // namespace
 }  // namespace jumpsweep::contact
