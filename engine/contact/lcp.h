@@ -55,6 +55,25 @@
 // set to NaN, so a failure can never pass for a solution. Basic variables at
 // a degenerate zero may come back as tiny negatives (>= -tol); they are not
 // clamped, so that their derivatives are kept.
+//
+// Warm start (double only, LcpWarmStart). Consecutive time steps mostly have
+// the same contact state, i.e. the same complementary basis. Given the basis
+// of a previous solve, SolveLcp first solves B x = q with it (the same LU and
+// the same singular-basis test as after Lemke) and accepts it, without
+// pivoting, when every basic variable is exactly nonnegative (x >= 0, no
+// tolerance) and the post-solve check passes. Then (z, w) is a complementary
+// solution of LCP(q, M) up to the round-off of the solve. Where the solution
+// is unique and nondegenerate (every basic x_i > 0) Lemke ends on the same
+// basis, and the result is bitwise the one of a cold solve (x depends on the
+// basis only, through B's columns in pair order). Otherwise, at a degenerate
+// contact (some basic x_i = 0, so two complementary bases describe the same
+// solution), the accepted basis may differ from Lemke's; the solution is the
+// same in exact arithmetic and differs in the last bits. If the warm basis is
+// rejected, Lemke runs from B = I as without a warm start; on kSolved the
+// basis found is stored for the next call. For T = Jet the warm basis is
+// never tried (the derivatives follow Lemke's own basis choice), so at such a
+// degenerate step a Jet's value part and the warm-started double solve may
+// differ in the last bits.
 #pragma once
 
 #include <Eigen/Dense>
@@ -101,6 +120,14 @@ struct LcpInfo {
   double min_w = 0;            // min_i (M z + q)_i
 };
 
+// A complementary basis carried between solves: z_basic(k) says that z_k (else
+// w_k) is basic. valid = false: no basis yet (solve cold).
+template <int N>
+struct LcpWarmStart {
+  bool valid = false;
+  Eigen::Matrix<bool, N, 1> z_basic;
+};
+
 namespace lcp_internal {
 
 // Among rows i in `candidate` (a mask), the lexicographic minimum of
@@ -108,25 +135,30 @@ namespace lcp_internal {
 // below tie_tol) are broken by the next column. If row `prefer` (z0's row)
 // ties for the minimum ratio itself (column 0), it wins. Returns -1 if empty.
 template <int N>
-int LexMinRatioRow(const Eigen::Matrix<double, N, N + 1>& V,
+using Tableau = Eigen::Matrix<double, N, N + 1>;  // [x_B, B^{-1}]
+
+template <int N>
+int LexMinRatioRow(const Tableau<N>& V,
                    const Eigen::Matrix<double, N, 1>& divisor, Eigen::Matrix<bool, N, 1> candidate,
                    int prefer, double tie_tol) {
+  double ratio[N];  // V(i, col) / divisor(i), one division per candidate and column
   for (int col = 0; col <= N; ++col) {
     double best = 0;
     int count = 0;
     for (int i = 0; i < N; ++i) {
       if (!candidate(i)) continue;
       const double r = V(i, col) / divisor(i);
+      ratio[i] = r;
       if (count == 0 || r < best) best = r;
       ++count;
     }
     if (count == 0) return -1;
     int last = -1;
     count = 0;
+    const double gap = tie_tol * (1.0 + std::abs(best));
     for (int i = 0; i < N; ++i) {
       if (!candidate(i)) continue;
-      const double r = V(i, col) / divisor(i);
-      if (r - best > tie_tol * (1.0 + std::abs(best))) {
+      if (ratio[i] - best > gap) {
         candidate(i) = false;
       } else {
         last = i;
@@ -156,7 +188,13 @@ void CheckSolution(const Eigen::Matrix<double, N, N>& Md, const Eigen::Matrix<do
     zd(i) = ScalarValue(z(i));
     wd(i) = ScalarValue(w(i));
   }
-  const VecD w_chk = Md * zd + qd;
+  // w_chk = M z + q; each row summed from 0 in column order (Eigen's gemv).
+  VecD w_chk;
+  for (int i = 0; i < N; ++i) {
+    double acc = 0.0;
+    for (int j = 0; j < N; ++j) acc += Md(i, j) * zd(j);
+    w_chk(i) = acc + qd(i);
+  }
   const double z_max = zd.cwiseAbs().maxCoeff();
   const double tol_w =
       options.check_tolerance * (1.0 + qd.cwiseAbs().maxCoeff() + Md.cwiseAbs().maxCoeff() * z_max);
@@ -175,7 +213,7 @@ void CheckSolution(const Eigen::Matrix<double, N, N>& Md, const Eigen::Matrix<do
 template <typename T, int N>
 LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& q,
                  Eigen::Matrix<T, N, 1>* z, Eigen::Matrix<T, N, 1>* w,
-                 const LcpOptions& options = {}) {
+                 const LcpOptions& options = {}, LcpWarmStart<N>* warm = nullptr) {
   static_assert(N > 0, "SolveLcp needs a fixed positive size");
   using MatD = Eigen::Matrix<double, N, N>;
   using VecD = Eigen::Matrix<double, N, 1>;
@@ -200,9 +238,36 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
   Eigen::Matrix<int, N, 1> basis;  // basis(i): variable basic in row i
   for (int i = 0; i < N; ++i) basis(i) = i;
 
+  // Warm start: the previous complementary basis, accepted when it is
+  // exactly feasible and passes the post-solve check (header comment).
+  if constexpr (std::is_same_v<T, double>) {
+    if (warm != nullptr && warm->valid && qd.minCoeff() < 0) {
+      MatD Bd = MatD::Identity();
+      for (int k = 0; k < N; ++k) {
+        if (warm->z_basic(k)) Bd.col(k) = -Md.col(k);
+      }
+      const dense::PartialPivLu<N> lu_d(Bd);
+      const VecD u_diag = lu_d.AbsPivots();
+      if (u_diag.minCoeff() > kSingularRelTol * u_diag.maxCoeff()) {
+        const VecD x = lu_d.Solve(q);
+        if (x.minCoeff() >= 0.0) {
+          for (int k = 0; k < N; ++k) {
+            (*z)(k) = warm->z_basic(k) ? x(k) : 0.0;
+            (*w)(k) = warm->z_basic(k) ? 0.0 : x(k);
+          }
+          lcp_internal::CheckSolution<T, N>(Md, qd, *z, *w, options, &info);
+          if (info.status == LcpStatus::kSolved) return info;
+          info = LcpInfo{};
+        }
+      }
+    }
+  }
+
+  if (warm != nullptr) warm->valid = false;  // until a cold solve succeeds
+
   if (qd.minCoeff() < 0) {
     // Tableau V = [x_B, B^{-1}], starting from B = I, x_B = q.
-    Eigen::Matrix<double, N, N + 1> V;
+    lcp_internal::Tableau<N> V;
     V.col(0) = qd;
     V.template rightCols<N>().setIdentity();
     const VecD ones = VecD::Ones();
@@ -216,11 +281,14 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
     VecD column = -ones;  // B^{-1} a for a = -d, with B = I
     for (;;) {
       if (info.pivots >= options.max_pivots) return fail(LcpStatus::kMaxPivots);
-      // Pivot on (row, column): V_row /= column_row; V_i -= column_i V_row.
+      // Pivot on (row, column): V_row /= column_row; V_i -= column_i V_row
+      // (i != row), done column by column with the multiplier of row `row`
+      // set to 0, which leaves V_row unchanged up to the sign of a zero (no
+      // decision of the ratio test sees the sign of a zero).
       V.row(row) /= column(row);
-      for (int i = 0; i < N; ++i) {
-        if (i != row) V.row(i) -= column(i) * V.row(row);
-      }
+      VecD multiplier = column;
+      multiplier(row) = 0.0;
+      for (int c = 0; c <= N; ++c) V.col(c) -= multiplier * V(row, c);
       const int leaving = basis(row);
       basis(row) = entering;
       ++info.pivots;
@@ -230,8 +298,19 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
       // for w_i and -M.col(i) for z_i.
       entering = leaving < N ? leaving + N : leaving - N;
       const int k = entering % N;
-      column = entering < N ? VecD(V.template rightCols<N>().col(k))
-                            : VecD(-(V.template rightCols<N>() * Md.col(k)));
+      // B^{-1} a: column k of B^{-1} = V(:, 1 + k), or -B^{-1} M.col(k), each
+      // row summed from 0 in column order (Eigen's gemv order), skipping the
+      // zeros of M.col(k) (they change at most the sign of a zero).
+      if (entering < N) {
+        column = V.col(1 + k);
+      } else {
+        VecD acc = VecD::Zero();
+        for (int j = 0; j < N; ++j) {
+          const double m_jk = Md(j, k);
+          if (m_jk != 0.0) acc += V.col(1 + j) * m_jk;
+        }
+        column = -acc;
+      }
       // Minimum ratio test over rows that block the increase (column_i > 0).
       Eigen::Matrix<bool, N, 1> blocking;
       int z0_row = -1;
@@ -282,6 +361,10 @@ LcpInfo SolveLcp(const Eigen::Matrix<T, N, N>& M, const Eigen::Matrix<T, N, 1>& 
 
   // Post-solve check on double values (see header comment).
   lcp_internal::CheckSolution<T, N>(Md, qd, *z, *w, options, &info);
+  if (warm != nullptr) {
+    warm->valid = info.status == LcpStatus::kSolved;
+    for (int i = 0; i < N; ++i) warm->z_basic(basis(i) % N) = basis(i) >= N;
+  }
   return info;
 }
 
