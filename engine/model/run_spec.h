@@ -51,7 +51,7 @@ struct SolverSettings {
 struct SearchSettings {
   int evaluations = 40000;   // simulations of the global stage (0: none)
   double sigma0 = 0.5;       // initial CMA-ES step size, rad
-  int popsize = 0;           // first restart's population (0: 4 + floor(3 ln n))
+  int popsize = 24;          // first restart's population (0: 4 + floor(3 ln n) = 12)
   int polish = 4;            // distinct CMA-ES candidates refined by LM
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
 };

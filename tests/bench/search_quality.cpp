@@ -6,7 +6,7 @@
 //     cell (the motion does not depend on the spring). Writes the best
 //     known value of each cell with its free points, so that anyone can
 //     check it by simulating them (tests/opt/best_known_test.cpp does).
-//   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--set KEY=VALUE ...]
+//   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
 //     Default-budget runs against those values: per cell the median value,
 //     its gap to best known, the success rate (feasible and within 1 %),
 //     and the median time to reach within 1 %.
@@ -136,7 +136,9 @@ int Quality(const std::vector<std::string>& args) {
   }
   std::cout << "| cell | best known (m) | median (m) | median gap | success (feasible, within 1 %) | "
                "median time to 1 % (s) | median wall (s) |\n|---|---|---|---|---|---|---|\n";
+  const std::string only = Arg(args, "--cell", "");
   for (const Cell& cell : Cells()) {
+    if (!only.empty() && cell.name.find(only) == std::string::npos) continue;
     const double bk = known.at(cell.name).at("value_m").get<double>();
     std::vector<double> v, t1, wall;
     int success = 0;
