@@ -93,7 +93,7 @@ TEST_CASE("the normal variates are standard normal") {
 TEST_CASE("a seeded global search of a jump reproduces itself on any number of threads") {
   // Strict feasibility-first ranking stops restarts early: several within the budget.
   const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"search.evaluations", 1200},
-                                       {"search.penalty", 0}});
+                                       {"search.penalty", 0}, {"search.popsize", 12}});
   const ScoreContext ctx(spec);
   const GlobalSearchResult a = GlobalSearch(spec, ctx, 123);
   const GlobalSearchResult b = GlobalSearch(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {
