@@ -17,14 +17,21 @@ using namespace jumpsweep;
 
 namespace {
 RunSpec BenchSpec() { return ResolveRunSpec({{"robot", "biarticular"}}); }
+
+// The benchmark motion: the default biarticular run's hold-extend guess.
+struct BenchMotion {
+  RunSpec spec = BenchSpec();
+  RobotModel model = spec.Model();
+  JointSplines splines = MakeJointSplines(spec.sim);
+  std::vector<double> x =
+      MakeInitialGuess(InitialGuess::kHoldExtend, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+};
 }  // namespace
 
 // One 100-step vertical-jump simulation in double (hold-extend motion).
 static void BM_SimulateDouble(benchmark::State& state) {
-  const RunSpec spec = BenchSpec();
-  const RobotModel model = spec.Model();
-  const JointSplines splines = MakeJointSplines(spec.sim);
-  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+  const BenchMotion m;
+  const auto& [spec, model, splines, x] = m;
   Trajectory<double> tr;
   for (auto _ : state) {
     Simulate<double>(model, spec.sim, splines, x.data(), &tr);
@@ -39,10 +46,8 @@ BENCHMARK(BM_SimulateDouble)->Unit(benchmark::kMicrosecond);
 // its summary (jump height, peaks, feasibility). evals_per_s is per core
 // (single thread, CPU time).
 static void BM_EvaluateDouble(benchmark::State& state) {
-  const RunSpec spec = BenchSpec();
-  const RobotModel model = spec.Model();
-  const JointSplines splines = MakeJointSplines(spec.sim);
-  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+  const BenchMotion m;
+  const auto& [spec, model, splines, x] = m;
   Trajectory<double> tr;
   for (auto _ : state) {
     Simulate<double>(model, spec.sim, splines, x.data(), &tr);
