@@ -120,8 +120,8 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--set", args->sets, "Run key KEY=VALUE (repeatable)");
   cmd->add_option("--csv", args->csv, "Write the winning trajectory's time series to FILE");
   cmd->add_flag("--json", args->json, "Print the result as one JSON document");
-  cmd->add_option("--jobs", args->jobs, "Threads for the starts (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", args->jobs, "Threads, 1..1024 (default: all cores)")
+      ->check(CLI::Range(0, 1024));
   cmd->add_option("--db", args->db, "Also store the run in this database (a run in no sweep)");
   cmd->add_flag("--check-gradient", args->check_gradient,
                 "Compare the exact Jacobian with central differences at the optimum");

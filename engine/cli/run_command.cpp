@@ -157,7 +157,7 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   CLI::App* cmd = app.add_subcommand("run", "Run a sweep into the database (resumable)");
   cmd->add_option("sweep", a->sweep, "Sweep file (JSON)")->required();
   cmd->add_option("--db", a->db, "Database file (default $JUMPSWEEP_DB or ./jumpsweep.db)");
-  cmd->add_option("--jobs", a->jobs, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", a->jobs, "Worker threads, 1..1024 (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 0-based; auto/N: $SLURM_ARRAY_TASK_ID)");
   cmd->add_flag("--dry-run", a->dry_run, "List what would run and what is cached; write nothing");
   cmd->add_flag("--retry-failed", a->retry_failed, "Rerun failed runs");

@@ -82,6 +82,19 @@ const std::vector<KeyDef>& KeyTable() {
   return table;
 }
 
+// Unknown keys longer than this are cut in messages and get no suggestion.
+constexpr size_t kMaxKeyEcho = 64;
+
+// -0 and 0 are one value: numbers equal to zero are written as 0.0, so that
+// they give one run key.
+void CanonicalZeros(json* j) {
+  if (j->is_number_float() && j->get<double>() == 0.0) {
+    *j = 0.0;
+  } else if (j->is_array() || j->is_object()) {
+    for (auto& x : *j) CanonicalZeros(&x);
+  }
+}
+
 const KeyDef* FindKey(const std::string& name) {
   for (const auto& k : KeyTable()) {
     if (k.name == name) return &k;
@@ -233,7 +246,13 @@ std::vector<SpecIssue> CheckRunKeys(const json& keys, const std::string& where) 
     const std::string key = pre + it.key();
     const KeyDef* k = FindKey(it.key());
     if (!k) {
-      issues.push_back({key, "unknown key (did you mean '" + ClosestRunKey(it.key()) + "'?)"});
+      // Long names are neither echoed whole nor compared (edit distance is quadratic).
+      if (it.key().size() > kMaxKeyEcho) {
+        issues.push_back({pre + it.key().substr(0, kMaxKeyEcho) + "...",
+                          "unknown key (" + std::to_string(it.key().size()) + " characters)"});
+      } else {
+        issues.push_back({key, "unknown key (did you mean '" + ClosestRunKey(it.key()) + "'?)"});
+      }
       continue;
     }
     const json& v = *it;
@@ -433,6 +452,7 @@ json CanonicalJson(const RunSpec& s) {
   j["search.popsize"] = s.search.popsize;
   j["search.polish"] = s.search.polish;
   j["search.penalty"] = s.search.penalty;
+  CanonicalZeros(&j);
   return j;
 }
 

@@ -27,6 +27,10 @@ std::string Describe(const OJson& v) {
 }
 
 
+// Bounds on what a sweep file may make the loader do.
+constexpr size_t kMaxIncludeDepth = 64;                 // files on the include stack
+constexpr uintmax_t kMaxSweepFileBytes = 16u << 20;     // one file's size
+
 std::string ClosestTopKey(const std::string& key) {
   return *std::min_element(kTopKeys.begin(), kTopKeys.end(), [&](const auto& a, const auto& b) {
     return EditDistance(key, a) < EditDistance(key, b);
@@ -320,8 +324,24 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
     ctx->Add(origin, "include cycle: " + chain + path);
     return;
   }
+  if (ctx->stack.size() >= kMaxIncludeDepth) {
+    ctx->Add(origin, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files at '" +
+                         path + "'");
+    return;
+  }
+  // Regular files only: a FIFO would block forever, a device never end.
+  if (!fs::is_regular_file(path, ec)) {
+    ctx->Add(origin, fs::exists(path, ec) ? "sweep file '" + path + "' is not a regular file"
+                                          : "cannot read sweep file '" + path + "'");
+    return;
+  }
+  if (fs::file_size(path, ec) > kMaxSweepFileBytes) {
+    ctx->Add(origin, "sweep file '" + path + "' is larger than " +
+                         std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
+    return;
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path, ec)) {
+  if (!in) {
     ctx->Add(origin, "cannot read sweep file '" + path + "'");
     return;
   }

@@ -37,6 +37,11 @@ check "optimize --json has the DESIGN.md keys" "/usr/bin/python3 -c 'import json
 msg=$("$JS" optimize --set starts=0 --set search.evaluations=0 2>&1); rc=$?
 check "optimize starts=0 exits 2 naming starts" "[ $rc -eq 2 ] && grep -q starts <<<\"\$msg\""
 
+msg=$("$JS" optimize --jobs 2147483647 2>&1); rc=$?
+check "optimize --jobs 2147483647 exits 2 naming --jobs" "[ $rc -eq 2 ] && grep -q -- --jobs <<<\"\$msg\""
+msg=$("$JS" run "$tmp/none.json" --jobs 100000 2>&1); rc=$?
+check "run --jobs 100000 exits 2" "[ $rc -eq 2 ] && grep -q -- --jobs <<<\"\$msg\""
+
 "$JS" simulate --bogus >/dev/null 2>&1; rc=$?
 check "unknown option exits 2" "[ $rc -eq 2 ]"
 exit $fail

@@ -1,6 +1,8 @@
 // Run keys: defaults, validation, canonical form and key.
 #include <doctest/doctest.h>
 
+#include <chrono>
+
 #include "engine/model/run_spec.h"
 
 using namespace jumpsweep;
@@ -53,4 +55,23 @@ TEST_CASE("run key: equal specs hash equal, any change changes it") {
   CHECK(RunKey(a) != RunKey(c));
   // Canonical JSON round-trips.
   CHECK(RunKey(ResolveRunSpec(CanonicalJson(c))) == RunKey(c));
+}
+
+TEST_CASE("-0 and 0 give one run key") {
+  const RunSpec a = ResolveRunSpec({{"spring.r_knee", 0.0}, {"q_final", {0.175, -0.0, -1.047}}});
+  const RunSpec b = ResolveRunSpec({{"spring.r_knee", -0.0}, {"q_final", {0.175, 0.0, -1.047}}});
+  CHECK(RunKey(a) == RunKey(b));
+  CHECK(CanonicalJson(b)["spring.r_knee"].dump() == "0.0");
+  CHECK(CanonicalJson(a)["q_final"][1].dump() == "0.0");
+}
+
+TEST_CASE("a huge unknown key is cut in the message and costs no edit distance") {
+  const std::string key(10'000'000, 'x');
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto issues = CheckRunKeys({{key, 1}});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  REQUIRE(issues.size() == 1);
+  CHECK(issues[0].key.size() < 100);
+  CHECK(issues[0].message.find("10000000 characters") != std::string::npos);
+  CHECK(s < 5.0);  // a guard against the quadratic edit distance (~20 s), not a benchmark
 }

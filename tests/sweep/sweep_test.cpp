@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -369,4 +370,26 @@ TEST_CASE("large sweeps need allow_large") {
   CHECK(Has(ErrorOf(both, opts), both + ": has 10 unique runs, more than the limit of 8"));
   opts.allow_large = true;
   CHECK(LoadSweep(both, opts).runs.size() == 10);
+}
+
+TEST_CASE("special files, huge files and deep include chains are refused, not hung on") {
+  TempDir dir;
+  // A FIFO would block a reader forever; /dev/zero never ends.
+  const std::string fifo = dir.Write("x", "") + ".fifo";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK(Has(ErrorOf(fifo), "is not a regular file"));
+  CHECK(Has(ErrorOf("/dev/zero"), "is not a regular file"));
+  const std::string inc = dir.Write("inc.json", R"({"name": "inc", "include": [")" + fifo + R"("]})");
+  CHECK(Has(ErrorOf(inc), "is not a regular file"));
+  // 17 MiB of whitespace.
+  const std::string big = dir.Write("big.json", std::string(17u << 20, ' ') + "{}");
+  CHECK(Has(ErrorOf(big), "larger than 16 MiB"));
+  // A chain of 200 includes.
+  for (int i = 0; i < 200; ++i) {
+    const std::string next = i + 1 < 200 ? "[\"c" + std::to_string(i + 1) + ".json\"]" : "[]";
+    dir.Write("c" + std::to_string(i) + ".json",
+              "{\"name\": \"c" + std::to_string(i) + "\", \"base\": {}, \"include\": " + next + "}");
+  }
+  CHECK(Has(ErrorOf(dir.Write("c0.json", R"({"name": "c0", "base": {}, "include": ["c1.json"]})")),
+            "nested deeper than 64"));
 }
