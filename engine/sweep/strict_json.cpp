@@ -39,6 +39,9 @@ std::string JoinLocation(const std::string& where, const std::string& location) 
   return where + ": " + location;
 }
 
+// Sweep files are a few levels deep; far deeper input is refused.
+constexpr int kMaxJsonDepth = 64;
+
 std::optional<OJson> ParseStrictJson(const std::string& text, const std::string& where,
                                      std::vector<SpecIssue>* issues) {
   std::vector<Frame> frames;
@@ -46,11 +49,14 @@ std::optional<OJson> ParseStrictJson(const std::string& text, const std::string&
   auto element_done = [&frames] {
     if (!frames.empty() && !frames.back().is_object) ++frames.back().index;
   };
-  OJson::parser_callback_t callback = [&](int /*depth*/, OJson::parse_event_t event,
+  struct TooDeep {};
+  OJson::parser_callback_t callback = [&](int depth, OJson::parse_event_t event,
                                           OJson& parsed) {
     switch (event) {
       case OJson::parse_event_t::object_start:
       case OJson::parse_event_t::array_start: {
+        // Later steps (describe, convert, copy) recurse over the document.
+        if (depth >= kMaxJsonDepth) throw TooDeep{};
         Frame f;
         f.is_object = event == OJson::parse_event_t::object_start;
         frames.push_back(f);
@@ -78,6 +84,9 @@ std::optional<OJson> ParseStrictJson(const std::string& text, const std::string&
   };
   try {
     return OJson::parse(text, callback);
+  } catch (const TooDeep&) {
+    issues->push_back({where, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"});
+    return std::nullopt;
   } catch (const OJson::exception& e) {
     // A parse_error (with line and column) or an out_of_range (a number
     // overflowing a double, e.g. 1e999). Drop nlohmann's

@@ -393,3 +393,12 @@ TEST_CASE("special files, huge files and deep include chains are refused, not hu
   CHECK(Has(ErrorOf(dir.Write("c0.json", R"({"name": "c0", "base": {}, "include": ["c1.json"]})")),
             "nested deeper than 64"));
 }
+
+TEST_CASE("a sweep file nested 100000 levels deep is bad input, not a stack overflow") {
+  TempDir dir;
+  // (Before the depth limit, this grid crashed the loader with SIGSEGV.)
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string path = dir.Write("deep.json", R"({"name": "d", "grid": {"seed": [)" + deep + "]}}");
+  CHECK(Has(ErrorOf(path), "nested deeper than 64 levels"));
+  CHECK(Has(ErrorOf(dir.Write("ok.json", R"({"name": "d", "base": {"q_start": [[[1]]]}})")), "q_start"));
+}
