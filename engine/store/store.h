@@ -79,7 +79,8 @@ struct MergeReport {
   int64_t runs_unchanged = 0;  // finished in both with identical results
 };
 
-// Merge refused: the same run key has different results in OUT and an input.
+// Merge refused: the same run key has a different own search (its pass-0
+// starts rows) in OUT and an input.
 class MergeConflictError : public DbError {
  public:
   MergeConflictError(const std::string& message, std::vector<std::string> keys)
@@ -202,9 +203,12 @@ class Store {
   // `jumpsweep merge OUT IN...`: in one transaction on OUT (created if
   // missing), unions sweeps and membership and copies each input's finished
   // runs that OUT lacks or has pending/running/failed. A run finished in
-  // both with different results (compared exactly, NULL-safe) is a
-  // conflict: nothing is written and MergeConflictError lists the keys.
-  // Inputs must have this binary's schema version. Idempotent.
+  // both must have the same own search (its pass-0 starts rows, all
+  // columns but the wall time, compared exactly, NULL-safe); then the
+  // better value (cross-seeding may have improved either copy) is kept.
+  // A different own search is a conflict: nothing is written (a new OUT is
+  // removed) and MergeConflictError lists the keys. Inputs must be regular
+  // files with this binary's schema version. Idempotent.
   static MergeReport Merge(const std::string& out_path, const std::vector<std::string>& in_paths);
 
  private:

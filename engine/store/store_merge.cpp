@@ -2,6 +2,8 @@
 // read-only connections rather than ATTACH: SQLite refuses ATTACH inside a
 // transaction and allows at most 10 attached databases, while the merge
 // must be one transaction over any number of shards.
+#include <filesystem>
+#include <optional>
 #include <cstring>
 #include <memory>
 
@@ -269,6 +271,12 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
   const int ours = LatestSchemaVersion();
   std::vector<Database> inputs;
   for (const std::string& p : in_paths) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) {
+      throw DbError("cannot merge " + p + ": " +
+                    (std::filesystem::exists(p, ec) ? "not a regular file" : "no such file") +
+                    " (nothing was written)");
+    }
     Database in(p, /*read_only=*/true);
     const int v = SchemaVersion(in);
     if (v != ours) {
@@ -278,25 +286,38 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
     }
     inputs.push_back(std::move(in));
   }
-  Store out = Open(out_path);  // after the inputs: a bad input leaves no new OUT behind
+  // After the inputs: a bad input leaves no new OUT behind. A refused merge
+  // removes an OUT it created.
+  std::error_code ec;
+  const bool out_existed = std::filesystem::exists(out_path, ec);
+  std::optional<Store> out_store(Open(out_path));
+  Store& out = *out_store;
+  auto remove_new_out = [&] {
+    if (out_existed) return;
+    out_store.reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(out_path + suffix, ec);
+  };
   MergeReport report;
   std::vector<std::string> conflicts;
   std::vector<std::string> conflict_sources;
-  Transaction tx(out.db_);
+  std::optional<Transaction> tx;
+  tx.emplace(out.db_);
   for (size_t i = 0; i < inputs.size(); ++i) {
     InputMerger(inputs[i], out.db_).Merge(&report, &conflicts);
     conflict_sources.resize(conflicts.size(), in_paths[i]);
   }
   if (!conflicts.empty()) {
-    std::string msg = "merge refused: " + std::to_string(conflicts.size()) +
-                      " run(s) have different results in " + out_path +
+    std::string msg = std::to_string(conflicts.size()) +
+                      " run(s) have a different own search in " + out_path +
                       " and an input; nothing was written:";
     for (size_t i = 0; i < conflicts.size(); ++i) {
       msg += "\n  " + conflicts[i] + " (" + conflict_sources[i] + ")";
     }
+    tx.reset();  // rolls back
+    remove_new_out();
     throw MergeConflictError(msg, conflicts);
   }
-  tx.Commit();
+  tx->Commit();
   return report;
 }
 

@@ -492,8 +492,14 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   } catch (const MergeConflictError& e) {
     CHECK(e.keys() == std::vector<std::string>{runs[0].first});
     CHECK(std::string(e.what()).find(runs[0].first) != std::string::npos);
+    CHECK(std::string(e.what()).find("merge refused") == std::string::npos);  // the CLI says it once
   }
   CHECK(Dump(out) == merged);
+  // A refused merge into a new OUT leaves no file behind.
+  const std::string fresh = dir.File("fresh.db");
+  CHECK_THROWS_AS(Store::Merge(fresh, {a, c}), MergeConflictError);
+  CHECK_FALSE(fs::exists(fresh));
+  CHECK_FALSE(fs::exists(fresh + "-wal"));
 
   // The same own search with a better (cross-seeded) result: the better
   // copy wins, whichever side it is on; a worse copy changes nothing.
@@ -524,6 +530,9 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   CHECK(ErrorOf([&] { Store::Merge(out, {a, c}); }).find("schema version") != std::string::npos);
   CHECK(Dump(out) == with_better);
   CHECK_THROWS_AS(Store::Merge(out, {dir.File("missing.db")}), DbError);
+  // A directory as input: a clear message, not "disk I/O error".
+  CHECK(ErrorOf([&] { Store::Merge(out, {dir.path.string()}); }).find("not a regular file") !=
+        std::string::npos);
 }
 
 TEST_CASE("two threads with their own Store never claim the same run") {
