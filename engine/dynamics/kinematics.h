@@ -14,7 +14,6 @@
 #pragma once
 
 #include <array>
-#include <initializer_list>
 #include <utility>
 
 #include "engine/dynamics/types.h"
@@ -56,41 +55,13 @@ Vec2<T> Rotate(const T& c, const T& s, double rx, double rz) {
   return Vec2<T>(c * rx - s * rz, s * rx + c * rz);
 }
 
-template <typename T>
-PointKinematics<T> ChainPoint(const Kinematics<T>& kin, const Vec6<T>& q,
-                              std::initializer_list<std::pair<int, std::array<double, 2>>> chain) {
-  static const Eigen::Matrix<double, kNumLinks, kNq> G = AngularJacobian();
-  PointKinematics<T> pk;
-  pk.p = Vec2<T>(q(0), q(1));
-  pk.J.setZero();
-  pk.J(0, 0) = T(1.0);
-  pk.J(1, 1) = T(1.0);
-  pk.jdot_v.setZero();
-  for (const auto& [link, r] : chain) {
-    const T& c = kin.cos_a[link];
-    const T& s = kin.sin_a[link];
-    const Vec2<T> rw = Rotate(c, s, r[0], r[1]);   // R r
-    const Vec2<T> drw(-rw(1), rw(0));              // S R r = dR/dalpha r
-    pk.p += rw;
-    for (int col = 2; col < kNq; ++col) {
-      if (G(link, col) != 0.0) pk.J.col(col) += drw * G(link, col);
-    }
-    pk.jdot_v -= rw * (kin.omega[link] * kin.omega[link]);
-  }
-  return pk;
-}
-
-}  // namespace internal
-
-namespace internal {
-
 // A point on the chain ending in link `last`: p = base + sum of the rotated
 // link vectors rw_l, in chain order (ankle outwards). With the rows of G
 // (foot: +1 on alpha_foot; calf: also -1 on q_ankle; thigh: also -1 on
 // q_knee; trunk: also -1 on q_hip), column c of J is the sum, over the chain
 // links l with G(l, c) != 0, of G(l, c) S rw_l, S rw = (-rw_z, rw_x), in chain
-// order; Jdot v = -sum_l omega_l^2 rw_l. Sums start from zero, so these are
-// the operations of ChainPoint above in the same order.
+// order; Jdot v = -sum_l omega_l^2 rw_l. Sums start from zero and run in
+// chain order.
 template <typename T, int L>
 PointKinematics<T> ChainPointFixed(const Kinematics<T>& kin, const Vec6<T>& q,
                                    const std::array<int, L>& links,
