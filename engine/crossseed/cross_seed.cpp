@@ -128,17 +128,11 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
   tbb::task_arena arena(jobs);
   std::mutex db_mutex;
-  auto [last, last_gain] = db.LastCrossSeedPass(sweep);
+  const auto [last, last_gain] = db.LastCrossSeedPass(sweep);
   rep.passes = last;
-  for (int pass = last + 1; pass <= opt.max_passes; ++pass) {
-    if (pass > 1) {
-      // Did the previous pass improve anything?
-      const auto prev = db.LastCrossSeedPass(sweep);
-      if (prev.first == pass - 1 && prev.second <= 0) {
-        rep.converged = true;
-        break;
-      }
-    }
+  // A finished pass that improved nothing: converged (in an earlier process).
+  rep.converged = last > 0 && last_gain <= 0;
+  for (int pass = last + 1; !rep.converged && pass <= opt.max_passes; ++pass) {
     const std::vector<store::Winner> frozen = db.FrozenWinners(sweep, pass - 1);
     std::map<std::string, std::vector<const store::Winner*>> group;
     for (const store::Winner& w : frozen) {
@@ -154,7 +148,6 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
       *opt.log << "cross-seed pass " << pass << ": " << todo.size() << " run(s) to do, "
                << done.size() << " done before\n" << std::flush;
     }
-    std::atomic<int> finished{0};
     arena.execute([&] {
       tbb::parallel_for(0, static_cast<int>(todo.size()), [&](int i) {
         if (stop && stop->load()) return;
@@ -176,7 +169,6 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
         std::lock_guard<std::mutex> lock(db_mutex);
         db.WriteCrossSeed(rec);
         db.ClaimCrossSeed(sweep, host, opt.pid, opt.lease_s);  // renew
-        ++finished;
         if (rec.improved) ++rep.improved;
       });
     });
@@ -203,13 +195,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
                << (max_gain >= 1e9 ? std::string("(first feasible)") : std::to_string(max_gain * 1000) + " mm")
                << "\n" << std::flush;
     }
-    if (improved_runs == 0) {
-      rep.converged = true;
-      break;
-    }
-  }
-  if (!rep.converged && rep.passes == last && last > 0) {
-    rep.converged = last_gain <= 0;  // converged in an earlier process
+    rep.converged = improved_runs == 0;
   }
   db.ReleaseCrossSeed(sweep, host, opt.pid);
   return rep;

@@ -259,7 +259,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   if (spec.search.evaluations > 0) {
     const search::ScoreContext context(spec);
     global = search::GlobalSearch(spec, context, StartSeed(spec), run);
-    for (const auto& r : global.restarts) {
+    for (const auto& r : global.restarts) {  // judged with the context's model and splines
       StartResult s;
       s.index = static_cast<int>(starts.size());
       s.origin = "global";
@@ -270,7 +270,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
       s.termination = r.stop;
       s.wall_time_s = r.wall_time_s;
       s.free_points = r.best.x;
-      JudgeFinalPoint(spec, spec.Model(), MakeJointSplines(spec.sim), &s);
+      JudgeFinalPoint(spec, context.model, context.splines, &s);
       starts.push_back(std::move(s));
     }
   }

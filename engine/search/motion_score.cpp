@@ -25,10 +25,16 @@ std::vector<double> ClampToLimits(const ScoreContext& c, std::vector<double> x) 
 }
 
 MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
-  const std::vector<double> clamped = ClampToLimits(c, x);
+  // Reused per thread: this is the search's inner loop, allocation-free.
+  thread_local std::vector<double> clamped;
+  thread_local Trajectory<double> tr;
+  clamped.assign(x.begin(), x.end());
+  const int F = c.sim.layout.num_free;
   double box = 0;
-  for (size_t i = 0; i < x.size(); ++i) box += std::abs(x[i] - clamped[i]);
-  thread_local Trajectory<double> tr;  // reused: the inner loop of the search
+  for (size_t i = 0; i < x.size(); ++i) {
+    clamped[i] = std::clamp(x[i], c.lower[i / F], c.upper[i / F]);
+    box += std::abs(x[i] - clamped[i]);
+  }
   Simulate<double>(c.model, c.sim, c.splines, clamped.data(), &tr);
   const MotionSummary s = Summarize(c.limits, c.model, tr, /*describe=*/false);
   MotionScore m;

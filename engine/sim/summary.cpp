@@ -69,8 +69,7 @@ nlohmann::json FlightsJson(const MotionSummary& s) {
 
 MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
                         bool describe) {
-  MotionSummary s = Summarize(LimitsOf(spec), model, tr, describe);
-  return s;
+  return Summarize(LimitsOf(spec), model, tr, describe);
 }
 
 MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
