@@ -41,24 +41,31 @@ target_link_libraries(js_contact INTERFACE js_common)
 add_library(js_spline engine/spline/bspline.cpp engine/spline/joint_splines.cpp)
 target_link_libraries(js_spline PUBLIC js_common)
 
-add_library(js_model engine/model/robot_model.cpp engine/model/run_spec.cpp)
-target_link_libraries(js_model PUBLIC js_common js_spline js_contact nlohmann_json::nlohmann_json
-                      PRIVATE OpenSSL::Crypto)
+add_library(js_model engine/model/robot_model.cpp)
+target_link_libraries(js_model PUBLIC js_common)
 
 add_library(js_dynamics INTERFACE)  # header-only, templated on the scalar
 target_link_libraries(js_dynamics INTERFACE js_model)
 
 add_library(js_sim engine/sim/engagement.cpp engine/sim/simulate_double.cpp
-            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/initial_guess.cpp
-            engine/sim/simulate_jet.cpp)
-target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model)
+            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/simulate_jet.cpp)
+target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model
+                      nlohmann_json::nlohmann_json)
+
+# A run: its keys (one definition each), the resolved RunSpec and its key.
+add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp)
+target_link_libraries(js_spec PUBLIC js_sim nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+
+# A run's outcome as plain data (what the store writes and the report reads).
+add_library(js_result engine/result/run_result.cpp)
+target_link_libraries(js_result PUBLIC js_spec)
 
 add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
-            engine/search/global_search.cpp)
-target_link_libraries(js_search PUBLIC js_sim)
+            engine/search/global_search.cpp engine/search/initial_guess.cpp)
+target_link_libraries(js_search PUBLIC js_spec)
 
-add_library(js_opt engine/opt/run_result.cpp engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
-target_link_libraries(js_opt PUBLIC js_sim js_search Ceres::ceres)
+add_library(js_opt engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
+target_link_libraries(js_opt PUBLIC js_result js_search Ceres::ceres)
 
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)
@@ -75,7 +82,7 @@ target_link_libraries(js_report PUBLIC js_store)
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
-            engine/cli/motion_print.cpp engine/cli/args.cpp)
+            engine/cli/motion_print.cpp engine/cli/args.cpp engine/cli/keys_command.cpp)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
                            JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")

@@ -24,9 +24,9 @@ target_link_libraries(jumpsweep_bench PRIVATE js_opt js_sched benchmark::benchma
 
 jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
-jumpsweep_test(sim_test sim/simulate_test.cpp js_sim)
-jumpsweep_test(summary_test sim/summary_test.cpp js_sim)
-jumpsweep_test(spec_test model/run_spec_test.cpp js_model)
+jumpsweep_test(sim_test sim/simulate_test.cpp js_search)
+jumpsweep_test(summary_test sim/summary_test.cpp js_spec)
+jumpsweep_test(spec_test spec/run_spec_test.cpp js_spec)
 
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)
@@ -49,5 +49,7 @@ jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sch
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
 target_link_libraries(jumpsweep_search_bench PRIVATE js_opt TBB::tbb)
-jumpsweep_test(best_known_test opt/best_known_test.cpp js_sim)
+jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+add_test(NAME readme_keys_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_keys_test.sh $<TARGET_FILE:jumpsweep>)

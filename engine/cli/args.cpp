@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 
 #ifndef JUMPSWEEP_GIT_COMMIT
 #define JUMPSWEEP_GIT_COMMIT "unknown"

@@ -3,7 +3,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 
 int main(int argc, char** argv) {
   using namespace jumpsweep::cli;
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, &run);
   AddDbCommands(app, &run);
   AddReportCommand(app, &run);
+  AddKeysCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "engine/sim/summary.h"
+#include "engine/spec/run_spec.h"
 
 namespace jumpsweep::cli {
 

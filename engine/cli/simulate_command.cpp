@@ -6,8 +6,8 @@
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
-#include "engine/sim/initial_guess.h"
-#include "engine/sim/simulate_double.h"
+#include "engine/search/initial_guess.h"
+#include "engine/spec/run_motion.h"
 #include "engine/sim/summary.h"
 #include "engine/sim/timeseries.h"
 

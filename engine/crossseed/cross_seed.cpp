@@ -12,6 +12,7 @@
 #include <set>
 
 #include "engine/opt/optimizer.h"
+#include "engine/spec/run_motion.h"
 #include "engine/search/motion_score.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/timeseries.h"

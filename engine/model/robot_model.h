@@ -24,6 +24,16 @@ struct MassSet {
   double trunk_kg = 2.031, thigh_kg = 1.033, calf_kg = 0.963, foot_kg = 0.399;
 };
 
+// Joint-angle limits (Table II), rad, in the order (hip, knee, ankle). The
+// knee bends one way only: q_knee <= 0 (MODEL.md §1). Every joint angle a run
+// gives or a search proposes lies in [kJointLower, kJointUpper].
+inline constexpr std::array<double, 3> kJointLower{-3.14159265358979323846,
+                                                   -3.14159265358979323846,
+                                                   -3.14159265358979323846};
+inline constexpr std::array<double, 3> kJointUpper{3.14159265358979323846, 0.0,
+                                                   3.14159265358979323846};
+inline constexpr const char* kJointNames[3] = {"hip", "knee", "ankle"};
+
 // Table VI by name: "paper", "I", ..., "V". Throws std::invalid_argument otherwise.
 MassSet MassSetByName(const std::string& name);
 

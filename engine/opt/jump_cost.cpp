@@ -2,14 +2,16 @@
 // simulation itself is instantiated once, in engine/sim/simulate_jet.cpp).
 #include "engine/opt/jump_cost.h"
 
-#include "engine/sim/initial_guess.h"
+#include <utility>
+
+#include "engine/search/initial_guess.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
 
 namespace jumpsweep {
 
-JumpCostLayout MakeJumpCostLayout(const RunSpec& spec) {
+JumpCostLayout MakeJumpCostLayout(const JumpCostParams& spec) {
   JumpCostLayout l;
   l.num_params = 3 * spec.sim.layout.num_free;
   l.torque_offset = 4;
@@ -22,18 +24,18 @@ JumpCostLayout MakeJumpCostLayout(const RunSpec& spec) {
   return l;
 }
 
-JumpCost::JumpCost(const RunSpec& spec, const RobotModel& model, const JointSplines& splines)
-    : spec_(spec),
+JumpCost::JumpCost(JumpCostParams params, const RobotModel& model, const JointSplines& splines)
+    : spec_(std::move(params)),
       model_(model),
       splines_(splines),
-      layout_(MakeJumpCostLayout(spec)),
+      layout_(MakeJumpCostLayout(spec_)),
       standing_com_z_m_(StandingComHeight(model)) {}
 
 template <typename T>
 bool JumpCost::operator()(T const* const* params, T* r) const {
   // Project onto the joint limits; the excess is penalized below.
   const int n = layout_.num_params, F = spec_.sim.layout.num_free;
-  const auto lo = JointLowerLimits(), hi = JointUpperLimits();
+  const auto &lo = kJointLower, &hi = kJointUpper;
   std::vector<T> projected(n);
   for (int i = 0; i < n; ++i) {
     const T& x = params[0][i];

@@ -1,7 +1,7 @@
 // The penalty least-squares problem of MODEL.md §6 (the paper's Eq. 7-8) as
 // one Ceres residual functor over the 3 x num_free free control points.
 //
-// Residual layout (all weights from RunSpec::weights):
+// Residual layout (all weights from JumpCostParams::weights):
 //   [0]    w_perf (J_target - J_perf): J_target = 1 m (vertical) or 2 m (broad);
 //          J_perf = z_com(t_f) - z_stand, or x_com(t_f) - x_com(0).
 //   [1]    w_post alpha_trunk(t_f)          (upright at t_f, rad)
@@ -25,10 +25,24 @@
 // engagement root, dynamics, Lemke, time stepping) with Ceres Jets.
 #pragma once
 
-#include "engine/model/run_spec.h"
+#include "engine/model/robot_model.h"
+#include "engine/model/task.h"
+#include "engine/opt/cost_settings.h"
+#include "engine/sim/sim_settings.h"
 #include "engine/spline/joint_splines.h"
 
 namespace jumpsweep {
+
+// What the cost needs of a run (JumpCostParamsOf in optimizer.h builds it
+// from a RunSpec).
+struct JumpCostParams {
+  Task task = Task::kVertical;
+  SimSettings sim;
+  Weights weights;
+  double torque_limit_Nm = 20.0;       // tau_max
+  double velocity_limit_radps = 20.0;  // qdot_max
+  VelocityOn velocity_on = VelocityOn::kSamples;
+};
 
 struct JumpCostLayout {
   int num_params = 0;
@@ -41,11 +55,11 @@ struct JumpCostLayout {
 // Weight of the joint-limit residuals, 1/rad.
 inline constexpr double kBoundWeight = 10.0;
 
-JumpCostLayout MakeJumpCostLayout(const RunSpec& spec);
+JumpCostLayout MakeJumpCostLayout(const JumpCostParams& params);
 
 class JumpCost {
  public:
-  JumpCost(const RunSpec& spec, const RobotModel& model, const JointSplines& splines);
+  JumpCost(JumpCostParams params, const RobotModel& model, const JointSplines& splines);
 
   // T = double or ceres::Jet<double, kJetStride>. Returns false (a failed
   // evaluation, which Ceres rejects) when the simulation fails.
@@ -55,7 +69,7 @@ class JumpCost {
   const JumpCostLayout& layout() const { return layout_; }
 
  private:
-  const RunSpec& spec_;
+  const JumpCostParams spec_;
   const RobotModel& model_;
   const JointSplines& splines_;
   JumpCostLayout layout_;

@@ -12,8 +12,9 @@
 #include <optional>
 
 #include "engine/opt/jump_cost.h"
+#include "engine/spec/run_motion.h"
 #include "engine/search/global_search.h"
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/timeseries.h"
@@ -112,20 +113,31 @@ void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSp
 
 }  // namespace
 
+JumpCostParams JumpCostParamsOf(const RunSpec& spec) {
+  JumpCostParams p;
+  p.task = spec.task;
+  p.sim = spec.sim;
+  p.weights = spec.weights;
+  p.torque_limit_Nm = spec.torque_limit_Nm;
+  p.velocity_limit_radps = spec.velocity_limit_radps;
+  p.velocity_on = spec.velocity_on;
+  return p;
+}
+
 StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s, int stages) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const RobotModel model = spec.Model();
     const JointSplines splines = MakeJointSplines(spec.sim);
     // The start's cost in the spec's own weights (0 if it does not simulate).
-    s.initial_cost = CostAt(JumpCost(spec, model, splines), x).value_or(0.0);
+    s.initial_cost = CostAt(JumpCost(JumpCostParamsOf(spec), model, splines), x).value_or(0.0);
     // Penalty continuation: stage i of S solves with the penalty weights
     // scaled by 10^(i - S + 1), from the previous stage's point, so the last
     // stage is the spec's own problem. Each stage gets an equal share of
     // max_iterations, the last what is left.
     s.iterations = 0;
     for (int stage = 0; stage < stages; ++stage) {
-      RunSpec staged = spec;
+      JumpCostParams staged = JumpCostParamsOf(spec);
       staged.weights = ScalePenalties(spec.weights, std::pow(10.0, stage - stages + 1));
       const JumpCost cost(staged, model, splines);
       ceres::Problem::Options popt;
@@ -150,7 +162,7 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     s.evaluations = s.iterations + 1;
     // The simulated motion is that of the projected point (see jump_cost.h).
     const int F = spec.sim.layout.num_free;
-    const auto lo = JointLowerLimits(), hi = JointUpperLimits();
+    const auto &lo = kJointLower, &hi = kJointUpper;
     for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
     s.free_points = x;
     JudgeFinalPoint(spec, model, splines, &s);
@@ -303,7 +315,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
 GradientCheck CheckGradient(const RunSpec& spec, const std::vector<double>& x, double step) {
   const RobotModel model = spec.Model();
   const JointSplines splines = MakeJointSplines(spec.sim);
-  const JumpCost cost(spec, model, splines);
+  const JumpCost cost(JumpCostParamsOf(spec), model, splines);
   std::unique_ptr<ceres::CostFunction> f(MakeCostFunction(&cost));
   const int n = cost.layout().num_params, m = cost.layout().num_residuals;
   std::vector<double> r(m), J(static_cast<size_t>(m) * n);

@@ -17,8 +17,9 @@
 #include <functional>
 #include <vector>
 
-#include "engine/model/run_spec.h"
-#include "engine/opt/run_result.h"
+#include "engine/opt/jump_cost.h"
+#include "engine/result/run_result.h"
+#include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
 
@@ -28,6 +29,9 @@ inline constexpr double kStartPerturbationRad = 0.3;
 // Seed of the perturbed starts: a hash of the run's canonical JSON without
 // `starts` (so start i is the same whatever the start count), xor `seed`.
 uint64_t StartSeed(const RunSpec& spec);
+
+// The cost's share of a run: task, simulation, weights and limits.
+JumpCostParams JumpCostParamsOf(const RunSpec& spec);
 
 // One LM start from guess `index` (MakeStart), never throwing: a numerical
 // failure is a `failed` StartResult.

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/search/cmaes.h"
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 
 namespace jumpsweep::search {
 namespace {

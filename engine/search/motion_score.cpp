@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 #include "engine/sim/simulate.h"
 #include "engine/sim/simulate_double.h"
 
@@ -15,8 +15,8 @@ ScoreContext::ScoreContext(const RunSpec& spec)
       splines(MakeJointSplines(spec.sim)),
       limits(LimitsOf(spec)),
       penalty(spec.search.penalty),
-      lower(JointLowerLimits()),
-      upper(JointUpperLimits()) {}
+      lower(kJointLower),
+      upper(kJointUpper) {}
 
 std::vector<double> ClampToLimits(const ScoreContext& c, std::vector<double> x) {
   const int F = c.sim.layout.num_free;

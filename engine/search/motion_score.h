@@ -19,7 +19,7 @@
 
 #include <vector>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 #include "engine/sim/summary.h"
 #include "engine/spline/joint_splines.h"
 

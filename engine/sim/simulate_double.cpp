@@ -18,8 +18,4 @@ Trajectory<double> SimulateMotion(const RobotModel& model, const SimSettings& si
   return tr;
 }
 
-Trajectory<double> SimulateMotion(const RunSpec& spec, const std::vector<double>& free) {
-  return SimulateMotion(spec.Model(), spec.sim, MakeJointSplines(spec.sim), free);
-}
-
 }  // namespace jumpsweep

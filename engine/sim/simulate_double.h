@@ -4,7 +4,8 @@
 
 #include <vector>
 
-#include "engine/model/run_spec.h"
+#include "engine/model/robot_model.h"
+#include "engine/sim/sim_settings.h"
 #include "engine/sim/trajectory.h"
 #include "engine/spline/joint_splines.h"
 
@@ -12,8 +13,8 @@ namespace jumpsweep {
 
 JointSplines MakeJointSplines(const SimSettings& sim);
 
-// Simulates `free` (3 x spec.sim.layout.num_free, joint-major).
-Trajectory<double> SimulateMotion(const RunSpec& spec, const std::vector<double>& free);
+// Simulates `free` (3 x sim.layout.num_free, joint-major). The run-level
+// overload (a RunSpec) is in engine/spec/run_motion.h.
 Trajectory<double> SimulateMotion(const RobotModel& model, const SimSettings& sim,
                                   const JointSplines& splines, const std::vector<double>& free);
 

@@ -38,16 +38,6 @@ double StandingComHeight(const RobotModel& m) {
   return sum / m.TotalMass();
 }
 
-FeasibilityLimits LimitsOf(const RunSpec& spec) {
-  FeasibilityLimits lim;
-  lim.torque_Nm = spec.torque_limit_Nm;
-  lim.velocity_radps = spec.velocity_limit_radps;
-  lim.broad = spec.task == Task::kBroad;
-  lim.jumps = spec.jumps;
-  lim.body_clearance_m = spec.body_clearance_m;
-  return lim;
-}
-
 nlohmann::json SpringSummaryJson(const MotionSummary& s) {
   return {{"engaged", s.spring_engaged},
           {"engage_time_s", s.spring_engaged ? nlohmann::json(s.engage_time_s) : nlohmann::json(nullptr)},
@@ -65,11 +55,6 @@ nlohmann::json FlightsJson(const MotionSummary& s) {
                  {"kind", f.jump ? "jump" : (f.unweighting ? "unweighting" : "hop")}});
   }
   return a;
-}
-
-MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
-                        bool describe) {
-  return Summarize(LimitsOf(spec), model, tr, describe);
 }
 
 MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,

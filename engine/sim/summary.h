@@ -4,10 +4,11 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "engine/model/run_spec.h"
+#include "engine/model/robot_model.h"
 #include "engine/sim/trajectory.h"
 
 namespace jumpsweep {
@@ -40,7 +41,8 @@ struct Feasibility {
   double max_penetration_m = 0;
 };
 
-// The §7 rules and their tolerances, from the run's keys.
+// The §7 rules and their tolerances (a run's limits.* keys set them; see
+// LimitsOf in engine/spec/run_spec.h).
 struct FeasibilityLimits {
   double torque_Nm = 20, velocity_radps = 20;
   double limit_slack = 1.01;          // |tau| <= 1.01 tau_max, |qdot| <= 1.01 qdot_max
@@ -52,7 +54,6 @@ struct FeasibilityLimits {
   double min_flight_s = 0.020;        // a flight shorter than this is not a jump
   double body_clearance_m = 0.0;      // every non-contact body point z >= this (limits.body_clearance_m)
 };
-FeasibilityLimits LimitsOf(const RunSpec& spec);
 
 struct MotionSummary {
   double standing_com_height_m = 0;
@@ -85,7 +86,5 @@ nlohmann::json FlightsJson(const MotionSummary& s);
 // everything else, the graded violation included, is the same.
 MotionSummary Summarize(const FeasibilityLimits& limits, const RobotModel& model,
                         const Trajectory<double>& tr, bool describe = true);
-MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
-                        bool describe = true);
 
 }  // namespace jumpsweep

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/opt/run_result.h"
+#include "engine/result/run_result.h"
 #include "engine/store/sqlite.h"
 
 namespace jumpsweep::store {

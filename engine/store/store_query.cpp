@@ -8,7 +8,7 @@
 #include <memory>
 #include <set>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::store {

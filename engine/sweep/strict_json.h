@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
 

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
 

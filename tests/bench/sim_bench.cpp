@@ -8,8 +8,8 @@
 
 #include "engine/opt/optimizer.h"
 #include "engine/sched/scheduler.h"
-#include "engine/sim/initial_guess.h"
-#include "engine/sim/simulate_double.h"
+#include "engine/search/initial_guess.h"
+#include "engine/spec/run_motion.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
 

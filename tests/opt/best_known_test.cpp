@@ -8,7 +8,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/sim/simulate_double.h"
+#include "engine/spec/run_motion.h"
 #include "engine/sim/summary.h"
 
 using namespace jumpsweep;

@@ -4,8 +4,8 @@
 #include <thread>
 
 #include "engine/opt/optimizer.h"
-#include "engine/sim/initial_guess.h"
-#include "engine/sim/simulate_double.h"
+#include "engine/search/initial_guess.h"
+#include "engine/spec/run_motion.h"
 
 using namespace jumpsweep;
 using nlohmann::json;

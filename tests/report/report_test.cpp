@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 #include "engine/store/store.h"
 #include "tests/temp_dir.h"
 

@@ -6,7 +6,7 @@
 
 #include "engine/search/cmaes.h"
 #include "engine/search/global_search.h"
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 
 using namespace jumpsweep;
 using namespace jumpsweep::search;

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "engine/contact/stewart_trinkle.h"
-#include "engine/sim/initial_guess.h"
-#include "engine/sim/simulate_double.h"
+#include "engine/search/initial_guess.h"
+#include "engine/spec/run_motion.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
 

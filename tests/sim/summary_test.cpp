@@ -3,7 +3,7 @@
 // both rules are graded violations.
 #include <doctest/doctest.h>
 
-#include "engine/sim/simulate_double.h"
+#include "engine/spec/run_motion.h"
 #include "engine/sim/summary.h"
 
 using namespace jumpsweep;

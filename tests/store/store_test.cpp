@@ -15,7 +15,7 @@
 #include <set>
 #include <thread>
 
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/migrations.h"
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/sim/summary.h"
+#include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
 

@@ -1,4 +1,4 @@
-#include "engine/opt/run_result.h"
+#include "engine/result/run_result.h"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 
 #include <algorithm>
 #include <random>
@@ -22,9 +22,6 @@ const char* InitialGuessName(InitialGuess g) {
   }
   return "?";
 }
-
-std::array<double, 3> JointLowerLimits() { return {-3.14159265358979323846, -3.14159265358979323846, -3.14159265358979323846}; }
-std::array<double, 3> JointUpperLimits() { return {3.14159265358979323846, 0.0, 3.14159265358979323846}; }
 
 std::vector<double> MakeInitialGuess(InitialGuess g, const SplineLayout& layout,
                                      const std::array<double, 3>& q0,
@@ -56,7 +53,7 @@ std::vector<double> MakeStart(int index, uint64_t seed, double amplitude_rad,
   // mt19937_64 is fully specified by the standard, so the stream is the same
   // on every platform; map its raw output to [-1, 1) ourselves.
   std::mt19937_64 rng(seed ^ (0x9E3779B97F4A7C15ull * static_cast<uint64_t>(index + 1)));
-  const auto lo = JointLowerLimits(), hi = JointUpperLimits();
+  const auto &lo = kJointLower, &hi = kJointUpper;
   const int F = layout.num_free;
   for (size_t i = 0; i < x.size(); ++i) {
     const double u = (rng() >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/robot_model.h"
 #include "engine/spline/joint_splines.h"
 
 namespace jumpsweep {
@@ -25,13 +26,9 @@ std::vector<double> MakeInitialGuess(InitialGuess g, const SplineLayout& layout,
                                      const std::array<double, 3>& q_start,
                                      const std::array<double, 3>& q_final);
 
-// Joint limits on the free points (Table II), rad.
-std::array<double, 3> JointLowerLimits();
-std::array<double, 3> JointUpperLimits();
-
 // Start `index` of a multi-start: 0, 1, 2 are the three guesses; further
 // starts perturb guess (index mod 3) uniformly by up to `amplitude_rad`,
-// clipped to the joint limits, from a generator seeded by `seed` and index.
+// clipped to the joint limits (kJointLower, kJointUpper), from a generator seeded by `seed` and index.
 std::vector<double> MakeStart(int index, uint64_t seed, double amplitude_rad,
                               const SplineLayout& layout, const std::array<double, 3>& q_start,
                               const std::array<double, 3>& q_final);

@@ -1,0 +1,503 @@
+#include "engine/spec/run_keys.h"
+
+#include <algorithm>
+#include <sstream>
+#include <utility>
+
+#include "engine/spec/run_spec.h"
+
+namespace jumpsweep {
+namespace {
+
+using nlohmann::json;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Range {
+  double min = -INFINITY, max = INFINITY;
+  bool min_exclusive = false;
+};
+
+// `field` is a generic lambda returning a reference to the key's member,
+// [](auto& s) -> auto& { return s.sim.dt_s; }, so that one accessor serves
+// the getter (const RunSpec&) and the setter (RunSpec&).
+template <typename Field>
+RunKeyDef Number(const char* name, const char* unit, Range r, const char* doc, Field field) {
+  RunKeyDef d;
+  d.name = name, d.type = KeyType::kNumber, d.unit = unit, d.doc = doc;
+  d.min = r.min, d.max = r.max, d.min_exclusive = r.min_exclusive;
+  d.get = [field](const RunSpec& s) { return json(field(s)); };
+  d.set = [field](const json& v, RunSpec* s) { field(*s) = v.get<double>(); };
+  return d;
+}
+
+template <typename Field>
+RunKeyDef Integer(const char* name, Range r, const char* doc, Field field) {
+  RunKeyDef d = Number(name, "", r, doc, field);
+  d.type = KeyType::kInteger;
+  d.get = [field](const RunSpec& s) { return json(field(s)); };
+  d.set = [field](const json& v, RunSpec* s) { field(*s) = static_cast<int>(v.get<double>()); };
+  return d;
+}
+
+// A choice between named enum values.
+template <typename E, typename Field>
+RunKeyDef Choice(const char* name, std::vector<std::pair<std::string, E>> names, const char* doc,
+                 Field field) {
+  RunKeyDef d;
+  d.name = name, d.type = KeyType::kChoice, d.doc = doc;
+  for (const auto& [n, e] : names) d.choices.push_back(n);
+  d.get = [field, names](const RunSpec& s) {
+    for (const auto& [n, e] : names) {
+      if (e == field(s)) return json(n);
+    }
+    return json(nullptr);  // unreachable: every enum value is named
+  };
+  d.set = [field, names](const json& v, RunSpec* s) {
+    for (const auto& [n, e] : names) {
+      if (n == v.get<std::string>()) field(*s) = e;
+    }
+  };
+  return d;
+}
+
+template <typename Field>
+RunKeyDef Joints(const char* name, const char* doc, Field field) {
+  RunKeyDef d;
+  d.name = name, d.type = KeyType::kJoints, d.unit = "rad", d.doc = doc;
+  d.get = [field](const RunSpec& s) { return json(field(s)); };
+  d.set = [field](const json& v, RunSpec* s) {
+    field(*s) = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  };
+  return d;
+}
+
+std::vector<RunKeyDef> MakeTable() {
+  const Range positive{0.0, INFINITY, true};
+  const Range weight{0.0, 1e9};
+  const Range tolerance{0.0, 1.0, true};
+  std::vector<RunKeyDef> t;
+  t.push_back(Choice<Task>("task", {{"vertical", Task::kVertical}, {"broad", Task::kBroad}},
+                           "the jump: highest vertical (J = z_com(t_f) - z_stand) or longest broad "
+                           "(J = x_com(t_f) - x_com(0))",
+                           [](auto& s) -> auto& { return s.task; }));
+  t.push_back(Choice<Variant>("robot",
+                              {{"conventional", Variant::kConventional},
+                               {"monoarticular", Variant::kMonoarticular},
+                               {"biarticular", Variant::kBiarticular}},
+                              "no spring, a knee-only spring, or the knee-ankle spring",
+                              [](auto& s) -> auto& { return s.robot; }));
+  t.push_back(Number("spring.stiffness", "N/m", {0.0}, "spring stiffness k",
+                     [](auto& s) -> auto& { return s.spring.stiffness_N_per_m; }));
+  RunKeyDef angle = Number("spring.activation_angle_deg", "deg", {-180.0, 0.0},
+                           "knee angle theta0 at which the spring engages",
+                           [](auto& s) -> auto& { return s.activation_angle_deg; });
+  angle.set = [](const json& v, RunSpec* s) {
+    s->activation_angle_deg = v.get<double>();
+    s->spring.activation_angle_rad = s->activation_angle_deg * kPi / 180.0;
+  };
+  t.push_back(angle);
+  t.push_back(Choice<SpringGeometry>(
+      "spring.geometry", {{"pulley", SpringGeometry::kPulley}, {"attachment", SpringGeometry::kAttachment}},
+      "spring length: pulleys of radius r_knee, r_ankle, or straight between attachment points",
+      [](auto& s) -> auto& { return s.spring.geometry; }));
+  t.push_back(Choice<SpringLaw>("spring.law",
+                                {{"tension", SpringLaw::kTension}, {"linear", SpringLaw::kLinear}},
+                                "force law: tension only (a cable), or linear both ways",
+                                [](auto& s) -> auto& { return s.spring.law; }));
+  t.push_back(Number("spring.r_knee", "m", {0.0, 1.0}, "pulley moment arm at the knee",
+                     [](auto& s) -> auto& { return s.spring.r_knee_m; }));
+  t.push_back(Number("spring.r_ankle", "m", {0.0, 1.0}, "pulley moment arm at the ankle",
+                     [](auto& s) -> auto& { return s.spring.r_ankle_m; }));
+
+  RunKeyDef masses;
+  masses.name = "masses", masses.type = KeyType::kMasses, masses.unit = "kg";
+  masses.doc = "link masses: a set of Table VI (paper, I..V) or {trunk, thigh, calf, foot}";
+  masses.get = [](const RunSpec& s) {
+    if (!s.masses_name.empty()) return json(s.masses_name);
+    return json{{"trunk", s.masses.trunk_kg}, {"thigh", s.masses.thigh_kg},
+                {"calf", s.masses.calf_kg}, {"foot", s.masses.foot_kg}};
+  };
+  masses.set = [](const json& v, RunSpec* s) {
+    if (v.is_string()) {
+      s->masses_name = v.get<std::string>();
+      s->masses = MassSetByName(s->masses_name);
+    } else {
+      s->masses_name = "";
+      s->masses = {v["trunk"].get<double>(), v["thigh"].get<double>(), v["calf"].get<double>(),
+                   v["foot"].get<double>()};
+    }
+  };
+  t.push_back(masses);
+
+  RunKeyDef t_final = Number("t_final", "s", {0.0, 10.0, true}, "motion duration t_f",
+                             [](auto& s) -> auto& { return s.sim.t_final_s; });
+  t_final.default_doc = "0.5 (vertical), 0.8 (broad)";
+  t_final.set = [](const json& v, RunSpec* s) {
+    s->sim.t_final_s = v.is_null() ? (s->task == Task::kBroad ? 0.8 : 0.5) : v.get<double>();
+  };
+  t.push_back(t_final);
+  t.push_back(Number("dt", "s", {0.0, 0.1, true}, "time step h (t_final must be a multiple)",
+                     [](auto& s) -> auto& { return s.sim.dt_s; }));
+  t.push_back(Number("friction", "", {0.0, 10.0}, "Coulomb friction coefficient mu",
+                     [](auto& s) -> auto& { return s.sim.friction; }));
+  t.push_back(Joints("q_start", "joint angles (hip, knee, ankle) at t = 0",
+                     [](auto& s) -> auto& { return s.sim.q_start; }));
+  t.push_back(Joints("q_final", "joint angles (hip, knee, ankle) at t_f",
+                     [](auto& s) -> auto& { return s.sim.q_final; }));
+  t.push_back(Number("limits.torque", "N m", {0.0, 1e6, true}, "motor torque limit tau_max",
+                     [](auto& s) -> auto& { return s.torque_limit_Nm; }));
+  t.push_back(Number("limits.velocity", "rad/s", {0.0, 1e6, true},
+                     "joint velocity limit qdot_max",
+                     [](auto& s) -> auto& { return s.velocity_limit_radps; }));
+  t.push_back(Choice<VelocityOn>(
+      "limits.velocity_on",
+      {{"samples", VelocityOn::kSamples}, {"control_points", VelocityOn::kControlPoints}},
+      "what the velocity residuals bound: every step's qdot (what feasibility judges), or the "
+      "derivative spline's control points (the paper's form)",
+      [](auto& s) -> auto& { return s.velocity_on; }));
+  t.push_back(Integer("limits.jumps", {-1, 100},
+                      "feasible: exactly this many jumps (flights >= 20 ms entered moving up); "
+                      "-1: any number",
+                      [](auto& s) -> auto& { return s.jumps; }));
+  t.push_back(Number("limits.body_clearance_m", "m", {-10.0, 10.0},
+                     "feasible: ankle, knee, hip and trunk top at or above this height",
+                     [](auto& s) -> auto& { return s.body_clearance_m; }));
+  t.push_back(Integer("spline.free", {1, 30}, "free control points per joint",
+                      [](auto& s) -> auto& { return s.sim.layout.num_free; }));
+  t.push_back(Integer("spline.clamp_start", {3, 10},
+                      "control points pinned to q_start (3: rest at t = 0)",
+                      [](auto& s) -> auto& { return s.sim.layout.clamp_start; }));
+  t.push_back(Integer("spline.clamp_end", {3, 10}, "control points pinned to q_final",
+                      [](auto& s) -> auto& { return s.sim.layout.clamp_end; }));
+  RunKeyDef free_points;
+  free_points.name = "spline.free_points", free_points.type = KeyType::kFreePoints;
+  free_points.unit = "rad";
+  free_points.doc = "a given motion (3 x spline.free, joint-major): simulate replays it, optimize "
+                    "adds it as a start";
+  free_points.get = [](const RunSpec& s) {
+    return s.free_points ? json(*s.free_points) : json(nullptr);
+  };
+  free_points.set = [](const json& v, RunSpec* s) {
+    if (v.is_null()) {
+      s->free_points.reset();
+    } else {
+      s->free_points = v.get<std::vector<double>>();
+    }
+  };
+  t.push_back(free_points);
+  t.push_back(Integer("starts", {0, 256},
+                      "LM starts from the initial guesses (linear, hold-extend, sequenced) and "
+                      "their perturbations",
+                      [](auto& s) -> auto& { return s.starts; }));
+  t.push_back(Integer("seed", {0, 2147483647}, "seed of every random choice of the run",
+                      [](auto& s) -> auto& { return s.seed; }));
+  t.push_back(Number("weights.performance", "1/m", weight, "on (J_target - J_perf)",
+                     [](auto& s) -> auto& { return s.weights.performance; }));
+  t.push_back(Number("weights.torque", "1/(N m)", weight, "on each torque-limit excess",
+                     [](auto& s) -> auto& { return s.weights.torque; }));
+  t.push_back(Number("weights.velocity", "s/rad", weight, "on each velocity-limit excess",
+                     [](auto& s) -> auto& { return s.weights.velocity; }));
+  t.push_back(Number("weights.posture", "1/rad", weight, "on alpha_trunk(t_f)",
+                     [](auto& s) -> auto& { return s.weights.posture; }));
+  t.push_back(Number("weights.rate", "s/rad", weight, "on alphadot_trunk(t_f)",
+                     [](auto& s) -> auto& { return s.weights.rate; }));
+  t.push_back(Number("weights.drift", "1/m", weight, "vertical: on x_com(t_f) - x_com(0)",
+                     [](auto& s) -> auto& { return s.weights.drift; }));
+  t.push_back(Number("weights.height", "1/m", weight,
+                     "broad: on max(0, 0.85 z_stand - z_com(t_f))",
+                     [](auto& s) -> auto& { return s.weights.height; }));
+  t.push_back(Integer("solver.max_iterations", {0, 100000}, "LM iterations per stage",
+                      [](auto& s) -> auto& { return s.solver.max_iterations; }));
+  t.push_back(Number("solver.function_tolerance", "", tolerance, "Ceres function tolerance",
+                     [](auto& s) -> auto& { return s.solver.function_tolerance; }));
+  t.push_back(Number("solver.gradient_tolerance", "", tolerance, "Ceres gradient tolerance",
+                     [](auto& s) -> auto& { return s.solver.gradient_tolerance; }));
+  t.push_back(Number("solver.parameter_tolerance", "", tolerance, "Ceres parameter tolerance",
+                     [](auto& s) -> auto& { return s.solver.parameter_tolerance; }));
+  t.push_back(Integer("solver.continuation_stages", {1, 5},
+                      "penalty continuation stages of each LM start (1: none)",
+                      [](auto& s) -> auto& { return s.solver.continuation_stages; }));
+  t.push_back(Integer("search.evaluations", {0, 100000000},
+                      "simulations of the global stage (0: none)",
+                      [](auto& s) -> auto& { return s.search.evaluations; }));
+  t.push_back(Number("search.sigma0", "rad", {0.0, 10.0, true}, "initial CMA-ES step size",
+                     [](auto& s) -> auto& { return s.search.sigma0; }));
+  t.push_back(Integer("search.popsize", {0, 100000},
+                      "first restart's population (0: CMA-ES's 4 + floor(3 ln n))",
+                      [](auto& s) -> auto& { return s.search.popsize; }));
+  t.push_back(Integer("search.polish", {0, 256}, "best distinct global candidates polished by LM",
+                      [](auto& s) -> auto& { return s.search.polish; }));
+  t.push_back(Number("search.penalty", "m", {0.0, 1e6},
+                     "ranking: m of fitness per unit of graded violation (0: feasible first)",
+                     [](auto& s) -> auto& { return s.search.penalty; }));
+
+  // Defaults: the struct's own, read back through the getters.
+  const RunSpec defaults;
+  for (RunKeyDef& d : t) d.default_value = d.default_doc.empty() ? d.get(defaults) : json(nullptr);
+  return t;
+}
+
+// Unknown keys longer than this are cut in messages and get no suggestion.
+constexpr size_t kMaxKeyEcho = 64;
+
+std::string Describe(const json& v) {
+  std::string s = v.dump();
+  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
+
+std::string RangeText(const RunKeyDef& k) {
+  std::ostringstream os;
+  os << (k.min_exclusive ? "> " : ">= ") << k.min;
+  if (std::isfinite(k.max)) os << " and <= " << k.max;
+  return os.str();
+}
+
+// Checks a number against the key's range; appends an issue if not.
+void CheckNumber(const RunKeyDef& k, const json& v, const std::string& key,
+                 std::vector<SpecIssue>* issues) {
+  if (!v.is_number() || v.is_boolean()) {
+    issues->push_back({key, "must be a number, got " + Describe(v)});
+    return;
+  }
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) {
+    issues->push_back({key, "must be finite, got " + Describe(v)});
+  } else if (x < k.min || (k.min_exclusive && x == k.min) || x > k.max) {
+    std::ostringstream os;
+    os << "out of range: " << x << " (must be " << RangeText(k) << ")";
+    issues->push_back({key, os.str()});
+  }
+}
+
+void CheckJoints(const json& v, const std::string& key, std::vector<SpecIssue>* issues) {
+  if (!v.is_array() || v.size() != 3) {
+    issues->push_back({key, "must be an array of 3 numbers (hip, knee, ankle; rad), got " +
+                                Describe(v)});
+    return;
+  }
+  for (int j = 0; j < 3; ++j) {
+    if (!v[j].is_number() || v[j].is_boolean()) {
+      issues->push_back({key, std::string(kJointNames[j]) + " must be a number"});
+    } else {
+      const double x = v[j].get<double>();
+      if (!std::isfinite(x) || x < kJointLower[j] - 1e-12 || x > kJointUpper[j] + 1e-12) {
+        std::ostringstream os;
+        os << kJointNames[j] << " angle " << x << " rad is outside the joint limits ["
+           << kJointLower[j] << ", " << kJointUpper[j] << "]";
+        issues->push_back({key, os.str()});
+      }
+    }
+  }
+}
+
+void CheckMasses(const json& v, const std::string& key, std::vector<SpecIssue>* issues) {
+  if (v.is_string()) {
+    try {
+      MassSetByName(v.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      issues->push_back({key, e.what()});
+    }
+    return;
+  }
+  if (!v.is_object()) {
+    issues->push_back({key, "must be a set name (paper, I..V) or {trunk, thigh, calf, foot} in kg"});
+    return;
+  }
+  for (const char* link : {"trunk", "thigh", "calf", "foot"}) {
+    if (!v.contains(link)) issues->push_back({key + "." + link, "missing link mass"});
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const std::string sub = key + "." + it.key();
+    if (it.key() != "trunk" && it.key() != "thigh" && it.key() != "calf" && it.key() != "foot") {
+      issues->push_back({sub, "unknown link (expected trunk, thigh, calf, foot)"});
+    } else if (!it->is_number() || it->is_boolean() || !std::isfinite(it->get<double>()) ||
+               it->get<double>() <= 0.0 || it->get<double>() > 1000.0) {
+      issues->push_back({sub, "link mass must be a number > 0 and <= 1000 kg, got " +
+                                  Describe(*it)});
+    }
+  }
+}
+
+void CheckFreePoints(const json& v, const std::string& key, std::vector<SpecIssue>* issues) {
+  if (!v.is_array()) {
+    issues->push_back({key, "must be an array of 3 x spline.free numbers (rad)"});
+    return;
+  }
+  for (const auto& x : v) {
+    if (!x.is_number() || x.is_boolean() || !std::isfinite(x.get<double>())) {
+      issues->push_back({key, "must hold finite numbers only, got " + Describe(x)});
+      return;
+    }
+  }
+}
+
+void CheckValue(const RunKeyDef& k, const json& v, const std::string& key,
+                std::vector<SpecIssue>* issues) {
+  if (v.is_null() && k.default_value.is_null()) return;  // "use the default"
+  switch (k.type) {
+    case KeyType::kNumber:
+      CheckNumber(k, v, key, issues);
+      break;
+    case KeyType::kInteger:
+      if (!v.is_number_integer() &&
+          !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>())) {
+        issues->push_back({key, "must be an integer, got " + Describe(v)});
+      } else {
+        CheckNumber(k, v, key, issues);
+      }
+      break;
+    case KeyType::kChoice: {
+      std::string list;
+      for (const auto& c : k.choices) list += (list.empty() ? "" : ", ") + c;
+      if (!v.is_string() ||
+          std::find(k.choices.begin(), k.choices.end(), v.get<std::string>()) == k.choices.end()) {
+        issues->push_back({key, "must be one of " + list + ", got " + Describe(v)});
+      }
+      break;
+    }
+    case KeyType::kJoints:
+      CheckJoints(v, key, issues);
+      break;
+    case KeyType::kMasses:
+      CheckMasses(v, key, issues);
+      break;
+    case KeyType::kFreePoints:
+      CheckFreePoints(v, key, issues);
+      break;
+  }
+}
+
+const char* TypeName(KeyType t) {
+  switch (t) {
+    case KeyType::kNumber: return "number";
+    case KeyType::kInteger: return "integer";
+    case KeyType::kChoice: return "choice";
+    case KeyType::kJoints: return "joints";
+    case KeyType::kFreePoints: return "control points";
+    case KeyType::kMasses: return "masses";
+  }
+  return "";
+}
+
+// The default as written in docs: the JSON, or how it is chosen.
+std::string DefaultText(const RunKeyDef& k) {
+  if (!k.default_doc.empty()) return k.default_doc;
+  if (k.default_value.is_null()) return "none";
+  if (k.default_value.is_string()) return k.default_value.get<std::string>();
+  return k.default_value.dump();
+}
+
+}  // namespace
+
+SpecError::SpecError(std::vector<SpecIssue> issues)
+    : std::invalid_argument([&] {
+        std::string msg;
+        for (const auto& i : issues) msg += (msg.empty() ? "" : "\n") + i.key + ": " + i.message;
+        return msg;
+      }()),
+      issues_(std::move(issues)) {}
+
+const std::vector<RunKeyDef>& RunKeyDefs() {
+  static const std::vector<RunKeyDef> table = MakeTable();
+  return table;
+}
+
+const RunKeyDef* FindRunKey(const std::string& name) {
+  for (const auto& k : RunKeyDefs()) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
+}
+
+const std::vector<std::string>& RunKeyNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& k : RunKeyDefs()) n.push_back(k.name);
+    return n;
+  }();
+  return names;
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string ClosestRunKey(const std::string& key) {
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& name : RunKeyNames()) {
+    const size_t d = EditDistance(key, name);
+    if (d < best_d) best_d = d, best = name;
+  }
+  return best;
+}
+
+std::vector<SpecIssue> CheckRunKeys(const json& keys, const std::string& where) {
+  std::vector<SpecIssue> issues;
+  const std::string pre = where.empty() ? "" : where + ": ";
+  if (!keys.is_object()) {
+    issues.push_back({where.empty() ? "run keys" : where, "must be a JSON object of run keys"});
+    return issues;
+  }
+  for (auto it = keys.begin(); it != keys.end(); ++it) {
+    const RunKeyDef* k = FindRunKey(it.key());
+    if (k) {
+      CheckValue(*k, *it, pre + it.key(), &issues);
+    } else if (it.key().size() > kMaxKeyEcho) {
+      // Long names are neither echoed whole nor compared (edit distance is quadratic).
+      issues.push_back({pre + it.key().substr(0, kMaxKeyEcho) + "...",
+                        "unknown key (" + std::to_string(it.key().size()) + " characters)"});
+    } else {
+      issues.push_back(
+          {pre + it.key(), "unknown key (did you mean '" + ClosestRunKey(it.key()) + "'?)"});
+    }
+  }
+  return issues;
+}
+
+std::string RunKeysMarkdown() {
+  std::ostringstream os;
+  os << "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& k : RunKeyDefs()) {
+    std::string type = TypeName(k.type);
+    if (k.type == KeyType::kChoice) {
+      type.clear();
+      for (const auto& c : k.choices) type += (type.empty() ? "" : ", ") + ("`" + c + "`");
+    } else if (k.type == KeyType::kNumber || k.type == KeyType::kInteger) {
+      type += " " + RangeText(k);
+    }
+    os << "| `" << k.name << "` | " << type << " | " << DefaultText(k) << " | " << k.unit << " | "
+       << k.doc << " |\n";
+  }
+  return os.str();
+}
+
+json RunKeysJson() {
+  json out = json::array();
+  for (const auto& k : RunKeyDefs()) {
+    json j = {{"name", k.name},
+              {"type", TypeName(k.type)},
+              {"default", k.default_value},
+              {"unit", k.unit},
+              {"doc", k.doc}};
+    if (!k.default_doc.empty()) j["default_doc"] = k.default_doc;
+    if (k.type == KeyType::kNumber || k.type == KeyType::kInteger) {
+      j["min"] = k.min, j["min_exclusive"] = k.min_exclusive;
+      j["max"] = std::isfinite(k.max) ? json(k.max) : json(nullptr);
+    }
+    if (!k.choices.empty()) j["choices"] = k.choices;
+    out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace jumpsweep

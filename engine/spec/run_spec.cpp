@@ -1,0 +1,121 @@
+#include "engine/spec/run_spec.h"
+
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace jumpsweep {
+namespace {
+
+using nlohmann::json;
+// -0 and 0 are one value: numbers equal to zero are written as 0.0, so that
+// they give one run key.
+void CanonicalZeros(json* j) {
+  if (j->is_number_float() && j->get<double>() == 0.0) {
+    *j = 0.0;
+  } else if (j->is_array() || j->is_object()) {
+    for (auto& x : *j) CanonicalZeros(&x);
+  }
+}
+
+}  // namespace
+
+FeasibilityLimits LimitsOf(const RunSpec& spec) {
+  FeasibilityLimits lim;
+  lim.torque_Nm = spec.torque_limit_Nm;
+  lim.velocity_radps = spec.velocity_limit_radps;
+  lim.broad = spec.task == Task::kBroad;
+  lim.jumps = spec.jumps;
+  lim.body_clearance_m = spec.body_clearance_m;
+  return lim;
+}
+
+RunSpec ResolveRunSpec(const json& given) {
+  std::vector<SpecIssue> issues = CheckRunKeys(given);
+  if (!issues.empty()) throw SpecError(issues);
+  // Every key in table order: the given value, else the default.
+  RunSpec s;
+  for (const RunKeyDef& k : RunKeyDefs()) {
+    const auto it = given.find(k.name);
+    k.set(it != given.end() ? *it : k.default_value, &s);
+  }
+
+  // Checks across keys.
+  const double ratio = s.sim.t_final_s / s.sim.dt_s;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    std::ostringstream os;
+    os << "t_final = " << s.sim.t_final_s << " s is not a multiple of dt = " << s.sim.dt_s
+       << " s (t_final / dt = " << ratio << ")";
+    issues.push_back({"t_final", os.str()});
+  } else if (std::round(ratio) > 100000) {
+    issues.push_back({"dt", "more than 100000 steps"});
+  }
+  if (s.free_points) {
+    const std::vector<double>& fp = *s.free_points;
+    const size_t want = 3 * static_cast<size_t>(s.sim.layout.num_free);
+    if (fp.size() != want) {
+      issues.push_back({"spline.free_points", "has " + std::to_string(fp.size()) +
+                                                  " values, expected 3 x spline.free = " +
+                                                  std::to_string(want)});
+    } else {
+      for (size_t i = 0; i < fp.size(); ++i) {
+        const int j = static_cast<int>(i) / s.sim.layout.num_free;
+        if (fp[i] < kJointLower[j] - 1e-12 || fp[i] > kJointUpper[j] + 1e-12) {
+          std::ostringstream os;
+          os << "value " << i << " (" << kJointNames[j] << ") = " << fp[i]
+             << " rad is outside the joint limits [" << kJointLower[j] << ", " << kJointUpper[j]
+             << "]";
+          issues.push_back({"spline.free_points", os.str()});
+        }
+      }
+    }
+  }
+  if (s.starts == 0 && s.search.evaluations == 0 && !s.free_points) {
+    issues.push_back({"starts", "with search.evaluations = 0 at least one start is needed"});
+  }
+  if (!issues.empty()) throw SpecError(issues);
+  return s;
+}
+
+json CanonicalJson(const RunSpec& s) {
+  json j = json::object();
+  for (const RunKeyDef& k : RunKeyDefs()) j[k.name] = k.get(s);
+  CanonicalZeros(&j);
+  return j;
+}
+
+std::string RunKey(const RunSpec& spec) {
+  const std::string text = CanonicalJson(spec).dump() + "\nmodel " + kModelVersion;
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(text.data(), text.size(), digest, &len, EVP_sha256(), nullptr);
+  std::ostringstream os;
+  for (unsigned int i = 0; i < len; ++i) {
+    os << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
+  }
+  return os.str();
+}
+
+void ApplySetArgument(const std::string& arg, json* keys) {
+  const size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw SpecError(arg, "expected KEY=VALUE");
+  }
+  const std::string key = arg.substr(0, eq), value = arg.substr(eq + 1);
+  json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
+  if (parsed.is_discarded()) {
+    std::string lower = value;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    if (lower == "nan" || lower == "inf" || lower == "-inf" || lower == "infinity" ||
+        lower == "-infinity") {
+      throw SpecError(key, "must be finite, got " + value);
+    }
+    parsed = value;  // a bare word: a string
+  }
+  (*keys)[key] = parsed;
+}
+
+}  // namespace jumpsweep

@@ -1,0 +1,76 @@
+// RunSpec: one fully resolved run (README "Run keys"). Run keys are a flat
+// JSON object with dotted names ("spring.stiffness": 10000); each key is
+// defined once, in run_keys.cpp, and missing keys take their defaults, which
+// are this struct's member initializers. The canonical JSON of a RunSpec (all
+// keys, sorted) plus kModelVersion hashes to the run key.
+//
+// Layering: the spec sits above the simulation. It composes the plain-data
+// settings of every layer (SpringParams, SimSettings, FeasibilityLimits,
+// Weights, SolverSettings, SearchSettings), each declared in a header of its
+// own layer that holds no code. The components take their own settings (the
+// simulation SimSettings, Summarize FeasibilityLimits, JumpCost
+// JumpCostParams); only the run-level entry points (Optimize, ScoreContext,
+// the store) take a RunSpec.
+#pragma once
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/model/robot_model.h"
+#include "engine/model/task.h"
+#include "engine/opt/cost_settings.h"
+#include "engine/search/search_settings.h"
+#include "engine/sim/sim_settings.h"
+#include "engine/sim/summary.h"
+#include "engine/spec/run_keys.h"
+#include "engine/spec/spec_error.h"
+
+namespace jumpsweep {
+
+// Bump when a change alters stored results: it is part of every run key.
+inline constexpr const char* kModelVersion = "2";
+
+struct RunSpec {
+  Task task = Task::kVertical;
+  Variant robot = Variant::kBiarticular;
+  SpringParams spring;               // activation angle in rad
+  double activation_angle_deg = -90.0;  // as given, for the canonical JSON
+  std::string masses_name = "paper";  // empty when explicit
+  MassSet masses;
+  SimSettings sim;                    // t_final, dt, friction, q_start, q_final, spline layout
+  double torque_limit_Nm = 20.0;
+  double velocity_limit_radps = 20.0;
+  VelocityOn velocity_on = VelocityOn::kSamples;
+  int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7); -1: any
+  double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
+  std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
+  int starts = 3;                     // LM starts from the three initial guesses and perturbations
+  int seed = 0;
+  Weights weights;
+  SolverSettings solver;
+  SearchSettings search;
+
+  RobotModel Model() const { return MakeRobotModel(masses, robot, spring); }
+};
+
+// Fills defaults, validates, builds the RunSpec. Throws SpecError.
+RunSpec ResolveRunSpec(const nlohmann::json& keys);
+
+// The fully resolved keys, canonical (sorted, all defaults explicit).
+nlohmann::json CanonicalJson(const RunSpec& spec);
+
+// Content hash: hex SHA-256 of CanonicalJson(spec).dump() + kModelVersion.
+std::string RunKey(const RunSpec& spec);
+
+// Parses "KEY=VALUE" from the command line into keys[KEY]. VALUE is read as
+// JSON when it parses (numbers, arrays, true/false), else as a string.
+void ApplySetArgument(const std::string& arg, nlohmann::json* keys);
+
+// The §7 rules of this run (its limits.* keys and its task).
+FeasibilityLimits LimitsOf(const RunSpec& spec);
+
+}  // namespace jumpsweep

@@ -1,0 +1,172 @@
+// Run keys: defaults, validation, canonical form and key.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "engine/spec/run_spec.h"
+
+using namespace jumpsweep;
+using nlohmann::json;
+
+namespace {
+std::string ErrorOf(const json& keys) {
+  try {
+    ResolveRunSpec(keys);
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("defaults follow MODEL.md §8 and the task sets t_final") {
+  const RunSpec v = ResolveRunSpec(json::object());
+  CHECK(v.sim.t_final_s == 0.5);
+  CHECK(v.sim.NumSteps() == 100);
+  CHECK(v.robot == Variant::kBiarticular);
+  CHECK(v.spring.stiffness_N_per_m == 10000);
+  const RunSpec b = ResolveRunSpec({{"task", "broad"}});
+  CHECK(b.sim.t_final_s == 0.8);
+}
+
+TEST_CASE("bad values name the key and the problem") {
+  CHECK(ErrorOf({{"spring.stifness", 1}}).find("did you mean 'spring.stiffness'") != std::string::npos);
+  CHECK(ErrorOf({{"spring.stiffness", -1}}).find("spring.stiffness: out of range") != std::string::npos);
+  CHECK(ErrorOf({{"spring.stiffness", "stiff"}}).find("must be a number") != std::string::npos);
+  CHECK(ErrorOf({{"friction", -0.1}}).find("friction") != std::string::npos);
+  CHECK(ErrorOf({{"t_final", 0.503}}).find("not a multiple of dt") != std::string::npos);
+  CHECK(ErrorOf({{"q_start", {0, 0.5, 0}}}).find("knee angle") != std::string::npos);
+  CHECK(ErrorOf({{"masses", {{"trunk", -1}, {"thigh", 1}, {"calf", 1}, {"foot", 1}}}}).find("masses.trunk") != std::string::npos);
+  CHECK(ErrorOf({{"masses", "VI"}}).find("unknown mass set") != std::string::npos);
+  CHECK(ErrorOf({{"robot", "triarticular"}}).find("must be one of") != std::string::npos);
+  CHECK(ErrorOf({{"spline.free_points", {1, 2}}}).find("expected 3 x spline.free") != std::string::npos);
+  CHECK(ErrorOf({{"spline.free", 2.5}}).find("integer") != std::string::npos);
+  json k;
+  CHECK_THROWS_AS(ApplySetArgument("friction=nan", &k), SpecError);
+  CHECK_THROWS_AS(ApplySetArgument("noequals", &k), SpecError);
+}
+
+TEST_CASE("run key: equal specs hash equal, any change changes it") {
+  const RunSpec a = ResolveRunSpec({{"robot", "biarticular"}});
+  const RunSpec b = ResolveRunSpec({{"spring.stiffness", 10000.0}});  // the default, explicit
+  CHECK(RunKey(a) == RunKey(b));
+  CHECK(RunKey(a).size() == 64);
+  const RunSpec c = ResolveRunSpec({{"spring.stiffness", 10001}});
+  CHECK(RunKey(a) != RunKey(c));
+  // Canonical JSON round-trips.
+  CHECK(RunKey(ResolveRunSpec(CanonicalJson(c))) == RunKey(c));
+}
+
+TEST_CASE("-0 and 0 give one run key") {
+  const RunSpec a = ResolveRunSpec({{"spring.r_knee", 0.0}, {"q_final", {0.175, -0.0, -1.047}}});
+  const RunSpec b = ResolveRunSpec({{"spring.r_knee", -0.0}, {"q_final", {0.175, 0.0, -1.047}}});
+  CHECK(RunKey(a) == RunKey(b));
+  CHECK(CanonicalJson(b)["spring.r_knee"].dump() == "0.0");
+  CHECK(CanonicalJson(a)["q_final"][1].dump() == "0.0");
+}
+
+TEST_CASE("a huge unknown key is cut in the message and costs no edit distance") {
+  const std::string key(10'000'000, 'x');
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto issues = CheckRunKeys({{key, 1}});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  REQUIRE(issues.size() == 1);
+  CHECK(issues[0].key.size() < 100);
+  CHECK(issues[0].message.find("10000000 characters") != std::string::npos);
+  CHECK(s < 5.0);  // a guard against the quadratic edit distance (~20 s), not a benchmark
+}
+
+// Run keys computed before the key table was rewritten (one definition per
+// key): the canonical form, and so every stored run's key, is unchanged.
+TEST_CASE("run keys are those of the previous key table, bit for bit") {
+  const std::vector<std::pair<const char*, const char*>> golden = {
+    {R"({})", "d2face82c828bb8901258ea159712c21ec9956df6e323a6ebdabdefe4e4c34e0"},
+    {R"({"task":"broad"})", "03a674bb5122f31490347a57ccee001f2e3f978da7dd053df0807d31ed445d0e"},
+    {R"({"masses":"III","robot":"conventional"})", "f14176782d082229ea797c2bb2f1482276a608b16222787ce56c046979ecd60f"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "32a01fd6de935f67b84a3e2e5253f658f4c175ebb5e0bc3e3f342bdae19cc4f8"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "afd16c22f194ac2d752a7b4510c9eb8e2cce11163bc3504cb651a93d784d8bc9"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "630bd626d12ce21fdd5871e94221989d0239c551a33a0495f2a376a3bba51458"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "d4efe50ff4c1b4b07b24532a4703d3531ab82e7ffa9bf7c156cf804d92caad53"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "55d72ccbc6ef3465079c844db1a6e414a94281b3d011d606ae3fff929b8331b6"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "02750b5de72c0ad9885ee2edd8b03cb01e753d36ff154579ed3c73747b322874"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "0283b0f9969071d3f7da17c33656d2aa801548fd1e240171557d83f788d5e1cc"},
+  };
+  for (const auto& [keys, key] : golden) {
+    CAPTURE(keys);
+    CHECK(RunKey(ResolveRunSpec(json::parse(keys))) == key);
+  }
+}
+
+namespace {
+// A valid value of `k` different from `v` (the key's default or a previous
+// alternative), of the key's own type.
+json OtherValue(const RunKeyDef& k, const json& v) {
+  switch (k.type) {
+    case KeyType::kNumber:
+    case KeyType::kInteger: {
+      // t_final must stay a multiple of dt.
+      if (k.name == "dt") return 0.0025;
+      if (k.name == "t_final") return 0.6;
+      const double x = v.is_null() ? 0.5 : v.get<double>();
+      // Inside [min, max]: step towards the larger room.
+      const double up = std::isfinite(k.max) ? k.max - x : 1.0;
+      const double down = x - k.min;
+      double step = k.type == KeyType::kInteger ? 1.0 : 0.25 * std::min(std::abs(x) + 0.01, 1.0);
+      if (up < step && down < step) step = 0.5 * std::max(up, down);
+      const double y = up >= step ? x + step : x - step;
+      return k.type == KeyType::kInteger ? json(static_cast<int>(y)) : json(y);
+    }
+    case KeyType::kChoice:
+      for (const auto& c : k.choices) {
+        if (c != v.get<std::string>()) return c;
+      }
+      return nullptr;
+    case KeyType::kJoints: {
+      json o = v;
+      o[1] = o[1].get<double>() - 0.01;  // the knee, away from its upper limit 0
+      return o;
+    }
+    case KeyType::kMasses:
+      return v == json("paper") ? json("III") : json("paper");
+    case KeyType::kFreePoints:
+      return json(std::vector<double>(15, -0.5));  // 3 x spline.free (default 5)
+  }
+  return nullptr;
+}
+}  // namespace
+
+TEST_CASE("every run key takes part in the run key, and round-trips") {
+  const RunSpec base = ResolveRunSpec(json::object());
+  const json canonical = CanonicalJson(base);
+  std::set<std::string> seen = {RunKey(base)};
+  for (const RunKeyDef& k : RunKeyDefs()) {
+    CAPTURE(k.name);
+    // The canonical JSON holds every key, and the default is the struct's own.
+    REQUIRE(canonical.contains(k.name));
+    if (!k.default_value.is_null()) CHECK(canonical[k.name] == k.default_value);
+    const json other = OtherValue(k, canonical[k.name]);
+    REQUIRE_FALSE(other.is_null());
+    const RunSpec changed = ResolveRunSpec({{k.name, other}});
+    CHECK(CanonicalJson(changed)[k.name] != canonical[k.name]);
+    CHECK(seen.insert(RunKey(changed)).second);  // a new key, for every run key
+    // The canonical JSON reads back to the same run.
+    CHECK(RunKey(ResolveRunSpec(CanonicalJson(changed))) == RunKey(changed));
+  }
+  CHECK(seen.size() == RunKeyDefs().size() + 1);
+}
+
+TEST_CASE("the key table is complete and documented") {
+  std::set<std::string> names;
+  for (const RunKeyDef& k : RunKeyDefs()) {
+    CAPTURE(k.name);
+    CHECK(names.insert(k.name).second);
+    CHECK_FALSE(k.doc.empty());
+    CHECK(k.get);
+    CHECK(k.set);
+    if (k.type == KeyType::kChoice) CHECK(k.choices.size() >= 2);
+  }
+  CHECK(RunKeysMarkdown().find("| `spring.stiffness` | number >= 0 | 10000.0 | N/m |") !=
+        std::string::npos);
+}
