@@ -26,6 +26,7 @@ struct OptimizeArgs {
   bool json = false;
   int jobs = 0;
   bool check_gradient = false;
+  bool ceres_report = false;
   std::string db;  // also store the run (as a run in no sweep)
 };
 
@@ -40,8 +41,8 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
   std::cout << ", masses " << (spec.masses_name.empty() ? "explicit" : spec.masses_name)
             << ", " << spec.search.evaluations << " global evaluations, " << spec.starts
             << " local starts, " << spec.search.polish << " polished\n";
-  std::cout << "status: " << r.status << (r.error.empty() ? "" : " (" + r.error + ")") << "\n";
-  if (r.status != "failed") {
+  std::cout << "status: " << StatusName(r.status) << (r.error.empty() ? "" : " (" + r.error + ")") << "\n";
+  if (r.status != RunStatus::kFailed) {
     if (spec.task == Task::kVertical) {
       std::cout << "jump height (COM at t_f above standing): " << s.jump_height_m << " m\n";
     } else {
@@ -54,7 +55,7 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
   for (const auto& st : r.starts) {
     std::cout << "  " << std::setw(2) << st.index << " " << std::left << std::setw(7) << st.origin
               << " " << std::setw(36) << st.guess
-              << " " << std::setw(11) << st.status << std::right << std::setw(8) << st.performance
+              << " " << std::setw(11) << StatusName(st.status) << std::right << std::setw(8) << st.performance
               << "  " << std::scientific << std::setprecision(3) << st.final_cost << std::fixed
               << std::setprecision(4) << "  " << std::setw(5) << st.iterations << " " << std::left
               << std::setw(16) << st.termination << std::right << std::setw(7) << st.wall_time_s
@@ -65,19 +66,20 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
 }
 
 int RunOptimize(const OptimizeArgs& args) {
-  const RunSpec spec = ResolveRunSpec(ParseSetArguments(args.sets));
+  RunSpec spec = ResolveRunSpec(ParseSetArguments(args.sets));
+  spec.solver.print_ceres_report = args.ceres_report;
   const std::string key = RunKey(spec);
   std::optional<store::Store> db;
   if (!args.db.empty()) {
     db = store::Store::Open(args.db);
     db->AddRuns({{key, CanonicalJson(spec).dump()}});
     if (!db->ClaimRun({key}, /*retry_failed=*/true, sched::HostName(), getpid(), 3600)) {
-      const auto st = db->Status(key).value_or("?");
-      if (st == "ok" || st == "infeasible") {
-        std::cerr << "note: run " << key.substr(0, 12) << " is already " << st << " in " << args.db
+      const std::optional<RunStatus> st = db->Status(key);
+      if (st == RunStatus::kOk || st == RunStatus::kInfeasible) {
+        std::cerr << "note: run " << key.substr(0, 12) << " is already " << StatusName(*st) << " in " << args.db
                   << "; recomputing without storing\n";
       } else {
-        std::cerr << "note: run " << key.substr(0, 12) << " is " << st << " (another process); not storing\n";
+        std::cerr << "note: run " << key.substr(0, 12) << " is " << (st ? StatusName(*st) : "unknown") << " (another process); not storing\n";
       }
       db.reset();
     }
@@ -123,6 +125,8 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--jobs", args->jobs, "Threads, 1..1024 (default: all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--db", args->db, "Also store the run in this database (a run in no sweep)");
+  cmd->add_flag("--ceres-report", args->ceres_report,
+                 "Print Ceres' full report for every LM start and continuation stage (stderr)");
   cmd->add_flag("--check-gradient", args->check_gradient,
                 "Compare the exact Jacobian with central differences at the optimum");
   cmd->callback([args, run] { *run = [args] { return RunOptimize(*args); }; });

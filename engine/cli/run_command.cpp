@@ -70,13 +70,14 @@ int RunRun(const RunArgs& args) {
   for (const auto& r : sweep.runs) keys.push_back(r.key);
 
   if (args.dry_run) {
-    std::map<std::string, std::string> st;
+    std::map<std::string, RunStatus> st;
     if (std::filesystem::exists(db_path)) st = store::Store::Open(db_path, true).Statuses(keys);
     int to_run = 0, cached = 0;
     for (const auto& r : sweep.runs) {
       const auto it = st.find(r.key);
-      const std::string s = it == st.end() ? "new" : it->second;
-      const bool done = s == "ok" || s == "infeasible" || (s == "failed" && !args.retry_failed);
+      const std::string s = it == st.end() ? "new" : StatusName(it->second);
+      const bool done = it != st.end() && IsFinished(it->second) &&
+                        !(it->second == RunStatus::kFailed && args.retry_failed);
       (done ? cached : to_run)++;
       std::cout << (done ? "cached " : "run    ") << r.key.substr(0, 12) << "  " << std::setw(10)
                 << std::left << s << std::right << "  " << r.canonical["robot"].get<std::string>()
@@ -140,7 +141,7 @@ int RunRun(const RunArgs& args) {
     std::cerr << "cross-seeding skipped for a shard: run the sweep on the merged database\n";
   }
   int failed = 0;
-  for (const auto& [k, s] : db.Statuses(keys)) failed += s == "failed";
+  for (const auto& [k, s] : db.Statuses(keys)) failed += s == RunStatus::kFailed;
   std::cerr << "done in " << rep.wall_time_s << " s: ok " << rep.ok << ", infeasible "
             << rep.infeasible << ", failed " << rep.failed << " (this process)\n";
   if (failed > 0) {

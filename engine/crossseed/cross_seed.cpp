@@ -70,16 +70,16 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   }
   int best = -1;
   for (const StartResult& s : rows) {
-    if (s.status == "ok" && (best < 0 || s.performance > rows[best].performance)) best = s.index;
+    if (s.status == RunStatus::kOk && (best < 0 || s.performance > rows[best].performance)) best = s.index;
   }
   if (best >= 0 && rows[best].performance > ValueOf(self) + opt.tolerance_m) {
     rec.improved = true;
     rec.donor_key = rows[best].donor_key;
     rec.after.performance = rows[best].performance;
     rec.after.free_points = rows[best].free_points;
-    rec.after.status = "ok";
+    rec.after.status = RunStatus::kOk;
     RunResult& r = rec.result;
-    r.status = "ok";
+    r.status = RunStatus::kOk;
     r.best_start = best;
     r.free_points = rows[best].free_points;
     r.objective = rows[best].final_cost;
@@ -113,7 +113,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
   std::vector<std::string> keys;
   for (const SweepRun& r : runs) keys.push_back(r.key);
   int unfinished = 0;
-  for (const auto& [k, st] : db.Statuses(keys)) unfinished += st == "pending" || st == "running";
+  for (const auto& [k, st] : db.Statuses(keys)) unfinished += !IsFinished(st);
   if (unfinished > 0) {
     rep.skipped = std::to_string(unfinished) + " run(s) of the sweep are not finished";
     return rep;
@@ -155,7 +155,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
         const store::Winner& self = *todo[i];
         const SweepRun& run = *run_of.at(self.key);
         store::CrossSeedRecord rec;
-        if (self.status == "failed" || self.status == "pending" || self.status == "running") {
+        if (self.status != RunStatus::kOk && self.status != RunStatus::kInfeasible) {
           rec.run_key = self.key;  // not a target: recorded as done, unchanged
           rec.pass = pass;
           rec.before = rec.after = self;

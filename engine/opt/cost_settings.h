@@ -27,6 +27,9 @@ struct SolverSettings {
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   int continuation_stages = 2;  // penalty continuation stages (1: none)
+  // Not a run key (it changes no result): print Ceres' full report of every
+  // stage to stderr (`optimize --ceres-report`).
+  bool print_ceres_report = false;
 };
 
 }  // namespace jumpsweep

@@ -1,5 +1,7 @@
 #include "engine/opt/optimizer.h"
 
+#include "engine/common/check.h"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -103,10 +105,10 @@ void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSp
   s->feasible = ms.feasibility.feasible;
   s->violation = ms.feasibility.violation;
   if (!tr.ok) {
-    s->status = "failed";
+    s->status = RunStatus::kFailed;
     s->error = tr.error;
   } else {
-    s->status = s->feasible ? "ok" : "infeasible";
+    s->status = s->feasible ? RunStatus::kOk : RunStatus::kInfeasible;
     s->error = JoinViolations(ms.feasibility.violations);
   }
 }
@@ -136,6 +138,7 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     // stage is the spec's own problem. Each stage gets an equal share of
     // max_iterations, the last what is left.
     s.iterations = 0;
+    ceres::TerminationType termination = ceres::CONVERGENCE;
     for (int stage = 0; stage < stages; ++stage) {
       JumpCostParams staged = JumpCostParamsOf(spec);
       staged.weights = ScalePenalties(spec.weights, std::pow(10.0, stage - stages + 1));
@@ -149,15 +152,16 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
                              : spec.solver.max_iterations / stages;
       ceres::Solver::Summary summary;
       ceres::Solve(SolverOptions(spec.solver, budget), &problem, &summary);
-      // Debugging aid: JUMPSWEEP_CERES_REPORT=1 prints Ceres' full report per stage.
-      if (const char* e = std::getenv("JUMPSWEEP_CERES_REPORT"); e && *e == '1') {
+      // Debugging aid (optimize --ceres-report): Ceres' full report per stage.
+      if (spec.solver.print_ceres_report) {
         std::cerr << "start " << s.index << " stage " << stage << "\n" << summary.FullReport() << "\n";
       }
       s.final_cost = summary.final_cost;
       s.iterations += std::max(static_cast<int>(summary.iterations.size()) - 1, 0);
-      s.termination = ceres::TerminationTypeToString(summary.termination_type);
+      termination = summary.termination_type;
+      s.termination = ceres::TerminationTypeToString(termination);
       s.message = summary.message;
-      if (summary.termination_type == ceres::FAILURE) break;
+      if (termination == ceres::FAILURE) break;
     }
     s.evaluations = s.iterations + 1;
     // The simulated motion is that of the projected point (see jump_cost.h).
@@ -166,14 +170,14 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
     s.free_points = x;
     JudgeFinalPoint(spec, model, splines, &s);
-    if (s.termination == "FAILURE") {
+    if (termination == ceres::FAILURE) {
       // The functor reports a failed simulation to Ceres only as `false`;
       // the re-simulation above gave the reason.
-      s.error = "Ceres: " + s.message + (s.status == "failed" ? "; simulation: " + s.error : "");
-      s.status = "failed";
+      s.error = "Ceres: " + s.message + (s.status == RunStatus::kFailed ? "; simulation: " + s.error : "");
+      s.status = RunStatus::kFailed;
     }
   } catch (const std::exception& e) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
   }
   s.wall_time_s = Seconds(t0);
@@ -215,7 +219,7 @@ StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, i
     const RobotModel model = spec.Model();
     JudgeFinalPoint(spec, model, MakeJointSplines(spec.sim), &s);
   } catch (const std::exception& e) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
   }
   return s;
@@ -225,24 +229,27 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
   RunResult r;
   int best_ok = -1, best_any = -1;
   for (const auto& s : starts) {
-    if (s.status == "ok" && (best_ok < 0 || s.performance > starts[best_ok].performance)) {
+    // The winner is looked up by index: row i must be start i.
+    JS_CHECK(s.index == &s - starts.data(), "start row " + std::to_string(&s - starts.data()) +
+                                                " holds index " + std::to_string(s.index));
+    if (s.status == RunStatus::kOk && (best_ok < 0 || s.performance > starts[best_ok].performance)) {
       best_ok = s.index;
     }
-    if (s.status != "failed" && (best_any < 0 || s.violation < starts[best_any].violation)) {
+    if (s.status != RunStatus::kFailed && (best_any < 0 || s.violation < starts[best_any].violation)) {
       best_any = s.index;
     }
   }
   r.starts = std::move(starts);
   if (best_ok >= 0) {
-    r.status = "ok";
+    r.status = RunStatus::kOk;
     r.best_start = best_ok;
   } else if (best_any >= 0) {
-    r.status = "infeasible";
+    r.status = RunStatus::kInfeasible;
     r.best_start = best_any;
     r.error = "no feasible start; closest (start " + std::to_string(best_any) +
               "): " + r.starts[best_any].error;
   } else {
-    r.status = "failed";
+    r.status = RunStatus::kFailed;
     r.error = r.starts.empty() ? "no starts" : "every start failed; start 0: " + r.starts[0].error;
     return r;
   }

@@ -46,7 +46,7 @@ nlohmann::json StartToJson(const StartResult& s) {
           {"donor_key", s.donor_key.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.donor_key)},
           {"pass", s.pass},
           {"violation", s.violation},
-          {"status", s.status},
+          {"status", StatusName(s.status)},
           {"error", s.error},
           {"initial_cost", s.initial_cost},
           {"final_cost", s.final_cost},
@@ -64,7 +64,7 @@ nlohmann::json StartToJson(const StartResult& s) {
 
 nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
   nlohmann::json j;
-  j["status"] = r.status;
+  j["status"] = StatusName(r.status);
   j["error"] = r.error;
   for (const auto& [name, value] : ResultScalars(r)) {
     j[name] = std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/result/status.h"
 #include "engine/sim/summary.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
 
-// Run and start status: "ok" (feasible), "infeasible", "failed" (numerical failure).
 // One row of a run's search: a global-stage restart, a local (LM) start, a
 // polish of a global candidate, or a cross-seeded replay of another run's
 // winner, with where it came from.
@@ -26,7 +26,7 @@ struct StartResult {
   std::string donor_key;        // cross-seed: the run whose winner was replayed
   int pass = 0;                 // cross-seed pass (0: the run's own search)
   double violation = 0;         // graded §7 violation of the final point (0: feasible)
-  std::string status;           // ok | infeasible | failed
+  RunStatus status = RunStatus::kPending;  // kOk | kInfeasible | kFailed once judged
   std::string error;            // failed: why; infeasible: the violations, "; "-joined
   double initial_cost = 0;      // Ceres cost 0.5 |r|^2 at the start
   double final_cost = 0;        // at the end
@@ -43,7 +43,7 @@ struct StartResult {
 };
 
 struct RunResult {
-  std::string status;           // ok | infeasible | failed
+  RunStatus status = RunStatus::kPending;  // kOk | kInfeasible | kFailed once combined
   std::string error;            // reason when not ok
   int best_start = -1;          // the winner (ok), or the least violating start (infeasible)
   MotionSummary summary;        // of best_start's final trajectory

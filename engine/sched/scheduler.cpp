@@ -69,7 +69,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   // Left to do at the start (for the ETA): not yet finished.
   int remaining = 0;
   for (const auto& [key, status] : store.Statuses(candidates)) {
-    if (status == "pending" || status == "running" || (opt.retry_failed && status == "failed")) ++remaining;
+    if (!IsFinished(status) || (opt.retry_failed && status == RunStatus::kFailed)) ++remaining;
   }
   // The runs execute in an arena of `jobs` slots none of which is reserved
   // for this thread (it only claims and writes, and would otherwise keep a
@@ -153,8 +153,8 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
       store.WriteResults(batch);
       for (const auto& b : batch) {
         in_flight.erase(b.key);
-        if (b.result.status == "ok") ++rep.ok;
-        else if (b.result.status == "infeasible") ++rep.infeasible;
+        if (b.result.status == RunStatus::kOk) ++rep.ok;
+        else if (b.result.status == RunStatus::kInfeasible) ++rep.infeasible;
         else ++rep.failed;
       }
       exhausted = false;  // claim again: others may have released runs

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <utility>
 
+#include "engine/common/check.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
@@ -46,11 +47,12 @@ RunKeyDef Choice(const char* name, std::vector<std::pair<std::string, E>> names,
   RunKeyDef d;
   d.name = name, d.type = KeyType::kChoice, d.doc = doc;
   for (const auto& [n, e] : names) d.choices.push_back(n);
-  d.get = [field, names](const RunSpec& s) {
+  d.get = [field, names, name = std::string(name)](const RunSpec& s) {
     for (const auto& [n, e] : names) {
       if (e == field(s)) return json(n);
     }
-    return json(nullptr);  // unreachable: every enum value is named
+    JS_CHECK(false, "key '" + name + "' has an enum value without a name");
+    return json(nullptr);
   };
   d.set = [field, names](const json& v, RunSpec* s) {
     for (const auto& [n, e] : names) {

@@ -5,9 +5,13 @@
 
 namespace jumpsweep::store {
 
+RunStatus StatusOf(const std::string& text) {
+  if (const std::optional<RunStatus> s = ParseRunStatus(text)) return *s;
+  throw DbError("the database holds an unknown run status '" + text + "'");
+}
+
 namespace {
 
-const char* const kStatuses[] = {"pending", "running", "ok", "infeasible", "failed"};
 
 void InsertMissingRuns(Database& db, const RunList& runs) {
   Statement ins(db, "INSERT INTO runs (key, spec_json) VALUES (?, ?) ON CONFLICT (key) DO NOTHING");
@@ -62,18 +66,18 @@ void Store::AddRuns(const RunList& runs) {
   tx.Commit();
 }
 
-std::map<std::string, std::string> Store::Statuses(const std::vector<std::string>& keys) const {
-  std::map<std::string, std::string> out;
+std::map<std::string, RunStatus> Store::Statuses(const std::vector<std::string>& keys) const {
+  std::map<std::string, RunStatus> out;
   Statement st(db_, "SELECT status FROM runs WHERE key = ?");
   for (const std::string& key : keys) {
     st.Reset();
     st.Bind(1, key);
-    if (st.Step()) out[key] = st.ColumnText(0);
+    if (st.Step()) out[key] = StatusOf(st.ColumnText(0));
   }
   return out;
 }
 
-std::optional<std::string> Store::Status(const std::string& key) const {
+std::optional<RunStatus> Store::Status(const std::string& key) const {
   auto m = Statuses({key});
   if (m.empty()) return std::nullopt;
   return m.begin()->second;
@@ -143,10 +147,11 @@ std::vector<std::string> Store::ClaimRuns(const std::vector<std::string>& candid
     sel.Reset();
     sel.Bind(1, key);
     if (!sel.Step()) continue;
-    const std::string status = sel.ColumnText(0);
+    const RunStatus status = StatusOf(sel.ColumnText(0));
     const double lease = sel.ColumnDouble(1);  // NaN when NULL: counts as expired
-    const bool claimable = status == "pending" || (status == "running" && !(lease > now)) ||
-                           (status == "failed" && retry_failed);
+    const bool claimable = status == RunStatus::kPending ||
+                           (status == RunStatus::kRunning && !(lease > now)) ||
+                           (status == RunStatus::kFailed && retry_failed);
     if (!claimable) continue;
     upd.Reset();
     upd.Bind(1, host).Bind(2, pid).Bind(3, now + lease_s).Bind(4, now).Bind(5, key).Run();
@@ -232,7 +237,7 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep) const {
                              " AND r.host IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
   const double now = NowUnix();
   for (SweepStatus& s : out) {
-    for (const char* status : kStatuses) s.counts[status] = 0;
+    for (RunStatus status : kAllRunStatuses) s.counts[StatusName(status)] = 0;
     counts.Reset();
     counts.Bind(1, s.name).Bind(2, now);
     while (counts.Step()) {

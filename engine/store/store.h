@@ -24,6 +24,10 @@ namespace jumpsweep::store {
 // (run key, canonical spec JSON text) pairs, in sweep order.
 using RunList = std::vector<std::pair<std::string, std::string>>;
 
+// A runs.status value read from a database; DbError when it names no status
+// (the CHECK constraint of schema/001 makes that a damaged file).
+RunStatus StatusOf(const std::string& text);
+
 // One finished run for WriteResults.
 struct FinishedRun {
   std::string key;
@@ -34,7 +38,7 @@ struct FinishedRun {
 // A run's winner at some point of cross-seeding.
 struct Winner {
   std::string key;
-  std::string status;                 // the run's status (ok, infeasible, failed, ...)
+  RunStatus status = RunStatus::kPending;
   std::optional<double> performance;  // its value; nullopt: no feasible motion
   std::vector<double> free_points;    // empty: none
 };
@@ -113,8 +117,8 @@ class Store {
   // Inserts the runs it lacks as 'pending', in no sweep (e.g. `optimize --db`).
   void AddRuns(const RunList& runs);
   // key -> status for the keys that exist.
-  std::map<std::string, std::string> Statuses(const std::vector<std::string>& keys) const;
-  std::optional<std::string> Status(const std::string& key) const;
+  std::map<std::string, RunStatus> Statuses(const std::vector<std::string>& keys) const;
+  std::optional<RunStatus> Status(const std::string& key) const;
   std::optional<std::string> SpecJson(const std::string& key) const;
   // The full key for a unique prefix (>= 1 hex digit). Throws QueryError
   // when none or several runs match.

@@ -46,7 +46,7 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
   while (st.Step()) {
     Winner w;
     w.key = st.ColumnText(0);
-    w.status = st.ColumnText(1);
+    w.status = StatusOf(st.ColumnText(1));
     w.performance = PerformanceOf(st, 2);
     w.free_points = PointsOf(st.ColumnText(3));
     out.push_back(std::move(w));

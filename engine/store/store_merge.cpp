@@ -46,8 +46,8 @@ bool Identical(sqlite3_value* a, sqlite3_value* b) {
   }
 }
 
-bool Finished(const std::string& status) {
-  return status == "ok" || status == "infeasible" || status == "failed";
+bool Finished(std::optional<RunStatus> status) {
+  return status && IsFinished(*status);
 }
 
 // Copies one table's rows of a run from an input into OUT (after deleting
@@ -143,11 +143,12 @@ class InputMerger {
   // `row` is an input runs row in run_cols_ order (key first).
   void MergeRun(Statement& row, MergeReport* report, std::vector<std::string>* conflicts) {
     const std::string key = row.ColumnText(0);
-    const std::string status = row.ColumnText(Index("status"));
+    const RunStatus status = StatusOf(row.ColumnText(Index("status")));
     out_status_.Reset();
     out_status_.Bind(1, key);
     const bool in_out = out_status_.Step();
-    const std::string out_status = in_out ? out_status_.ColumnText(0) : "";
+    const std::optional<RunStatus> out_status =
+        in_out ? std::optional<RunStatus>(StatusOf(out_status_.ColumnText(0))) : std::nullopt;
     if (!Finished(status)) {  // interrupted or never started there: pending here
       if (!in_out) {
         insert_pending_.Reset();
@@ -160,11 +161,11 @@ class InputMerger {
       return;
     }
     if (Finished(out_status)) {
-      if (status == "failed") {  // OUT has a result or a failure already: keep it
+      if (status == RunStatus::kFailed) {  // OUT has a result or a failure already: keep it
         ++report->runs_unchanged;
         return;
       }
-      if (out_status != "failed") {
+      if (out_status != RunStatus::kFailed) {
         // Both have results. The run's own search (its pass-0 starts) is a
         // function of its spec and must agree; cross-seeding may since have
         // improved either copy, and the better value is kept.

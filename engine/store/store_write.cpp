@@ -57,11 +57,12 @@ class ResultWriter {
 
   void Write(const std::string& key, const RunResult& r, const std::string& engine_version,
              const std::string& git_commit, const std::string& shard, double now) {
-    if (r.status != "ok" && r.status != "infeasible" && r.status != "failed") {
-      throw DbError("run " + key + ": cannot store a result with status '" + r.status + "'");
+    if (!IsFinished(r.status)) {
+      throw DbError("run " + key + ": cannot store a result with status '" +
+                    StatusName(r.status) + "'");
     }
     update_run_.Reset();
-    update_run_.Bind(1, r.status).BindTextOrNull(2, r.error).Bind(3, now).Bind(4, r.wall_time_s);
+    update_run_.Bind(1, StatusName(r.status)).BindTextOrNull(2, r.error).Bind(3, now).Bind(4, r.wall_time_s);
     update_run_.BindTextOrNull(5, engine_version).BindTextOrNull(6, git_commit);
     update_run_.BindTextOrNull(7, shard).Bind(8, key).Run();
     if (db_.Changes() == 0) throw DbError("run " + key + " is not in the database " + db_.path());
@@ -69,7 +70,7 @@ class ResultWriter {
       del->Reset();
       del->Bind(1, key).Run();
     }
-    if (r.status != "failed") WriteScalars(key, r);
+    if (r.status != RunStatus::kFailed) WriteScalars(key, r);
     for (const StartResult& s : r.starts) WriteStart(key, s);
     WriteSamples(key, r);
   }
@@ -133,7 +134,7 @@ class ResultWriter {
   void WriteStart(const std::string& key, const StartResult& s) {
     Statement& st = insert_start_;
     st.Reset();
-    st.Bind(1, key).Bind(2, s.index).Bind(3, s.guess).Bind(4, s.status).BindTextOrNull(5, s.error);
+    st.Bind(1, key).Bind(2, s.index).Bind(3, s.guess).Bind(4, StatusName(s.status)).BindTextOrNull(5, s.error);
     st.Bind(6, s.initial_cost).Bind(7, s.final_cost).Bind(8, s.performance);
     st.Bind(9, s.jump_height_m).Bind(10, s.jump_distance_m).Bind(11, s.feasible ? 1 : 0);
     st.Bind(12, s.iterations).Bind(13, s.termination).Bind(14, s.message);

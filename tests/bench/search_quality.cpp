@@ -87,11 +87,11 @@ int BestKnown(const std::vector<std::string>& args) {
       keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
       const RunSpec spec = ResolveRunSpec(keys);
       const RunResult r = Optimize(spec, Parallel());
-      const double v = r.status == "ok" ? r.summary.performance : -INFINITY;
+      const double v = r.status == RunStatus::kOk ? r.summary.performance : -INFINITY;
       values[c].push_back(v);
-      std::cerr << cells[c].name << " seed " << seed << ": " << r.status << " " << v << " m in "
+      std::cerr << cells[c].name << " seed " << seed << ": " << StatusName(r.status) << " " << v << " m in "
                 << r.wall_time_s << " s\n";
-      if (r.status == "ok") {
+      if (r.status == RunStatus::kOk) {
         winners.emplace_back(r.free_points, cells[c].name + " seed " + std::to_string(seed));
         if (v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
       }
@@ -147,7 +147,7 @@ int Quality(const std::vector<std::string>& args) {
       keys["seed"] = seed;
       for (auto& [k, x] : extra.items()) keys[k] = x;
       const RunResult r = Optimize(ResolveRunSpec(keys), Parallel());
-      const double value = r.status == "ok" ? r.summary.performance : -INFINITY;
+      const double value = r.status == RunStatus::kOk ? r.summary.performance : -INFINITY;
       v.push_back(value);
       wall.push_back(r.wall_time_s);
       double reach = INFINITY;

@@ -37,7 +37,7 @@ TEST_CASE("the optimizer strictly improves a poor feasible start, and the result
   for (const auto& v : before.feasibility.violations) MESSAGE(v);
   REQUIRE(before.feasibility.feasible);
   const RunResult r = Optimize(spec);
-  REQUIRE(r.status == "ok");
+  REQUIRE(r.status == RunStatus::kOk);
   CHECK(r.starts[0].final_cost < r.starts[0].initial_cost);
   CHECK(r.starts[0].final_cost < 0.99 * r.starts[0].initial_cost);
   CHECK(r.summary.jump_height_m > before.jump_height_m);
@@ -120,13 +120,13 @@ TEST_CASE("a numerical failure is a failed start with a reason, not a crash") {
   REQUIRE(r.starts.size() == 2);
   bool any_failed = false;
   for (const auto& s : r.starts) {
-    if (s.status == "failed") {
+    if (s.status == RunStatus::kFailed) {
       any_failed = true;
       CHECK_FALSE(s.error.empty());
     }
   }
   CHECK(any_failed);
-  CHECK(r.status == "failed");
+  CHECK(r.status == RunStatus::kFailed);
   CHECK(r.error.find("LCP") != std::string::npos);
 }
 
@@ -134,7 +134,7 @@ TEST_CASE("solver.max_iterations = 0 evaluates the starts without failing") {
   const RunSpec spec = ResolveRunSpec({{"starts", 2}, {"search.evaluations", 0}, {"solver.max_iterations", 0}});
   const RunResult r = Optimize(spec);
   for (const auto& s : r.starts) {
-    CHECK(s.status != "failed");
+    CHECK(s.status != RunStatus::kFailed);
     CHECK(s.iterations == 0);
   }
 }

@@ -34,7 +34,7 @@ std::pair<std::string, std::string> Run(const nlohmann::json& keys) {
 
 RunResult Result(const std::string& status, double height, double wall_time_s) {
   RunResult r;
-  r.status = status;
+  r.status = ParseRunStatus(status).value();
   r.error = status == "ok" ? "" : "trunk angle 12 deg > 10 deg";
   r.best_start = 0;
   r.summary.jump_height_m = height;

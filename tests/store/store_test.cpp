@@ -46,7 +46,7 @@ RunList Runs(std::initializer_list<double> ks) {
 // A hand-made result: two starts, three sample rows (the last without step quantities).
 RunResult MakeResult(const std::string& status, double height) {
   RunResult r;
-  r.status = status;
+  r.status = ParseRunStatus(status).value();
   r.error = status == "ok" ? "" : "trunk angle 12 deg > 10 deg";
   r.best_start = 1;
   r.summary.jump_height_m = height;
@@ -64,7 +64,7 @@ RunResult MakeResult(const std::string& status, double height) {
     StartResult s;
     s.index = i;
     s.guess = i ? "perturbed:linear" : "linear";
-    s.status = status;
+    s.status = ParseRunStatus(status).value();
     s.final_cost = 0.1 * (i + 1);
     s.jump_height_m = height;
     s.feasible = status == "ok";
@@ -192,9 +192,9 @@ TEST_CASE("RegisterSweep is idempotent, shares runs, never touches existing ones
   REQUIRE(s.ClaimRun({a[1].first}, false, "h", 1, 60) == a[1].first);
   s.WriteResult(a[1].first, MakeResult("ok", 0.3), "0.1.0", "abc", "");
   s.RegisterSweep("a", "Sweep A v2", "sweeps/a.json", a);
-  CHECK(s.Status(a[1].first) == "ok");
+  CHECK(s.Status(a[1].first) == RunStatus::kOk);
   CHECK(s.Statuses({a[0].first, a[1].first, "missing"}) ==
-        std::map<std::string, std::string>{{a[0].first, "pending"}, {a[1].first, "ok"}});
+        std::map<std::string, RunStatus>{{a[0].first, RunStatus::kPending}, {a[1].first, RunStatus::kOk}});
   CHECK(s.SpecJson(a[0].first) == a[0].second);
   CHECK(s.ResolveKey(a[0].first.substr(0, 10)) == a[0].first);
   CHECK_THROWS_AS(s.ResolveKey("zz"), QueryError);
@@ -247,8 +247,8 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
   s.WriteResult(keys[0], MakeResult("failed", 0), "v", "c", "");
   s.WriteResult(keys[1], MakeResult("ok", 0.2), "v", "c", "");
   s.ReleaseRuns(keys);
-  CHECK(s.Status(keys[0]) == "failed");
-  CHECK(s.Status(keys[1]) == "ok");
+  CHECK(s.Status(keys[0]) == RunStatus::kFailed);
+  CHECK(s.Status(keys[1]) == RunStatus::kOk);
   CHECK(s.ClaimRun(keys, false, "h", 1, 60) == keys[2]);
   CHECK(!s.ClaimRun(keys, false, "h", 1, 60));
   CHECK(s.ClaimRun(keys, true, "h", 1, 60) == keys[0]);
@@ -295,7 +295,7 @@ TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
   bad.samples[1].pop_back();
   CHECK_THROWS_AS(s.WriteResult(k2, bad, "v", "c", ""), DbError);
   CHECK(RowsOf(s, "results", k2) + RowsOf(s, "starts", k2) + RowsOf(s, "samples", k2) == 0);
-  CHECK(s.Status(k2) == "pending");
+  CHECK(s.Status(k2) == RunStatus::kPending);
   CHECK_THROWS_AS(s.WriteResult(k0, bad, "v", "c", ""), DbError);
   CHECK(Count(s, "SELECT count(*) FROM results WHERE run_key = ? AND jump_height_m = 0.3", {k0}) ==
         1);
@@ -305,16 +305,16 @@ TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
   std::vector<FinishedRun> batch = {{k2, MakeResult("infeasible", 0.1), "v", "c", ""},
                                     {k1, bad, "v", "c", ""}};
   CHECK_THROWS_AS(s.WriteResults(batch), DbError);
-  CHECK(s.Status(k2) == "pending");
+  CHECK(s.Status(k2) == RunStatus::kPending);
   batch[1].result = MakeResult("ok", 0.4);
   s.WriteResults(batch);
-  CHECK(s.Status(k2) == "infeasible");
-  CHECK(s.Status(k1) == "ok");
+  CHECK(s.Status(k2) == RunStatus::kInfeasible);
+  CHECK(s.Status(k1) == RunStatus::kOk);
   CHECK(RowsOf(s, "results", k2) == 1);
 
   CHECK_THROWS_AS(s.WriteResult("nokey", r, "v", "c", ""), DbError);
   RunResult pending = r;
-  pending.status = "pending";
+  pending.status = RunStatus::kPending;
   CHECK_THROWS_AS(s.WriteResult(k0, pending, "v", "c", ""), DbError);
 
   CHECK(s.Select("PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
@@ -462,10 +462,10 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     Store s = Store::Open(out, true);
     CHECK(s.SweepNames() == std::vector<std::string>{"t", "u"});
     CHECK(s.SweepKeys("t").size() == 4);
-    CHECK(s.Status(runs[0].first) == "ok");
-    CHECK(s.Status(runs[1].first) == "ok");
-    CHECK(s.Status(runs[2].first) == "infeasible");
-    CHECK(s.Status(runs[3].first) == "pending");
+    CHECK(s.Status(runs[0].first) == RunStatus::kOk);
+    CHECK(s.Status(runs[1].first) == RunStatus::kOk);
+    CHECK(s.Status(runs[2].first) == RunStatus::kInfeasible);
+    CHECK(s.Status(runs[3].first) == RunStatus::kPending);
     CHECK(s.Samples(runs[2].first).size() == 3);
     CHECK(Count(s, "SELECT count(*) FROM starts") == 6);
     CHECK(s.Select("PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
