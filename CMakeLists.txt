@@ -63,6 +63,7 @@ target_link_libraries(js_opt PUBLIC js_sim js_search Ceres::ceres)
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)
 include(engine/store/targets.cmake)
+include(engine/validate/targets.cmake)
 
 add_library(js_sched engine/sched/scheduler.cpp)
 target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)

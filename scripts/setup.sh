@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libsqlite3-dev sqlite3 libtbb-dev nlohmann-json3-dev
   doctest-dev libcli11-dev libssl-dev libbenchmark-dev
   libsiconos-numerics-dev           # test-only: reference Lemke solver
+  libmujoco-dev                     # jumpsweep validate: the replay in MuJoCo
   /usr/bin/python3 python3-matplotlib python3-numpy   # figures
 )
 missing=()

@@ -1,0 +1,105 @@
+#include "engine/validate/resimulate.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "engine/sim/simulate_double.h"
+
+namespace jumpsweep::validate {
+
+Resimulation Resimulate(const std::string& scenario, const std::string& kind, const RunSpec& spec,
+                        const std::vector<double>& free) {
+  Resimulation r;
+  r.scenario = scenario;
+  r.kind = kind;
+  r.spec = spec;
+  const RobotModel model = spec.Model();
+  const Trajectory<double> tr = SimulateMotion(model, spec.sim, MakeJointSplines(spec.sim), free);
+  r.ok = tr.ok;
+  r.error = tr.error;
+  r.summary = Summarize(spec, model, tr);
+  return r;
+}
+
+std::vector<Resimulation> StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
+                                        const std::vector<int>& divisors) {
+  std::vector<Resimulation> out;
+  for (int div : divisors) {
+    RunSpec s = spec;
+    s.sim.dt_s = spec.sim.dt_s / div;  // t_f / (h / d) = d N: still an integer
+    out.push_back(Resimulate(div == 1 ? "nominal" : "dt/" + std::to_string(div), "step", s, free));
+  }
+  return out;
+}
+
+double ObservedOrder(double j_h, double j_h2, double j_h4) {
+  const double ratio = (j_h - j_h2) / (j_h2 - j_h4);
+  if (!(ratio > 0) || !std::isfinite(ratio)) return std::numeric_limits<double>::quiet_NaN();
+  return std::log2(ratio);
+}
+
+std::vector<std::pair<std::string, RunSpec>> RobustnessScenarios(const RunSpec& spec,
+                                                                 const RobustnessSettings& rs) {
+  std::vector<std::pair<std::string, RunSpec>> out;
+  const auto percent = [](double f) {
+    std::ostringstream o;
+    o << (f > 0 ? "+" : "") << f * 100 << "%";
+    return o.str();
+  };
+  for (double mu : rs.frictions) {
+    RunSpec s = spec;
+    s.sim.friction = mu;
+    std::ostringstream name;
+    name << "friction=" << mu;
+    out.emplace_back(name.str(), s);
+  }
+  // Each link's mass on its own (MakeRobotModel scales its inertia with it).
+  const std::pair<const char*, double MassSet::*> links[] = {{"trunk", &MassSet::trunk_kg},
+                                                             {"thigh", &MassSet::thigh_kg},
+                                                             {"calf", &MassSet::calf_kg},
+                                                             {"foot", &MassSet::foot_kg}};
+  for (const auto& [name, member] : links) {
+    for (double sign : {+1.0, -1.0}) {
+      RunSpec s = spec;
+      s.masses_name.clear();
+      s.masses.*member *= 1 + sign * rs.mass_fraction;
+      out.emplace_back(std::string("mass.") + name + percent(sign * rs.mass_fraction), s);
+    }
+  }
+  if (spec.robot != Variant::kConventional) {
+    for (double sign : {+1.0, -1.0}) {
+      RunSpec s = spec;
+      s.spring.stiffness_N_per_m *= 1 + sign * rs.stiffness_fraction;
+      out.emplace_back("stiffness" + percent(sign * rs.stiffness_fraction), s);
+    }
+    for (double sign : {+1.0, -1.0}) {
+      RunSpec s = spec;
+      s.activation_angle_deg += sign * rs.activation_angle_deg;
+      s.spring.activation_angle_rad = s.activation_angle_deg * M_PI / 180.0;
+      std::ostringstream name;
+      name << "activation" << (sign > 0 ? "+" : "-") << rs.activation_angle_deg << "deg";
+      out.emplace_back(name.str(), s);
+    }
+  }
+  return out;
+}
+
+WorstCase WorstOf(const std::vector<Resimulation>& robust) {
+  WorstCase w;
+  w.performance_m = std::numeric_limits<double>::infinity();
+  for (const Resimulation& r : robust) {
+    ++w.scenarios;
+    if (!r.ok) ++w.failed;
+    else if (!r.summary.feasibility.feasible) ++w.infeasible;
+    if (r.ok && r.summary.performance < w.performance_m) {
+      w.performance_m = r.summary.performance;
+      w.scenario = r.scenario;
+    }
+  }
+  w.all_feasible = w.infeasible == 0 && w.failed == 0;
+  if (w.scenario.empty()) w.performance_m = std::numeric_limits<double>::quiet_NaN();
+  return w;
+}
+
+}  // namespace jumpsweep::validate
