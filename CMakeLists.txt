@@ -76,11 +76,13 @@ target_link_libraries(js_report PUBLIC js_store)
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
-            engine/cli/motion_print.cpp engine/cli/args.cpp)
+            engine/cli/motion_print.cpp engine/cli/args.cpp
+            engine/cli/validate_command.cpp)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
                            JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
-target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report TBB::tbb)
+target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
+                      js_validation_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
 target_compile_definitions(jumpsweep PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"

@@ -14,5 +14,6 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run);
 void AddRunCommand(CLI::App& app, CommandFn* run);
 void AddDbCommands(CLI::App& app, CommandFn* run);  // status, query, export, sql, merge
 void AddReportCommand(CLI::App& app, CommandFn* run);
+void AddValidateCommand(CLI::App& app, CommandFn* run);  // dt/2, dt/4, robustness, MuJoCo
 
 }  // namespace jumpsweep::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, &run);
   AddDbCommands(app, &run);
   AddReportCommand(app, &run);
+  AddValidateCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

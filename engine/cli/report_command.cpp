@@ -1,5 +1,6 @@
 // jumpsweep report: the paper's Tables III-VIII, engine values beside the paper's.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/report/report.h"
+#include "engine/report/validation_report.h"
 #include "engine/store/store.h"
 
 #ifndef JUMPSWEEP_REPORTS_DIR
@@ -23,6 +25,7 @@ struct ReportArgs {
   std::string format = "md";
   std::string out_dir;
   std::string paper_values = JUMPSWEEP_REPORTS_DIR "/paper_values.json";
+  double drift_threshold = 0.02;  // validation tables: flag relative changes above this
 };
 
 bool Contains(const std::vector<std::string>& names, const std::string& name) {
@@ -37,10 +40,43 @@ nlohmann::json ReadPaperValues(const std::string& path) {
   return j;
 }
 
+// `report validation3` ... (or `validation`: all of them): the rows of
+// `jumpsweep validate` per paper table (engine/report/validation_report.h).
+int RunValidationReport(const ReportArgs& a) {
+  const std::vector<std::string>& names = report::ValidationTableNames();
+  if (a.format != "md" && a.format != "csv") {
+    throw UsageError("validation tables are md or csv, not '" + a.format + "'");
+  }
+  if (!(a.drift_threshold > 0) || !std::isfinite(a.drift_threshold)) {
+    throw UsageError("--drift-threshold must be a positive number (a relative change, 0.02 = 2 %)");
+  }
+  const std::string path = DatabasePath(a.db);
+  if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
+  store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const std::vector<std::string> chosen = a.table == "validation" ? names : std::vector<std::string>{a.table};
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    const std::string text = report::RenderValidationReport(store, chosen[i], a.format, a.drift_threshold);
+    if (a.out_dir.empty()) {
+      std::cout << (i ? "\n" : "") << text;
+      continue;
+    }
+    std::filesystem::create_directories(a.out_dir);
+    const std::filesystem::path file = std::filesystem::path(a.out_dir) / (chosen[i] + "." + a.format);
+    std::ofstream out(file);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+    std::cout << "wrote " << file.string() << "\n";
+  }
+  return kExitOk;
+}
+
 int RunReport(const ReportArgs& a) {
+  if (a.table == "validation" || Contains(report::ValidationTableNames(), a.table)) {
+    return RunValidationReport(a);
+  }
   const std::vector<std::string>& tables = report::TableNames();
   if (a.table != "all" && !Contains(tables, a.table)) {
-    throw UsageError("unknown table '" + a.table + "' (table3 ... table8 or all)");
+    throw UsageError("unknown table '" + a.table + "' (table3 ... table8, all, validation3 ... validation8 or validation)");
   }
   if (!Contains(report::FormatNames(), a.format)) {
     throw UsageError("unknown --format '" + a.format + "' (md, csv or tex)");
@@ -76,11 +112,16 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd =
       app.add_subcommand("report", "The paper's Tables III-VIII: engine values beside the paper's");
-  cmd->add_option("table", args->table, "table3, table4, table5, table6, table7, table8 or all")
+  cmd->add_option("table", args->table,
+                  "table3, table4, table5, table6, table7, table8 or all; validation3, validation4, "
+                  "validation5, validation7, validation8 or validation")
       ->capture_default_str();
   cmd->add_option("--db", args->db, "Database file");
   cmd->add_option("--format", args->format, "md, csv or tex")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Write one file per table (table3.md, ...) into DIR");
+  cmd->add_option("--drift-threshold", args->drift_threshold,
+                  "Validation tables: flag a cell whose value moves by more than this (relative)")
+      ->capture_default_str();
   cmd->add_option("--paper-values", args->paper_values, "The paper's values (JSON)")
       ->capture_default_str();
   cmd->callback([args, run] { *run = [args] { return RunReport(*args); }; });

@@ -118,6 +118,24 @@ std::string MakeMjcf(const RobotModel& model, double friction, double timestep_s
 
 MujocoReplay ReplayInMujoco(const RunSpec& spec, const std::vector<double>& free,
                             const MujocoSettings& settings) {
+  // The explicit servo is stable only below a step set by the smallest
+  // effective joint inertia, which depends on the masses and the posture:
+  // on an instability (MuJoCo's bad-qacc warning) halve the step, at most
+  // kMaxHalvings times.
+  constexpr int kMaxHalvings = 3;
+  MujocoSettings s = settings;
+  MujocoReplay out;
+  for (int i = 0; i <= kMaxHalvings; ++i, s.max_timestep_s /= 2) {
+    out = internal::ReplayOnce(spec, free, s);
+    if (out.ok || out.error.find("bad q") == std::string::npos) break;
+  }
+  return out;
+}
+
+namespace internal {
+
+MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
+                        const MujocoSettings& settings) {
   MujocoReplay out;
   const RobotModel model = spec.Model();
   const SimSettings& sim = spec.sim;
@@ -269,6 +287,8 @@ MujocoReplay ReplayInMujoco(const RunSpec& spec, const std::vector<double>& free
   out.ok = true;
   return out;
 }
+
+}  // namespace internal
 
 ReplayComparison CompareReplay(const RunSpec& spec, const Trajectory<double>& tr,
                                const MotionSummary& summary, const MujocoReplay& replay) {

@@ -90,8 +90,15 @@ struct MujocoReplay {
   double engage_time_s = -1;
 };
 
+// On a MuJoCo instability the step is halved (up to 3 times); timestep_s
+// says which step was used.
 MujocoReplay ReplayInMujoco(const RunSpec& spec, const std::vector<double>& free,
                             const MujocoSettings& settings = {});
+namespace internal {
+// One replay at settings.max_timestep_s.
+MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
+                        const MujocoSettings& settings);
+}  // namespace internal
 
 // The replay against jumpsweep's own simulation of the same motion.
 struct ReplayComparison {

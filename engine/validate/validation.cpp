@@ -75,11 +75,28 @@ RunValidation ValidateMotion(const std::string& key, const RunSpec& spec,
       row.performance_m = c.mujoco_performance_m;
       row.jump_height_m = c.mujoco_jump_height_m;
       row.takeoff_time_s = c.mujoco_takeoff_time_s;
+      // jumpsweep's discretization error in the torques is first order too
+      // (an impact's impulse over one step is a torque ~ 1/h): compare with
+      // jumpsweep at h/4 as well, its torques averaged back onto the h grid.
+      RunSpec fine = spec;
+      fine.sim.dt_s = spec.sim.dt_s / 4;
+      const Trajectory<double> tr4 = SimulateMotion(fine, free);
+      std::array<double, 3> rms4{};
+      const int N = std::min<int>(tr.num_steps, static_cast<int>(mj.tau.size()));
+      for (int k = 0; k < N && tr4.ok; ++k) {
+        for (int j = 0; j < 3; ++j) {
+          double mean = 0;
+          for (int i = 0; i < 4; ++i) mean += tr4.tau[4 * k + i](j) / 4;
+          rms4[j] += (mj.tau[k][j] - mean) * (mj.tau[k][j] - mean) / N;
+        }
+      }
+      for (double& x : rms4) x = std::sqrt(x);
       const MujocoSettings& ms = options.mujoco_settings;
       row.details = {{"jumpsweep_performance_m", c.performance_m},
                      {"jumpsweep_takeoff_time_s", c.takeoff_time_s},
                      {"torque_rms_diff_Nm", c.torque_rms_diff_Nm},
                      {"stance_torque_rms_diff_Nm", c.stance_torque_rms_diff_Nm},
+                     {"torque_rms_diff_h4_Nm", tr4.ok ? json(rms4) : json(nullptr)},
                      {"peak_torque_Nm", c.mujoco_peak_torque_Nm},
                      {"jumpsweep_peak_torque_Nm", c.peak_torque_Nm},
                      {"max_tracking_error_rad", c.max_tracking_error_rad},
