@@ -15,5 +15,6 @@ void AddRunCommand(CLI::App& app, CommandFn* run);
 void AddDbCommands(CLI::App& app, CommandFn* run);  // status, query, export, sql, merge
 void AddReportCommand(CLI::App& app, CommandFn* run);
 void AddKeysCommand(CLI::App& app, CommandFn* run);  // the run-key table
+void AddValidateCommand(CLI::App& app, CommandFn* run);  // dt/2, dt/4, robustness, MuJoCo
 
 }  // namespace jumpsweep::cli

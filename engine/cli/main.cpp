@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   AddDbCommands(app, &run);
   AddReportCommand(app, &run);
   AddKeysCommand(app, &run);
+  AddValidateCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
