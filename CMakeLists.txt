@@ -53,7 +53,8 @@ target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model
                       nlohmann_json::nlohmann_json)
 
 # A run: its keys (one definition each), the resolved RunSpec and its key.
-add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp)
+add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp
+            engine/spec/design.cpp)
 target_link_libraries(js_spec PUBLIC js_sim nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 
 # A run's outcome as plain data (what the store writes and the report reads).

@@ -27,6 +27,7 @@ jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
 jumpsweep_test(sim_test sim/simulate_test.cpp js_search)
 jumpsweep_test(summary_test sim/summary_test.cpp js_spec)
 jumpsweep_test(spec_test spec/run_spec_test.cpp js_spec)
+jumpsweep_test(design_test spec/design_test.cpp js_spec)
 
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)

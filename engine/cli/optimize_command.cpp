@@ -22,6 +22,7 @@ namespace {
 
 struct OptimizeArgs {
   std::vector<std::string> sets;
+  std::vector<std::string> designs;  // KEY=LO:HI
   std::string csv;
   bool json = false;
   int jobs = 0;
@@ -48,7 +49,12 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
     } else {
       std::cout << "jump distance (COM travel in x):         " << s.jump_distance_m << " m\n";
     }
-    PrintMotionSummary(std::cout, spec, s);
+    if (!r.design.empty()) {
+      std::cout << "design (optimized with the motion):";
+      for (const auto& [name, value] : r.design) std::cout << " " << name << " = " << value;
+      std::cout << "\n";
+    }
+    PrintMotionSummary(std::cout, RowSpec(spec, r.starts[r.best_start]), s);
   }
   std::cout << "starts:\n  #  origin  guess                                status      perf_m    cost        iters "
                "termination      time_s\n";
@@ -66,7 +72,9 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
 }
 
 int RunOptimize(const OptimizeArgs& args) {
-  RunSpec spec = ResolveRunSpec(ParseSetArguments(args.sets));
+  nlohmann::json keys = ParseSetArguments(args.sets);
+  for (const std::string& d : args.designs) ApplyDesignArgument(d, &keys);
+  RunSpec spec = ResolveRunSpec(keys);
   spec.solver.print_ceres_report = args.ceres_report;
   const std::string key = RunKey(spec);
   std::optional<store::Store> db;
@@ -120,6 +128,10 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run) {
   auto args = std::make_shared<OptimizeArgs>();
   CLI::App* cmd = app.add_subcommand("optimize", "Run one multi-start optimization");
   cmd->add_option("--set", args->sets, "Run key KEY=VALUE (repeatable)");
+  cmd->add_option("--design", args->designs,
+                  "Design key KEY=LO:HI optimized with the motion (repeatable; the run key "
+                  "'design'): spring.stiffness, spring.activation_angle_deg, spring.r_knee, "
+                  "spring.r_ankle, masses");
   cmd->add_option("--csv", args->csv, "Write the winning trajectory's time series to FILE");
   cmd->add_flag("--json", args->json, "Print the result as one JSON document");
   cmd->add_option("--jobs", args->jobs, "Threads, 1..1024 (default: all cores)")

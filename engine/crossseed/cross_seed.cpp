@@ -12,6 +12,7 @@
 #include <set>
 
 #include "engine/opt/optimizer.h"
+#include "engine/spec/design.h"
 #include "engine/spec/run_motion.h"
 #include "engine/search/motion_score.h"
 #include "engine/sim/simulate_double.h"
@@ -23,9 +24,12 @@ namespace {
 double ValueOf(const store::Winner& w) { return w.performance ? *w.performance : -INFINITY; }
 
 // One run's pass: replays, polishes, and the better winner if any.
+// `specs`: every run of the sweep by key (a co-design run replays a donor's
+// motion at the donor's own design values, clamped into its bounds).
 store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& self,
                                     const std::vector<const store::Winner*>& donors, int pass,
-                                    const CrossSeedOptions& opt) {
+                                    const CrossSeedOptions& opt,
+                                    const std::map<std::string, const RunSpec*>& specs) {
   const auto t0 = std::chrono::steady_clock::now();
   store::CrossSeedRecord rec;
   rec.run_key = run.key;
@@ -37,14 +41,23 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   struct Replay {
     const store::Winner* donor;
     search::MotionScore score;
+    std::vector<double> design;  // co-design: where the replay sits
+  };
+  const auto donor_design = [&](const store::Winner* d) {
+    if (spec.design.empty()) return std::vector<double>{};
+    const auto it = specs.find(d->key);
+    return it == specs.end() ? NominalDesign(spec) : DesignOfDonor(spec, *it->second);
   };
   std::vector<Replay> feasible;
   for (const store::Winner* d : donors) {
     if (d->free_points.size() != static_cast<size_t>(3 * spec.sim.layout.num_free)) continue;
     if (d->free_points == self.free_points) continue;
     ++rec.replays;
-    const search::MotionScore s = search::ScoreMotion(ctx, d->free_points);
-    if (s.feasible) feasible.push_back({d, s});
+    std::vector<double> x = d->free_points;
+    const std::vector<double> design = donor_design(d);
+    for (size_t i = 0; i < design.size(); ++i) x.push_back(ToSearchUnits(ctx.design[i], design[i]));
+    const search::MotionScore s = search::ScoreMotion(ctx, x);
+    if (s.feasible) feasible.push_back({d, s, design});
   }
   rec.feasible_replays = static_cast<int>(feasible.size());
   // Best first; ties by donor order (sweep order): deterministic.
@@ -54,14 +67,15 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   std::vector<StartResult> rows;
   for (size_t i = 0; i < feasible.size() && static_cast<int>(i) < opt.polish; ++i) {
     const store::Winner* d = feasible[i].donor;
-    StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()));
+    StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()),
+                                         feasible[i].design);
     replay.origin = "cross-seed";
     replay.guess = "replay of " + d->key.substr(0, 12);
     replay.donor_key = d->key;
     replay.pass = pass;
     rows.push_back(replay);
     StartResult polished = PolishCandidate(spec, d->free_points, static_cast<int>(rows.size()),
-                                           "replay of " + d->key.substr(0, 12));
+                                           "replay of " + d->key.substr(0, 12), feasible[i].design);
     polished.origin = "cross-seed";
     polished.donor_key = d->key;
     polished.pass = pass;
@@ -82,9 +96,11 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     r.status = RunStatus::kOk;
     r.best_start = best;
     r.free_points = rows[best].free_points;
+    r.design = rows[best].design;
     r.objective = rows[best].final_cost;
-    const Trajectory<double> tr = SimulateMotion(spec, r.free_points);
-    r.summary = Summarize(spec, spec.Model(), tr);
+    const RunSpec winner = RowSpec(spec, rows[best]);
+    const Trajectory<double> tr = SimulateMotion(winner, r.free_points);
+    r.summary = Summarize(winner, winner.Model(), tr);
     r.samples = TimeSeriesRows(tr);
     r.starts = std::move(rows);
   }
@@ -100,7 +116,8 @@ std::string GroupKey(const nlohmann::json& canonical) {
     const std::string& k = it.key();
     const bool search_only = k == "robot" || k == "starts" || k == "seed" || k == "spline.free_points" ||
                              k.rfind("spring.", 0) == 0 || k.rfind("weights.", 0) == 0 ||
-                             k.rfind("solver.", 0) == 0 || k.rfind("search.", 0) == 0;
+                             k.rfind("solver.", 0) == 0 || k.rfind("search.", 0) == 0 ||
+                             k == "design";
     if (search_only) j.erase(k);
   }
   return j.dump();
@@ -124,7 +141,8 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
     return rep;
   }
   std::map<std::string, const SweepRun*> run_of;
-  for (const SweepRun& r : runs) run_of[r.key] = &r;
+  std::map<std::string, const RunSpec*> spec_of;
+  for (const SweepRun& r : runs) run_of[r.key] = &r, spec_of[r.key] = &r.spec;
   const int jobs = std::max(opt.jobs, 1);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
   tbb::task_arena arena(jobs);
@@ -164,7 +182,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
           for (const store::Winner* d : group.at(GroupKey(run.canonical))) {
             if (d->key != self.key) donors.push_back(d);
           }
-          rec = CrossSeedRun(run, self, donors, pass, opt);
+          rec = CrossSeedRun(run, self, donors, pass, opt, spec_of);
         }
         rec.sweep = sweep;
         std::lock_guard<std::mutex> lock(db_mutex);

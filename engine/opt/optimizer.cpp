@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "engine/opt/jump_cost.h"
+#include "engine/spec/design.h"
 #include "engine/spec/run_motion.h"
 #include "engine/search/global_search.h"
 #include "engine/search/initial_guess.h"
@@ -201,28 +202,44 @@ StartResult OptimizeStart(const RunSpec& spec, int index) {
 }
 
 StartResult PolishCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
-                            const std::string& what) {
+                            const std::string& what, const std::vector<double>& design) {
   StartResult s;
   s.index = index;
   s.origin = "polish";
   s.guess = "polish of " + what;
+  if (!spec.design.empty()) {
+    const RunSpec designed = DesignedSpec(spec, design.empty() ? NominalDesign(spec) : design);
+    StartResult p = LocalSolve(designed, x, std::move(s), 1);
+    p.design = DesignValues(spec, designed);
+    return p;
+  }
   // One stage: the candidate is already near feasible; a relaxed first
   // stage would walk it away from the limits it rides.
   return LocalSolve(spec, x, std::move(s), 1);
 }
 
-StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index) {
+StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
+                            const std::vector<double>& design) {
   StartResult s;
   s.index = index;
   s.free_points = x;
   try {
-    const RobotModel model = spec.Model();
-    JudgeFinalPoint(spec, model, MakeJointSplines(spec.sim), &s);
+    const RunSpec designed =
+        spec.design.empty() ? spec
+                            : DesignedSpec(spec, design.empty() ? NominalDesign(spec) : design);
+    if (!spec.design.empty()) s.design = DesignValues(spec, designed);
+    const RobotModel model = designed.Model();
+    JudgeFinalPoint(designed, model, MakeJointSplines(designed.sim), &s);
   } catch (const std::exception& e) {
     s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
   }
   return s;
+}
+
+RunSpec RowSpec(const RunSpec& spec, const StartResult& row) {
+  if (spec.design.empty()) return spec;
+  return row.design.empty() ? DesignedSpec(spec, NominalDesign(spec)) : ApplyDesignValues(spec, row.design);
 }
 
 RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
@@ -255,10 +272,12 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
   }
   const StartResult& best = r.starts[r.best_start];
   r.free_points = best.free_points;
+  r.design = best.design;
   r.objective = best.final_cost;
-  const RobotModel model = spec.Model();
-  const Trajectory<double> tr = SimulateMotion(spec, best.free_points);
-  r.summary = Summarize(spec, model, tr);
+  const RunSpec winner = RowSpec(spec, best);
+  const RobotModel model = winner.Model();
+  const Trajectory<double> tr = SimulateMotion(winner, best.free_points);
+  r.summary = Summarize(winner, model, tr);
   r.samples = TimeSeriesRows(tr);
   return r;
 }
@@ -288,8 +307,16 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
       s.iterations = r.generations;
       s.termination = r.stop;
       s.wall_time_s = r.wall_time_s;
-      s.free_points = r.best.x;
-      JudgeFinalPoint(spec, context.model, context.splines, &s);
+      if (spec.design.empty()) {
+        s.free_points = r.best.x;
+        JudgeFinalPoint(spec, context.model, context.splines, &s);
+      } else {  // judged at the candidate's own design
+        const search::SplitPoint p = search::Split(context, r.best.x);
+        const RunSpec designed = DesignedSpec(spec, p.design);
+        s.free_points = p.motion;
+        s.design = DesignValues(spec, designed);
+        JudgeFinalPoint(designed, designed.Model(), context.splines, &s);
+      }
       starts.push_back(std::move(s));
     }
   }
@@ -297,16 +324,23 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   // all independent, in parallel.
   const int first_local = static_cast<int>(starts.size());
   std::vector<std::function<StartResult(int)>> jobs;
+  // Co-design: the local starts sit at the nominal design.
+  const RunSpec local = spec.design.empty() ? spec : DesignedSpec(spec, NominalDesign(spec));
   for (int i = 0; i < spec.starts; ++i) {
-    jobs.push_back([&spec, i](int index) {
-      StartResult s = OptimizeStart(spec, i);
+    jobs.push_back([&spec, &local, i](int index) {
+      StartResult s = OptimizeStart(local, i);
       s.index = index;
+      if (!spec.design.empty()) s.design = DesignValues(spec, local);
       return s;
     });
   }
+  const search::ScoreContext split_context(spec);
   for (const search::RestartRecord* r : search::DistinctBest(global, spec.search.polish)) {
-    jobs.push_back([&spec, r](int index) {  // global rows are 0.. in restart order
-      return PolishCandidate(spec, r->best.x, index, "start " + std::to_string(r->restart));
+    jobs.push_back([&spec, &split_context, r](int index) {  // global rows are 0.. in restart order
+      const std::string what = "start " + std::to_string(r->restart);
+      if (spec.design.empty()) return PolishCandidate(spec, r->best.x, index, what);
+      const search::SplitPoint p = search::Split(split_context, r->best.x);
+      return PolishCandidate(spec, p.motion, index, what, p.design);
     });
   }
   starts.resize(first_local + jobs.size());

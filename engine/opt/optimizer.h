@@ -41,12 +41,21 @@ StartResult OptimizeStart(const RunSpec& spec, int index);
 // double simulation; `s` carries the row's index, origin and guess.
 StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s, int stages);
 
-// LM polish (one stage) of a global-stage candidate.
+// LM polish (one stage) of a global-stage candidate. Co-design: the motion
+// is polished at the design values `design` (default: the spec's nominal
+// design), which LM holds fixed: Jets do not run through the model's
+// parameters, and the engagement angle moves an event (a switch).
 StartResult PolishCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
-                            const std::string& what);
+                            const std::string& what, const std::vector<double>& design = {});
 
-// x (clamped free points) simulated and judged as is, no optimization.
-StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index);
+// x (clamped free points) simulated and judged as is, no optimization (at
+// `design`, default the nominal design, for a co-design run).
+StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, int index,
+                            const std::vector<double>& design = {});
+
+// The plain run a row was judged as: the spec at the row's design values
+// (the spec itself when it has no design).
+RunSpec RowSpec(const RunSpec& spec, const StartResult& row);
 
 // Picks the winner among `starts` and fills the run's summary and samples.
 RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts);

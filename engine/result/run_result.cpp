@@ -38,6 +38,13 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r) {
   };
 }
 
+nlohmann::json DesignJson(const std::vector<std::pair<std::string, double>>& design) {
+  if (design.empty()) return nullptr;
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : design) j[name] = value;
+  return j;
+}
+
 nlohmann::json StartToJson(const StartResult& s) {
   return {{"index", s.index},
           {"origin", s.origin},
@@ -59,7 +66,8 @@ nlohmann::json StartToJson(const StartResult& s) {
           {"message", s.message},
           {"wall_time_s", s.wall_time_s},
           {"lcp_fallbacks", s.lcp_fallbacks},
-          {"free_points", s.free_points}};
+          {"free_points", s.free_points},
+          {"design", DesignJson(s.design)}};
 }
 
 nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
@@ -79,6 +87,7 @@ nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
   j["starts"] = nlohmann::json::array();
   for (const auto& s : r.starts) j["starts"].push_back(StartToJson(s));
   j["free_points"] = r.free_points;
+  j["design"] = DesignJson(r.design);
   j["wall_time_s"] = r.wall_time_s;
   return j;
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/result/status.h"
@@ -39,6 +40,9 @@ struct StartResult {
   std::string message;          // Ceres' message
   double wall_time_s = 0;
   std::vector<double> free_points;  // final control points, 3 x num_free
+  // Co-design: the design values this row's motion was judged with (the
+  // keys' units; masses.* realized, kg). Empty when the run has no design.
+  std::vector<std::pair<std::string, double>> design;
   int lcp_fallbacks = 0;
 };
 
@@ -49,6 +53,7 @@ struct RunResult {
   MotionSummary summary;        // of best_start's final trajectory
   double objective = 0;         // best start's final cost
   std::vector<double> free_points;
+  std::vector<std::pair<std::string, double>> design;  // the winner's design values (co-design)
   std::vector<StartResult> starts;
   std::vector<std::vector<double>> samples;  // TimeSeriesRows of the best start
   double wall_time_s = 0;
@@ -60,6 +65,9 @@ struct RunResult {
 // The scalars of a result by name (the results table's columns and
 // `optimize --json` keys); NaN where not applicable.
 std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r);
+
+// {coordinate: value}, or null when `design` is empty (a run without design keys).
+nlohmann::json DesignJson(const std::vector<std::pair<std::string, double>>& design);
 
 nlohmann::json StartToJson(const StartResult& s);
 nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec);

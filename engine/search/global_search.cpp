@@ -33,7 +33,8 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
   GlobalSearchResult result;
   const SearchSettings& g = spec.search;
   const SplineLayout& layout = spec.sim.layout;
-  const int F = layout.num_free, n = 3 * F;
+  const int F = layout.num_free, n = 3 * F + static_cast<int>(ctx.design.size());
+  const std::vector<double> nominal = NominalDesign(spec);
   result.best.score.fitness = INFINITY;
   const auto start = std::chrono::steady_clock::now();
   double best_feasible = -INFINITY;
@@ -57,16 +58,20 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
                                           : InitialGuess::kLinear;
       rec.start = InitialGuessName(guess);
       const auto x0 = MakeInitialGuess(guess, layout, spec.sim.q_start, spec.sim.q_final);
-      for (int i = 0; i < n; ++i) mean(i) = x0[i];
+      for (int i = 0; i < 3 * F; ++i) mean(i) = x0[i];
+      for (size_t d = 0; d < nominal.size(); ++d) {
+        mean(3 * F + d) = ToSearchUnits(ctx.design[d], nominal[d]);
+      }
     } else {
       rec.start = "uniform";
       Rng rng(rseed ^ 0x5851F42D4C957F2Dull);
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < 3 * F; ++i) {
         const int j = i / F;
-        const double lo = std::max(std::min(spec.sim.q_start[j], spec.sim.q_final[j]) - g.sigma0, ctx.lower[j]);
-        const double hi = std::min(std::max(spec.sim.q_start[j], spec.sim.q_final[j]) + g.sigma0, ctx.upper[j]);
+        const double lo = std::max(std::min(spec.sim.q_start[j], spec.sim.q_final[j]) - g.sigma0, ctx.lower[i]);
+        const double hi = std::min(std::max(spec.sim.q_start[j], spec.sim.q_final[j]) + g.sigma0, ctx.upper[i]);
         mean(i) = lo + (hi - lo) * rng.Uniform();
       }
+      for (int i = 3 * F; i < n; ++i) mean(i) = kDesignSpan * rng.Uniform();
     }
     CmaesOptions opt;
     const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));

@@ -15,13 +15,33 @@ ScoreContext::ScoreContext(const RunSpec& spec)
       splines(MakeJointSplines(spec.sim)),
       limits(LimitsOf(spec)),
       penalty(spec.search.penalty),
-      lower(kJointLower),
-      upper(kJointUpper) {}
+      spec(spec),
+      design(DesignCoordinates(spec)),
+      num_motion(3 * spec.sim.layout.num_free) {
+  const int F = spec.sim.layout.num_free;
+  for (int i = 0; i < num_motion; ++i) {
+    lower.push_back(kJointLower[i / F]);
+    upper.push_back(kJointUpper[i / F]);
+  }
+  for (size_t d = 0; d < design.size(); ++d) {
+    lower.push_back(0.0);
+    upper.push_back(kDesignSpan);
+  }
+}
 
 std::vector<double> ClampToLimits(const ScoreContext& c, std::vector<double> x) {
-  const int F = c.sim.layout.num_free;
-  for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], c.lower[i / F], c.upper[i / F]);
+  for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], c.lower[i], c.upper[i]);
   return x;
+}
+
+SplitPoint Split(const ScoreContext& c, const std::vector<double>& x) {
+  const std::vector<double> clamped = ClampToLimits(c, x);
+  SplitPoint p;
+  p.motion.assign(clamped.begin(), clamped.begin() + c.num_motion);
+  for (size_t d = 0; d < c.design.size(); ++d) {
+    p.design.push_back(FromSearchUnits(c.design[d], clamped[c.num_motion + d]));
+  }
+  return p;
 }
 
 MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
@@ -29,14 +49,25 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
   thread_local std::vector<double> clamped;
   thread_local Trajectory<double> tr;
   clamped.assign(x.begin(), x.end());
-  const int F = c.sim.layout.num_free;
   double box = 0;
   for (size_t i = 0; i < x.size(); ++i) {
-    clamped[i] = std::clamp(x[i], c.lower[i / F], c.upper[i / F]);
+    clamped[i] = std::clamp(x[i], c.lower[i], c.upper[i]);
     box += std::abs(x[i] - clamped[i]);
   }
-  Simulate<double>(c.model, c.sim, c.splines, clamped.data(), &tr);
-  const MotionSummary s = Summarize(c.limits, c.model, tr, /*describe=*/false);
+  MotionSummary s;
+  if (c.design.empty()) {
+    Simulate<double>(c.model, c.sim, c.splines, clamped.data(), &tr);
+    s = Summarize(c.limits, c.model, tr, /*describe=*/false);
+  } else {
+    // The design's own model (its spring, its masses); the motion is the same.
+    std::vector<double> values(c.design.size());
+    for (size_t d = 0; d < values.size(); ++d) {
+      values[d] = FromSearchUnits(c.design[d], clamped[c.num_motion + d]);
+    }
+    const RobotModel model = DesignedSpec(c.spec, values).Model();
+    Simulate<double>(model, c.sim, c.splines, clamped.data(), &tr);
+    s = Summarize(c.limits, model, tr, /*describe=*/false);
+  }
   MotionScore m;
   m.feasible = s.feasibility.feasible;
   m.performance = s.performance;

@@ -9,7 +9,11 @@
 // where `violation` is the graded §7 violation of Summarize() (0 iff
 // feasible) and box = sum_i |x_i - clamp(x_i)| (rad) the distance of the
 // point outside the joint limits (the motion simulated is always that of
-// the clamped point). Lower is better. With search.penalty = 0 (strict
+// the clamped point). Lower is better.
+//
+// Co-design (engine/spec/design.h): x = [3 x num_free control points (rad),
+// then one coordinate per design value in normalized units [0, kDesignSpan]];
+// each evaluation simulates the model of the spec at those values. With search.penalty = 0 (strict
 // feasibility first), |J_perf| < kInfeasibleOffset, so every feasible motion
 // ranks ahead of every infeasible one. A penalty > 0 (m per unit of graded
 // violation) lets the population straddle the constraint boundary, where
@@ -19,6 +23,7 @@
 
 #include <vector>
 
+#include "engine/spec/design.h"
 #include "engine/spec/run_spec.h"
 #include "engine/sim/summary.h"
 #include "engine/spline/joint_splines.h"
@@ -42,8 +47,21 @@ struct ScoreContext {
   JointSplines splines;
   FeasibilityLimits limits;
   double penalty = 0;  // search.penalty
-  std::array<double, 3> lower, upper;  // joint limits on the free points, rad
+  // Per coordinate: the joint limits on the free points (rad), then
+  // [0, kDesignSpan] for each design coordinate.
+  std::vector<double> lower, upper;
+  RunSpec spec;                           // co-design: the spec each evaluation designs
+  std::vector<DesignCoordinate> design;   // empty: the model above is the only one
+  int num_motion = 0;                     // 3 x num_free
 };
+
+// A search point split into its motion (clamped control points, rad) and
+// its design values (in the keys' units).
+struct SplitPoint {
+  std::vector<double> motion;
+  std::vector<double> design;
+};
+SplitPoint Split(const ScoreContext& context, const std::vector<double>& x);
 
 // Simulates clamp(x) in double precision and ranks it. Thread-safe.
 MotionScore ScoreMotion(const ScoreContext& context, const std::vector<double>& x);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "engine/common/check.h"
+#include "engine/spec/design.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
@@ -233,6 +234,25 @@ std::vector<RunKeyDef> MakeTable() {
                      "ranking: m of fitness per unit of graded violation (0: feasible first)",
                      [](auto& s) -> auto& { return s.search.penalty; }));
 
+  RunKeyDef design;
+  design.name = "design", design.type = KeyType::kDesign;
+  design.doc = "co-design: {key: [lo, hi]} optimized with the motion; keys spring.stiffness, "
+               "spring.activation_angle_deg, spring.r_knee, spring.r_ankle, masses (4 links, total "
+               "fixed)";
+  design.omit_when_default = true;
+  design.get = [](const RunSpec& s) {
+    json j = json::object();
+    for (const DesignBound& d : s.design) j[d.key] = json::array({d.lo, d.hi});
+    return j;
+  };
+  design.set = [](const json& v, RunSpec* s) {
+    s->design.clear();
+    for (auto it = v.begin(); it != v.end(); ++it) {  // sorted by key: one order per design
+      s->design.push_back({it.key(), (*it)[0].get<double>(), (*it)[1].get<double>()});
+    }
+  };
+  t.push_back(design);
+
   // Defaults: the struct's own, read back through the getters.
   const RunSpec defaults;
   for (RunKeyDef& d : t) d.default_value = d.default_doc.empty() ? d.get(defaults) : json(nullptr);
@@ -333,6 +353,46 @@ void CheckFreePoints(const json& v, const std::string& key, std::vector<SpecIssu
   }
 }
 
+// {key: [lo, hi]}: design keys only, lo < hi, both inside the key's own range.
+void CheckDesign(const json& v, const std::string& key, std::vector<SpecIssue>* issues) {
+  if (!v.is_object()) {
+    issues->push_back({key, "must be an object {design key: [lo, hi]}"});
+    return;
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const std::string sub = key + "." + it.key();
+    const auto& names = DesignKeyNames();
+    if (std::find(names.begin(), names.end(), it.key()) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      issues->push_back({sub, "not a design key (design keys: " + list + ")"});
+      continue;
+    }
+    const json& b = *it;
+    if (!b.is_array() || b.size() != 2 || !b[0].is_number() || !b[1].is_number() ||
+        b[0].is_boolean() || b[1].is_boolean() || !std::isfinite(b[0].get<double>()) ||
+        !std::isfinite(b[1].get<double>())) {
+      issues->push_back({sub, "must be [lo, hi], two finite numbers, got " + Describe(b)});
+      continue;
+    }
+    const double lo = b[0].get<double>(), hi = b[1].get<double>();
+    if (!(lo < hi)) {
+      issues->push_back({sub, "needs lo < hi, got " + Describe(b)});
+      continue;
+    }
+    RunKeyDef range;  // the masses' range: a link mass > 0 and <= 1000 kg
+    range.min = 0.0, range.max = 1000.0, range.min_exclusive = true;
+    const RunKeyDef* k = it.key() == "masses" ? &range : FindRunKey(it.key());
+    for (const double x : {lo, hi}) {
+      if (x < k->min || (k->min_exclusive && x == k->min) || x > k->max) {
+        std::ostringstream os;
+        os << "bound " << x << " is outside the key's range (must be " << RangeText(*k) << ")";
+        issues->push_back({sub, os.str()});
+      }
+    }
+  }
+}
+
 void CheckValue(const RunKeyDef& k, const json& v, const std::string& key,
                 std::vector<SpecIssue>* issues) {
   if (v.is_null() && k.default_value.is_null()) return;  // "use the default"
@@ -366,6 +426,9 @@ void CheckValue(const RunKeyDef& k, const json& v, const std::string& key,
     case KeyType::kFreePoints:
       CheckFreePoints(v, key, issues);
       break;
+    case KeyType::kDesign:
+      CheckDesign(v, key, issues);
+      break;
   }
 }
 
@@ -377,6 +440,7 @@ const char* TypeName(KeyType t) {
     case KeyType::kJoints: return "joints";
     case KeyType::kFreePoints: return "control points";
     case KeyType::kMasses: return "masses";
+    case KeyType::kDesign: return "design";
   }
   return "";
 }

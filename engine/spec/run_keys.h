@@ -29,6 +29,7 @@ enum class KeyType {
   kJoints,      // [hip, knee, ankle] within the joint limits, rad
   kFreePoints,  // null, or 3 x spline.free numbers within the joint limits, rad
   kMasses,      // a mass-set name or {trunk, thigh, calf, foot} in kg
+  kDesign,      // {design key: [lo, hi]} (engine/spec/design.h)
 };
 
 struct RunKeyDef {
@@ -43,6 +44,9 @@ struct RunKeyDef {
   // another key, where it is null and `default_doc` says how it is chosen.
   nlohmann::json default_value;
   std::string default_doc;
+  // Left out of the canonical JSON while at its default, so that a key added
+  // later, off by default, leaves every earlier run key unchanged.
+  bool omit_when_default = false;
   // The key's value in a resolved RunSpec (canonical: what the run key hashes).
   std::function<nlohmann::json(const RunSpec&)> get;
   // Writes an already validated value. Setters run in table order, so a

@@ -73,6 +73,14 @@ RunSpec ResolveRunSpec(const json& given) {
       }
     }
   }
+  for (const DesignBound& d : s.design) {
+    if (d.key != "masses" && s.robot == Variant::kConventional) {
+      issues.push_back({"design", "'" + d.key + "' is a spring key, and robot = conventional has no spring"});
+    }
+  }
+  if (!s.design.empty() && s.search.evaluations == 0) {
+    issues.push_back({"design", "design keys are searched by the global stage: search.evaluations must be > 0"});
+  }
   if (s.starts == 0 && s.search.evaluations == 0 && !s.free_points) {
     issues.push_back({"starts", "with search.evaluations = 0 at least one start is needed"});
   }
@@ -82,7 +90,11 @@ RunSpec ResolveRunSpec(const json& given) {
 
 json CanonicalJson(const RunSpec& s) {
   json j = json::object();
-  for (const RunKeyDef& k : RunKeyDefs()) j[k.name] = k.get(s);
+  for (const RunKeyDef& k : RunKeyDefs()) {
+    json v = k.get(s);
+    if (k.omit_when_default && v == k.default_value) continue;
+    j[k.name] = std::move(v);
+  }
   CanonicalZeros(&j);
   return j;
 }
@@ -97,6 +109,21 @@ std::string RunKey(const RunSpec& spec) {
     os << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
   }
   return os.str();
+}
+
+void ApplyDesignArgument(const std::string& arg, json* keys) {
+  const size_t eq = arg.find('='), colon = arg.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos) {
+    throw SpecError("--design " + arg, "expected KEY=LO:HI, e.g. spring.stiffness=1000:30000");
+  }
+  const std::string key = arg.substr(0, eq);
+  json bounds = json::array();
+  for (const std::string& text : {arg.substr(eq + 1, colon - eq - 1), arg.substr(colon + 1)}) {
+    json x = json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!x.is_number()) throw SpecError("design." + key, "bound '" + text + "' is not a number");
+    bounds.push_back(x);
+  }
+  (*keys)["design"][key] = bounds;
 }
 
 void ApplySetArgument(const std::string& arg, json* keys) {

@@ -34,6 +34,12 @@ namespace jumpsweep {
 // Bump when a change alters stored results: it is part of every run key.
 inline constexpr const char* kModelVersion = "2";
 
+// A design key freed within [lo, hi] (engine/spec/design.h).
+struct DesignBound {
+  std::string key;
+  double lo = 0, hi = 0;
+};
+
 struct RunSpec {
   Task task = Task::kVertical;
   Variant robot = Variant::kBiarticular;
@@ -53,6 +59,7 @@ struct RunSpec {
   Weights weights;
   SolverSettings solver;
   SearchSettings search;
+  std::vector<DesignBound> design;    // co-design: keys optimized with the motion (empty: none)
 
   RobotModel Model() const { return MakeRobotModel(masses, robot, spring); }
 };
@@ -69,6 +76,9 @@ std::string RunKey(const RunSpec& spec);
 // Parses "KEY=VALUE" from the command line into keys[KEY]. VALUE is read as
 // JSON when it parses (numbers, arrays, true/false), else as a string.
 void ApplySetArgument(const std::string& arg, nlohmann::json* keys);
+
+// Parses "KEY=LO:HI" (optimize --design) into keys["design"][KEY] = [LO, HI].
+void ApplyDesignArgument(const std::string& arg, nlohmann::json* keys);
 
 // The §7 rules of this run (its limits.* keys and its task).
 FeasibilityLimits LimitsOf(const RunSpec& spec);

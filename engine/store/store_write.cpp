@@ -29,6 +29,7 @@ std::vector<std::string> ResultColumnNames() {
   names.push_back("min_clearance_point");
   names.push_back("flights_json");
   names.push_back("best_origin");
+  names.push_back("design_json");
   return names;
 }
 
@@ -50,8 +51,8 @@ class ResultWriter {
                       "INSERT INTO starts (run_key, idx, guess, status, error, initial_cost, "
                       "final_cost, performance_m, jump_height_m, jump_distance_m, feasible, "
                       "iterations, termination, message, wall_time_s, lcp_fallbacks, "
-                      "free_points_json, origin, evaluations, donor_key, pass, violation) VALUES (" +
-                          Placeholders(22) + ")"),
+                      "free_points_json, origin, evaluations, donor_key, pass, violation, design_json) "
+                      "VALUES (" + Placeholders(23) + ")"),
         insert_sample_(db, "INSERT INTO samples (run_key, k, " + ColumnList(TimeSeriesColumns()) +
                                ") VALUES (" + Placeholders(TimeSeriesColumns().size() + 2) + ")") {}
 
@@ -128,6 +129,7 @@ class ResultWriter {
       origin = r.starts[r.best_start].origin;
     }
     insert_result_.BindTextOrNull(i++, origin);
+    insert_result_.BindTextOrNull(i++, r.design.empty() ? "" : DesignJson(r.design).dump());
     insert_result_.Run();
   }
 
@@ -140,7 +142,8 @@ class ResultWriter {
     st.Bind(12, s.iterations).Bind(13, s.termination).Bind(14, s.message);
     st.Bind(15, s.wall_time_s).Bind(16, s.lcp_fallbacks);
     st.Bind(17, nlohmann::json(s.free_points).dump()).Bind(18, s.origin).Bind(19, s.evaluations);
-    st.BindTextOrNull(20, s.donor_key).Bind(21, s.pass).Bind(22, s.violation).Run();
+    st.BindTextOrNull(20, s.donor_key).Bind(21, s.pass).Bind(22, s.violation);
+    st.BindTextOrNull(23, s.design.empty() ? "" : DesignJson(s.design).dump()).Run();
   }
 
   Database& db_;

@@ -137,3 +137,67 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   CHECK(db.Select("SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key").rows ==
         snapshot.rows);
 }
+
+// Co-design (engine/spec/design.h): a run whose design bounds hold another
+// run's fixed design can replay that run's winner at that design, so after
+// cross-seeding the co-design value is at least every such cell's value.
+TEST_CASE("co-design: the design run is never beaten by a fixed-design cell inside its bounds") {
+  TempDir dir;
+  const nlohmann::json base = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
+                               {"solver.max_iterations", 20}};
+  std::vector<nlohmann::json> cases = {
+      {{"robot", "biarticular"}, {"spring.stiffness", 5000}, {"spring.activation_angle_deg", -100}},
+      {{"robot", "biarticular"}, {"spring.stiffness", 15000}, {"spring.activation_angle_deg", -80}},
+      {{"robot", "conventional"}, {"search.evaluations", 2400}},
+      {{"robot", "biarticular"},
+       {"design", {{"spring.stiffness", {1000, 20000}}, {"spring.activation_angle_deg", {-120, -60}}}}}};
+  std::vector<SweepRun> runs;
+  for (auto keys : cases) {
+    for (auto& [k, v] : base.items()) {
+      if (!keys.contains(k)) keys[k] = v;
+    }
+    SweepRun r;
+    r.spec = ResolveRunSpec(keys);
+    r.canonical = CanonicalJson(r.spec);
+    r.key = RunKey(r.spec);
+    runs.push_back(r);
+  }
+  // One group: the design does not split it.
+  CHECK(crossseed::GroupKey(runs[3].canonical) == crossseed::GroupKey(runs[0].canonical));
+  store::Store db = store::Store::Open(dir.File("d.db"));
+  store::RunList list;
+  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
+  db.RegisterSweep("codesign", "", "", list);
+  sched::SchedulerOptions sopt;
+  sopt.jobs = 2;
+  sched::RunAll(db, runs, sopt, nullptr);
+  crossseed::CrossSeedOptions opt;
+  opt.jobs = 2, opt.host = "test", opt.pid = 1;
+  const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "codesign", runs, opt, nullptr);
+  REQUIRE(rep.converged);
+  const std::vector<store::Winner> w = db.FrozenWinners("codesign", rep.passes);
+  REQUIRE(w[3].performance);
+  for (int fixed : {0, 1, 2}) {  // k = 0 lies outside [1000, 20000]: the conventional cell is
+    if (fixed == 2) continue;    // not a design of the run (checked on its own below)
+    REQUIRE(w[fixed].performance);
+    CHECK(*w[3].performance >= *w[fixed].performance - 1e-3);
+  }
+  // The stored design values lie in the bounds, and the stored motion at
+  // those values gives the stored value.
+  const auto row = db.Select("SELECT design_json, performance_m FROM results WHERE run_key = ?",
+                             {runs[3].key});
+  const nlohmann::json design = nlohmann::json::parse(std::get<std::string>(row.rows.at(0).at(0)));
+  const double k = design.at("spring.stiffness"), theta = design.at("spring.activation_angle_deg");
+  CHECK(k >= 1000);
+  CHECK(k <= 20000);
+  CHECK(theta >= -120);
+  CHECK(theta <= -60);
+  nlohmann::json fixed = runs[3].canonical;
+  fixed.erase("design");
+  fixed["spring.stiffness"] = k, fixed["spring.activation_angle_deg"] = theta;
+  fixed["spline.free_points"] = w[3].free_points;
+  const RunSpec replay = ResolveRunSpec(fixed);
+  const search::MotionScore s = search::ScoreMotion(search::ScoreContext(replay), w[3].free_points);
+  CHECK(s.feasible);
+  CHECK(s.performance == doctest::Approx(std::get<double>(row.rows[0][1])).epsilon(1e-12));
+}

@@ -132,6 +132,8 @@ json OtherValue(const RunKeyDef& k, const json& v) {
       return v == json("paper") ? json("III") : json("paper");
     case KeyType::kFreePoints:
       return json(std::vector<double>(15, -0.5));  // 3 x spline.free (default 5)
+    case KeyType::kDesign:
+      return json{{"spring.stiffness", {1000.0, 30000.0}}};
   }
   return nullptr;
 }
@@ -144,12 +146,14 @@ TEST_CASE("every run key takes part in the run key, and round-trips") {
   for (const RunKeyDef& k : RunKeyDefs()) {
     CAPTURE(k.name);
     // The canonical JSON holds every key, and the default is the struct's own.
-    REQUIRE(canonical.contains(k.name));
-    if (!k.default_value.is_null()) CHECK(canonical[k.name] == k.default_value);
-    const json other = OtherValue(k, canonical[k.name]);
+    // (a key off by default stays out of it while off: earlier keys are unchanged).
+    REQUIRE(canonical.contains(k.name) != k.omit_when_default);
+    const json current = k.omit_when_default ? k.default_value : canonical[k.name];
+    if (!k.default_value.is_null()) CHECK(current == k.default_value);
+    const json other = OtherValue(k, current);
     REQUIRE_FALSE(other.is_null());
     const RunSpec changed = ResolveRunSpec({{k.name, other}});
-    CHECK(CanonicalJson(changed)[k.name] != canonical[k.name]);
+    CHECK(CanonicalJson(changed)[k.name] != current);
     CHECK(seen.insert(RunKey(changed)).second);  // a new key, for every run key
     // The canonical JSON reads back to the same run.
     CHECK(RunKey(ResolveRunSpec(CanonicalJson(changed))) == RunKey(changed));

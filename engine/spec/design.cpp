@@ -1,0 +1,145 @@
+#include "engine/spec/design.h"
+
+#include <algorithm>
+
+#include "engine/common/check.h"
+
+namespace jumpsweep {
+namespace {
+
+constexpr const char* kLinks[4] = {"trunk", "thigh", "calf", "foot"};
+
+double* LinkMass(MassSet* m, int link) {
+  double* links[4] = {&m->trunk_kg, &m->thigh_kg, &m->calf_kg, &m->foot_kg};
+  return links[link];
+}
+
+}  // namespace
+
+double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
+  if (name == "spring.stiffness") return s.spring.stiffness_N_per_m;
+  if (name == "spring.activation_angle_deg") return s.activation_angle_deg;
+  if (name == "spring.r_knee") return s.spring.r_knee_m;
+  if (name == "spring.r_ankle") return s.spring.r_ankle_m;
+  MassSet m = s.masses;
+  for (int i = 0; i < 4; ++i) {
+    if (name == std::string("masses.") + kLinks[i]) return *LinkMass(&m, i);
+  }
+  JS_CHECK(false, "unknown design coordinate '" + name + "'");
+  return 0;
+}
+
+std::vector<double> DesignOfDonor(const RunSpec& spec, const RunSpec& donor) {
+  std::vector<double> v;
+  for (const DesignCoordinate& c : DesignCoordinates(spec)) {
+    v.push_back(std::clamp(DesignCoordinateValue(donor, c.name), c.lo, c.hi));
+  }
+  return v;
+}
+
+const std::vector<std::string>& DesignKeyNames() {
+  static const std::vector<std::string> names = {"spring.stiffness", "spring.activation_angle_deg",
+                                                 "spring.r_knee", "spring.r_ankle", "masses"};
+  return names;
+}
+
+std::vector<DesignCoordinate> DesignCoordinates(const RunSpec& spec) {
+  std::vector<DesignCoordinate> out;
+  for (const DesignBound& d : spec.design) {
+    if (d.key == "masses") {
+      for (const char* link : kLinks) out.push_back({std::string("masses.") + link, d.lo, d.hi});
+    } else {
+      out.push_back({d.key, d.lo, d.hi});
+    }
+  }
+  return out;
+}
+
+std::vector<double> NominalDesign(const RunSpec& spec) {
+  std::vector<double> v;
+  for (const DesignCoordinate& c : DesignCoordinates(spec)) {
+    v.push_back(std::clamp(DesignCoordinateValue(spec, c.name), c.lo, c.hi));
+  }
+  return v;
+}
+
+RunSpec DesignedSpec(const RunSpec& spec, const std::vector<double>& values) {
+  const std::vector<DesignCoordinate> coords = DesignCoordinates(spec);
+  JS_CHECK(values.size() == coords.size(), "design has " + std::to_string(coords.size()) +
+                                               " coordinates, got " + std::to_string(values.size()));
+  RunSpec s = spec;
+  s.design.clear();
+  bool masses = false;
+  MassSet w;
+  for (size_t i = 0; i < coords.size(); ++i) {
+    const double v = std::clamp(values[i], coords[i].lo, coords[i].hi);
+    const std::string& n = coords[i].name;
+    if (n == "spring.stiffness") {
+      s.spring.stiffness_N_per_m = v;
+    } else if (n == "spring.activation_angle_deg") {
+      s.activation_angle_deg = v;
+      s.spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
+    } else if (n == "spring.r_knee") {
+      s.spring.r_knee_m = v;
+    } else if (n == "spring.r_ankle") {
+      s.spring.r_ankle_m = v;
+    } else {
+      for (int l = 0; l < 4; ++l) {
+        if (n == std::string("masses.") + kLinks[l]) *LinkMass(&w, l) = v, masses = true;
+      }
+    }
+  }
+  if (masses) {
+    // m_i = M w_i / sum(w): the total stays the run's own.
+    const double total = spec.masses.trunk_kg + spec.masses.thigh_kg + spec.masses.calf_kg +
+                         spec.masses.foot_kg;
+    const double sum = w.trunk_kg + w.thigh_kg + w.calf_kg + w.foot_kg;
+    for (int l = 0; l < 4; ++l) *LinkMass(&s.masses, l) = total * *LinkMass(&w, l) / sum;
+    s.masses_name = "";
+  }
+  return s;
+}
+
+RunSpec ApplyDesignValues(const RunSpec& spec,
+                          const std::vector<std::pair<std::string, double>>& values) {
+  RunSpec s = spec;
+  s.design.clear();
+  for (const auto& [n, v] : values) {
+    if (n == "spring.stiffness") {
+      s.spring.stiffness_N_per_m = v;
+    } else if (n == "spring.activation_angle_deg") {
+      s.activation_angle_deg = v;
+      s.spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
+    } else if (n == "spring.r_knee") {
+      s.spring.r_knee_m = v;
+    } else if (n == "spring.r_ankle") {
+      s.spring.r_ankle_m = v;
+    } else {
+      bool known = false;
+      for (int l = 0; l < 4; ++l) {
+        if (n == std::string("masses.") + kLinks[l]) *LinkMass(&s.masses, l) = v, known = true;
+      }
+      JS_CHECK(known, "unknown design coordinate '" + n + "'");
+      s.masses_name = "";
+    }
+  }
+  return s;
+}
+
+std::vector<std::pair<std::string, double>> DesignValues(const RunSpec& spec,
+                                                         const RunSpec& designed) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const DesignCoordinate& c : DesignCoordinates(spec)) out.push_back({c.name, DesignCoordinateValue(designed, c.name)});
+  return out;
+}
+
+double ToSearchUnits(const DesignCoordinate& c, double value) {
+  return kDesignSpan * (value - c.lo) / (c.hi - c.lo);
+}
+
+double FromSearchUnits(const DesignCoordinate& c, double u) {
+  const double t = std::clamp(u, 0.0, kDesignSpan) / kDesignSpan;  // in [0, 1], 1 exactly at the top
+  return t >= 1.0 ? c.hi : c.lo + (c.hi - c.lo) * t;
+}
+
+}  // namespace jumpsweep
