@@ -40,14 +40,21 @@ class TempDir {
   fs::path dir_;
 };
 
-// LoadSweep's error text, or "" if it loaded.
-std::string ErrorOf(const std::string& path, const SweepOptions& opts = {}) {
+// The SpecError LoadSweep throws for `path`. A file that loads fails the
+// calling test here (a try/catch around LoadSweep alone would pass silently).
+SpecError LoadError(const std::string& path, const SweepOptions& opts = {}) {
   try {
     LoadSweep(path, opts);
   } catch (const SpecError& e) {
-    return e.what();
+    return e;
   }
-  return "";
+  FAIL("LoadSweep(\"" << path << "\") did not throw");
+  return SpecError(std::vector<SpecIssue>{});  // not reached: FAIL throws
+}
+
+// LoadSweep's error text (the test fails if the file loads).
+std::string ErrorOf(const std::string& path, const SweepOptions& opts = {}) {
+  return LoadError(path, opts).what();
 }
 
 bool Has(const std::string& text, const std::string& part) {
@@ -223,11 +230,7 @@ TEST_CASE("bad values and keys are reported at their location, all at once") {
   CHECK(Has(e, path + ": grid.robot[1]: must be one of"));
   CHECK(Has(e, path + ": cases[0].friction: must be a number"));
   CHECK(Has(e, path + ": cases[1]: unknown key 'spline.fre' (did you mean 'spline.free'?)"));
-  try {
-    LoadSweep(path);
-  } catch (const SpecError& err) {
-    CHECK(err.issues().size() == 7);
-  }
+  CHECK(LoadError(path).issues().size() == 7);
 }
 
 TEST_CASE("wrong types, names and empty axes") {
@@ -342,11 +345,7 @@ TEST_CASE("cross-key errors name the run, once per distinct message") {
   CHECK(Has(e, path + ": grid point 0 (spring.stiffness=5000, seed=1), cases[0]: t_final: "
                       "t_final = 0.503 s is not a multiple of dt"));
   CHECK(Has(e, "(and 3 more runs)"));
-  try {
-    LoadSweep(path);
-  } catch (const SpecError& err) {
-    CHECK(err.issues().size() == 1);
-  }
+  CHECK(LoadError(path).issues().size() == 1);
 }
 
 TEST_CASE("large sweeps need allow_large") {
