@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # figures_test.sh JUMPSWEEP: run the cheap smoke sweep into a temp database,
 # then scripts/figures.py on it; fig4_profiles.png must be written.
+# Exits 77 (CTest: skipped) without matplotlib/numpy.
 set -euo pipefail
 
 bin=${1:?usage: figures_test.sh PATH_TO_JUMPSWEEP}
@@ -10,7 +11,7 @@ py=/usr/bin/python3
 
 if ! "$py" -c 'import matplotlib, numpy' 2>/dev/null; then
   echo "figures_test: SKIP: $py lacks matplotlib/numpy (python3-matplotlib, python3-numpy)"
-  exit 0
+  exit 77
 fi
 
 tmp=$(mktemp -d)
