@@ -414,6 +414,12 @@ TEST_CASE("Jet derivatives match central differences") {
     for (int s = 0; s < 3; ++s) Mj(seed_m[s][0], seed_m[s][1]).v[2 + s] = 1;
     Eigen::Matrix<J, kN, 1> zj, wj;
     REQUIRE(SolveLcp<J, kN>(Mj, qj, &zj, &wj).status == LcpStatus::kSolved);
+    // In a fixed basis z_B = -M_BB^-1 q_B: linear in q (no truncation
+    // error), rational in M (truncation O(h^2): 6e-9 at h = 1e-4). Round-off
+    // ~1e-16 cond(M_BB) |z| / h. Worst seen at h = 1e-6: 3.8e-10 relative
+    // (|z| <= 7.3, |dz| <= 6.2), round-off-bound (3.3e-9 at 1e-7). Tolerance
+    // 1e-5 relative with a floor of 1e-5: 2e4x margin; a derivative taken
+    // in the wrong basis is off by O(1).
     const double h = 1e-6;
     for (int s = 0; s < kK; ++s) {
       Mat<kN> Mp = M, Mm = M;

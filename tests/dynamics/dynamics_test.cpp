@@ -75,6 +75,12 @@ TEST_CASE("bias equals the Lagrangian's velocity and gravity terms (finite diffe
   // Lagrange: M vdot + b = Q with b = Mdot v - dT/dq + dV/dq, T = v^T M v / 2.
   const RobotModel m = PaperModel();
   std::mt19937 rng(11);
+  // Three central differences (Mdot along v, dT/dq, dV/dq), each with
+  // truncation O(eps^2) and round-off ~1e-16 (|T| + |V|) / eps. At eps = 1e-6
+  // the worst error over the 30 states is 1.5e-9 of 1 + |b| (|b| up to 82):
+  // truncation and round-off are balanced there (3.6e-7 at eps = 1e-4, 7.7e-9
+  // at 1e-7). The tolerance 1e-6 (1 + |b|) leaves 700x margin; a missing or
+  // wrong Coriolis term is off by O(|v|^2) ~ 1-10.
   const double eps = 1e-6;
   for (int trial = 0; trial < 30; ++trial) {
     const Vec6<double> q = RandomVec(rng, 3.0), v = RandomVec(rng, 4.0);
@@ -131,6 +137,13 @@ TEST_CASE("spring length derivatives match central differences; internal to the 
       for (double qk = -2.5; qk < 0; qk += 0.4) {
         for (double qa = -1.2; qa < 1.2; qa += 0.35) {
           const auto s = ComputeSpringLength(m, qk, qa);
+          // Pulley geometry: l is linear in the angles, so the central
+          // difference has no truncation error, only round-off
+          // ~1e-16 l / h = 2e-11 m/rad (l ~ 0.2 m); the attachment geometry
+          // adds truncation O(h^2) (5e-9 at h = 1e-3). Worst seen at h = 1e-6:
+          // 4e-11. |dl/dq| <= 0.03 m/rad, so the tolerance 1e-6 (1 + |dl/dq|)
+          // is ~1e-6 m/rad absolute: 2e4x margin, still far below the
+          // 3% error of a moment arm off by 1 mm.
           const double h = 1e-6;
           const double dk = (ComputeSpringLength(m, qk + h, qa).length -
                              ComputeSpringLength(m, qk - h, qa).length) / (2 * h);

@@ -51,6 +51,11 @@ TEST_CASE("exact Jacobian matches central differences at smooth points") {
   for (const char* robot : {"conventional", "biarticular"}) {
     const RunSpec spec = ResolveRunSpec({{"robot", robot}});
     const auto x = MakeStart(4, 99, 0.1, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+    // Per parameter: max over the residuals of |central difference - Jacobian|
+    // over the column's largest Jacobian entry. Round-off-bound at step 1e-6
+    // (the residuals come from 100 simulated steps): 6.5e-6 worst, 2.3e-7 at
+    // 1e-5, 1.4e-5 at 1e-7. 1e-4 leaves 15x margin; a wrong derivative term
+    // (a residual's, or one through the contact LCP) is off by O(1).
     const GradientCheck g = CheckGradient(spec, x, 1e-6);
     MESSAGE(std::string(robot) << ": max relative error " << g.max_relative_error << " (parameter "
                   << g.worst_parameter << "), " << g.switch_parameters.size() << " at switches");

@@ -257,6 +257,15 @@ TEST_CASE("Jet simulation: same values as double; d z_com(t_f) / dP matches cent
     };
     const auto sig0 = signature(td);
     int compared = 0, switches = 0;
+    // The central difference of z_com(t_f) after 100 steps and their LCP
+    // solves is round-off-bound: ~2e-15 m of rounding noise in z_com over
+    // 2 eps (worst 8e-10 m/rad absolute, 1.2e-7 relative at eps = 1e-6;
+    // 2.5e-6 at 1e-7, 2.8e-8 at 1e-5). Truncation O(eps^2) is ~1e-9 m/rad
+    // at eps = 1e-4, so ~1e-13 here. eps stays small so that the contact
+    // pattern of +-eps rarely differs from the base motion's (such
+    // parameters are skipped). The tolerance 1e-4 relative (floor 1e-7
+    // m/rad; |dz/dP| up to 0.16 m/rad) leaves 800x margin; a derivative lost
+    // at one contact step or through the LCP is off by far more.
     const double eps = 1e-6;
     for (int i = 0; i < 15; ++i) {
       auto xp = x, xm = x;
@@ -300,6 +309,13 @@ TEST_CASE("Jets through the engagement root: t*, l0 and the tension match centra
   REQUIRE(total_tension(tj).a > 10.0);  // N, summed over steps: the spring is stretched
   auto engaged_pattern = [](const Trajectory<double>& t) { return t.spring_engaged; };
   const auto base = SimulateMotion(model, s.sim, splines, x);
+  // Round-off-bound at this step: the errors grow ~1/eps below 1e-5 (where
+  // they are ~1e-9). Worst seen at eps = 1e-7, as Approx measures it
+  // (|a - b| / (scale + max(|a|, |b|))): t* 1.3e-7 and l0 1.5e-7 (scale
+  // 1e-3; |dt*/dP| <= 0.037 s/rad, |dl0/dP| <= 0.015 m/rad) against 1e-5,
+  // 70x margin; the summed tension 6.9e-6 (scale 1 N/rad, up to 700 N/rad)
+  // against 1e-4, 14x margin. A tension derivative that missed dl0/dP or
+  // dt*/dP would be off by O(1).
   const double eps = 1e-7;
   int compared = 0;
   for (int i = 0; i < 15; ++i) {
