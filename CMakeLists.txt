@@ -18,14 +18,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
-# The git commit, recorded with every run.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE JUMPSWEEP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT JUMPSWEEP_GIT_COMMIT)
-  set(JUMPSWEEP_GIT_COMMIT "unknown")
-endif()
-
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 # One target per concept folder under engine/.
@@ -73,17 +65,26 @@ target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 add_library(js_report engine/report/report.cpp)
 target_link_libraries(js_report PUBLIC js_store)
 
+# The git commit recorded with every run, read at build time into a
+# generated header (rewritten only when the commit changes).
+set(JS_GIT_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/engine/cli/git_commit.h)
+add_custom_target(js_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUTPUT=${JS_GIT_COMMIT_HEADER}
+                          -P ${CMAKE_SOURCE_DIR}/engine/cli/git_commit.cmake
+                  BYPRODUCTS ${JS_GIT_COMMIT_HEADER}
+                  COMMENT "Reading the git commit" VERBATIM)
+
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
             engine/cli/motion_print.cpp engine/cli/args.cpp)
-target_compile_definitions(js_cli PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
-                           JUMPSWEEP_VERSION="${PROJECT_VERSION}")
+add_dependencies(js_cli js_git_commit)
+target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
-target_compile_definitions(jumpsweep PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
-                           JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jumpsweep PRIVATE js_cli)
 
 option(JUMPSWEEP_BUILD_TESTS "Build the doctest suites" ON)

@@ -30,6 +30,10 @@ jumpsweep_test(spec_test model/run_spec_test.cpp js_model)
 
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)
+add_test(NAME git_commit_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/git_commit_test.sh $<TARGET_FILE:jumpsweep>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(git_commit_test PROPERTIES SKIP_RETURN_CODE 77)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)

@@ -2,11 +2,9 @@
 
 #include <cstdlib>
 
+#include "engine/cli/git_commit.h"  // generated at build time (engine/cli/git_commit.cmake)
 #include "engine/model/run_spec.h"
 
-#ifndef JUMPSWEEP_GIT_COMMIT
-#define JUMPSWEEP_GIT_COMMIT "unknown"
-#endif
 #ifndef JUMPSWEEP_VERSION
 #define JUMPSWEEP_VERSION "0.0.0"
 #endif

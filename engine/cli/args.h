@@ -28,6 +28,6 @@ nlohmann::json ParseSetArguments(const std::vector<std::string>& sets);
 std::string DatabasePath(const std::string& flag_value);
 
 std::string EngineVersion();  // "0.1.0 (model 1, commit abc...)"
-std::string GitCommit();
+std::string GitCommit();      // HEAD when the binary was built (12 hex digits), or "unknown"
 
 }  // namespace jumpsweep::cli
