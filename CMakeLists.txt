@@ -21,11 +21,11 @@ find_package(Threads REQUIRED)
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 # One target per concept folder under engine/.
-add_library(js_common INTERFACE)
-target_include_directories(js_common INTERFACE ${CMAKE_SOURCE_DIR})
-target_link_libraries(js_common INTERFACE Eigen3::Eigen)
+add_library(js_common engine/common/host.cpp)
+target_include_directories(js_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(js_common PUBLIC Eigen3::Eigen)
 # ceres/jet.h only (header): the Jet type for code templated on the scalar.
-target_include_directories(js_common SYSTEM INTERFACE ${CERES_INCLUDE_DIRS})
+target_include_directories(js_common SYSTEM PUBLIC ${CERES_INCLUDE_DIRS})
 
 add_library(js_contact INTERFACE)
 target_link_libraries(js_contact INTERFACE js_common)

@@ -12,8 +12,8 @@
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
+#include "engine/common/host.h"
 #include "engine/opt/optimizer.h"
-#include "engine/sched/scheduler.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
 
@@ -71,7 +71,7 @@ int RunOptimize(const OptimizeArgs& args) {
   if (!args.db.empty()) {
     db = store::Store::Open(args.db);
     db->AddRuns({{key, CanonicalJson(spec).dump()}});
-    if (!db->ClaimRun({key}, /*retry_failed=*/true, sched::HostName(), getpid(), 3600)) {
+    if (!db->ClaimRun({key}, /*retry_failed=*/true, HostName(), getpid(), 3600)) {
       const auto st = db->Status(key).value_or("?");
       if (st == "ok" || st == "infeasible") {
         std::cerr << "note: run " << key.substr(0, 12) << " is already " << st << " in " << args.db

@@ -11,6 +11,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/common/host.h"
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
 
@@ -119,7 +120,7 @@ int RunRun(const RunArgs& args) {
     copt.jobs = opt.jobs;
     copt.max_passes = args.cross_seed_passes;
     copt.log = &std::cerr;
-    copt.host = sched::HostName();
+    copt.host = HostName();
     copt.pid = getpid();
     const crossseed::CrossSeedReport cs = crossseed::CrossSeed(db, sweep.name, sweep.runs, copt, &g_stop);
     if (cs.interrupted) {

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "engine/common/host.h"
 #include "engine/opt/optimizer.h"
 
 namespace jumpsweep::sched {
@@ -42,12 +43,6 @@ std::string Duration(double s) {
 int ShardOf(const std::string& key, int n) {
   const uint64_t x = std::stoull(key.substr(0, 16), nullptr, 16);
   return static_cast<int>(x % static_cast<uint64_t>(n));
-}
-
-std::string HostName() {
-  char buf[256] = {0};
-  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
-  return buf;
 }
 
 SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,

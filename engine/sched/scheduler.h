@@ -46,6 +46,4 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
 // Depends only on the key.
 int ShardOf(const std::string& key, int n);
 
-std::string HostName();
-
 }  // namespace jumpsweep::sched
