@@ -77,7 +77,7 @@ add_custom_target(js_git_commit
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
-            engine/cli/motion_print.cpp engine/cli/args.cpp)
+            engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp)
 add_dependencies(js_cli js_git_commit)
 target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")

@@ -34,6 +34,7 @@ add_test(NAME git_commit_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/git_commit_test.sh $<TARGET_FILE:jumpsweep>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(git_commit_test PROPERTIES SKIP_RETURN_CODE 77)
+jumpsweep_test(progress_test cli/progress_test.cpp js_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)

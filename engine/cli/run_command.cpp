@@ -11,6 +11,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/cli/progress.h"
 #include "engine/common/host.h"
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
@@ -104,8 +105,8 @@ int RunRun(const RunArgs& args) {
   opt.shard = shard_label;
   opt.engine_version = EngineVersion();
   opt.git_commit = GitCommit();
-  opt.tty = isatty(STDERR_FILENO);
-  opt.log = &std::cerr;
+  ProgressDisplay display(&std::cerr, isatty(STDERR_FILENO));
+  opt.on_progress = [&display](const sched::SchedulerProgress& p) { display.Update(p); };
   std::cerr << "sweep " << sweep.name << ": " << sweep.runs.size() << " unique runs, database "
             << db_path << ", " << opt.jobs << " jobs\n";
   const sched::SchedulerReport rep = sched::RunAll(db, sweep.runs, opt, &g_stop);

@@ -9,12 +9,9 @@
 
 #include <chrono>
 #include <condition_variable>
-#include <mutex>
-#include <cmath>
-#include <iomanip>
 #include <map>
+#include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "engine/common/host.h"
@@ -27,15 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string Duration(double s) {
-  std::ostringstream os;
-  if (!std::isfinite(s)) return "?";
-  if (s >= 3600) os << static_cast<int>(s / 3600) << "h" << std::setw(2) << std::setfill('0') << static_cast<int>(s / 60) % 60 << "m";
-  else if (s >= 60) os << static_cast<int>(s / 60) << "m" << std::setw(2) << std::setfill('0') << static_cast<int>(s) % 60 << "s";
-  else os << static_cast<int>(s) << "s";
-  return os.str();
 }
 
 }  // namespace
@@ -61,7 +49,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     spec_of[r.key] = &r.spec;
     candidates.push_back(r.key);
   }
-  // Left to do at the start (for the ETA): not yet finished.
+  // Left to do at the start (for a progress display): not yet finished.
   int remaining = 0;
   for (const auto& [key, status] : store.Statuses(candidates)) {
     if (status == "pending" || status == "running" || (opt.retry_failed && status == "failed")) ++remaining;
@@ -74,34 +62,24 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   auto* tasks = new tbb::task_group;
   tbb::concurrent_queue<store::FinishedRun> finished;
   std::set<std::string> in_flight;
-  auto last_beat = Clock::now(), last_log = Clock::now();
+  auto last_beat = Clock::now();
   bool exhausted = false;
   // Two runs per worker in flight, so a worker never waits for the writer.
   const int target_in_flight = 2 * jobs;
   std::mutex wake_mutex;
   std::condition_variable wake;  // a run finished
 
-  auto progress = [&](bool final_line) {
-    if (!opt.log) return;
-    const int done = rep.ok + rep.infeasible + rep.failed;
-    const double el = Since(t0);
-    const double rate = done > 0 ? done / el : 0;  // runs/s
-    const int left = std::max(remaining - done, 0);
-    const double eta = rate > 0 ? left / rate : NAN;
-    std::ostringstream os;
-    os << done << "/" << remaining << " done (ok " << rep.ok << ", infeasible " << rep.infeasible
-       << ", failed " << rep.failed << "), " << in_flight.size() << " running, " << left
-       << " left | " << std::fixed << std::setprecision(2) << rate * 60 << " runs/min | elapsed "
-       << Duration(el) << " | ETA " << (final_line ? "-" : Duration(eta));
-    if (opt.tty) {
-      const int width = 24;
-      const int fill = remaining > 0 ? width * done / remaining : width;
-      *opt.log << "\r\033[K[" << std::string(fill, '#') << std::string(width - fill, '.') << "] "
-               << os.str() << (final_line ? "\n" : "") << std::flush;
-    } else if (final_line || Since(last_log) >= opt.log_period_s) {
-      *opt.log << "progress: " << os.str() << "\n" << std::flush;
-      last_log = Clock::now();
-    }
+  auto progress = [&](bool final) {
+    if (!opt.on_progress) return;
+    SchedulerProgress p;
+    p.ok = rep.ok;
+    p.infeasible = rep.infeasible;
+    p.failed = rep.failed;
+    p.running = static_cast<int>(in_flight.size());
+    p.to_run = remaining;
+    p.elapsed_s = Since(t0);
+    p.final = final;
+    opt.on_progress(p);
   };
 
   for (;;) {

@@ -10,7 +10,7 @@
 
 #include <atomic>
 #include <cstdint>
-#include <ostream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +19,15 @@
 
 namespace jumpsweep::sched {
 
+// Where RunAll stands, for a progress display (the CLI's bar and ETA).
+struct SchedulerProgress {
+  int ok = 0, infeasible = 0, failed = 0;  // finished by this process
+  int running = 0;                          // claimed by this process, in flight
+  int to_run = 0;      // unfinished runs among `runs` when RunAll started
+  double elapsed_s = 0;  // since RunAll started, s
+  bool final = false;    // the last report, after the loop
+};
+
 struct SchedulerOptions {
   int jobs = 1;                 // worker threads
   bool retry_failed = false;    // claim `failed` runs too
@@ -26,9 +35,9 @@ struct SchedulerOptions {
   double heartbeat_s = 20;      // lease renewal period, s
   std::string shard;            // "I/N" recorded with each result, or ""
   std::string engine_version, git_commit;
-  bool tty = false;             // live progress bar (else plain periodic lines)
-  double log_period_s = 15;     // plain progress line period, s
-  std::ostream* log = nullptr;  // progress output (nullptr: none)
+  // Called from RunAll's thread after every turn of its loop (about every
+  // 50 ms, and whenever runs finish), and once with `final` at the end.
+  std::function<void(const SchedulerProgress&)> on_progress;
 };
 
 struct SchedulerReport {
