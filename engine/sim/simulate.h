@@ -41,6 +41,145 @@ Vec6<T> InitialConfiguration(const RobotModel& model, const SimSettings& s) {
   return q;
 }
 
+namespace internal {
+
+// Control points per joint that Simulate keeps in inline storage (no
+// allocation); larger layouts go to the heap.
+inline constexpr int kInlineCtrl = 24;
+
+// The spring's engagement (MODEL.md §3), found once per motion on the knee
+// spline: t* with q_knee(t*) = theta0 (s), located in double and carried to
+// T by one Newton step (engine/sim/engagement.h), and the rest length
+// l0 = l(q_knee(t*), q_ankle(t*)) (m). Sets tr->engages, engage_time_s and
+// rest_length_m. Returns t*'s double value (the step at which the spring
+// starts acting), or nullopt without a spring or when the knee never
+// reaches theta0. ctrl[j]: joint j's n_ctrl control points (rad).
+template <typename T>
+std::optional<double> FindSpringEngagement(const RobotModel& model, const JointSplines& splines,
+                                           const std::array<const T*, kNa>& ctrl, int n_ctrl,
+                                           Trajectory<T>* tr) {
+  if (!model.HasSpring()) return std::nullopt;
+  // The knee's control points in double (inline storage for the usual layouts).
+  std::array<double, kInlineCtrl> knee_inline;
+  std::vector<double> knee_heap;
+  double* knee = knee_inline.data();
+  if (n_ctrl > kInlineCtrl) {
+    knee_heap.resize(n_ctrl);
+    knee = knee_heap.data();
+  }
+  for (int i = 0; i < n_ctrl; ++i) knee[i] = ScalarValue(ctrl[kKnee][i]);
+  const std::optional<double> t_star =
+      FindEngagementTime(splines, knee, model.spring.activation_angle_rad);
+  if (t_star) {
+    tr->engages = true;
+    tr->engage_time_s = EngagementTimeT(splines.basis(), ctrl[kKnee],
+                                        model.spring.activation_angle_rad, *t_star);
+    const T qk = SplineAtTime(splines.basis(), ctrl[kKnee], *t_star, tr->engage_time_s);
+    const T qa = SplineAtTime(splines.basis(), ctrl[kAnkle], *t_star, tr->engage_time_s);
+    tr->rest_length_m = ComputeSpringLength(model, qk, qa).length;
+  }
+  return t_star;
+}
+
+// The spring's generalized force on the active joints (hip, knee, ankle) over
+// step k, N m: tau_s = -(dl/dq_a) T, with the tension T = SpringTension(l, l0)
+// (N) of the length l = l(q_k) (m) while the spring is engaged, and zero
+// otherwise. Records l(q_k), the tension and the engagement of step k.
+template <typename T>
+Vec3<T> SpringTorque(const RobotModel& model, const Vec6<T>& q, bool engaged, int k,
+                     Trajectory<T>* tr) {
+  Vec3<T> tau_spring = Vec3<T>::Zero();
+  const SpringState<T> spring = ComputeSpringLength(model, q(3 + kKnee), q(3 + kAnkle));
+  tr->spring_length[k] = spring.length;
+  tr->spring_tension[k] = T(0.0);
+  if (engaged) {
+    const T tension = SpringTension(model, spring.length, tr->rest_length_m);
+    tr->spring_tension[k] = tension;
+    tr->spring_engaged[k] = 1;
+    tau_spring = -spring.dl_dqa * tension;
+  }
+  return tau_spring;
+}
+
+// Step 2 of the scheme without the contact impulse: the passive rows
+//   M_pp dv_p = -h b_p - M_pa dv_a   (+ J^T p, added once p is known)
+// solved by Cholesky of M_pp (3x3, SPD), and the contact problem's data.
+template <typename T>
+struct FreeVelocity {
+  Vec3<T> vp_free;           // (3) v_p + dv_p without contact: (m/s, m/s, rad/s)
+  Eigen::Matrix<T, 3, 4> A;  // (3 x 4) M_pp^-1 J^T: passive velocity per unit impulse
+  Eigen::Matrix<T, 4, 4> D;  // (4 x 4) Delassus operator J M_pp^-1 J^T, m/s per N s
+  Vec4<T> c;                 // (4) J vp_free: contact velocities without impulses, m/s
+};
+
+// The contact Jacobian J (4 x 3) is built here from kin: the normal (z) and
+// tangential (x) rows of the heel and toe Jacobians, passive columns
+// (x, z, alpha_foot). v: the state's velocities (6); dva: the prescribed
+// change of the active velocities over the step, rad/s; h: the step, s.
+template <typename T>
+FreeVelocity<T> ComputeFreeVelocity(const Kinematics<T>& kin, const Dynamics<T>& dyn,
+                                    const Vec6<T>& v, const Vec3<T>& dva, double h) {
+  const Mat3<T> Mpp = dyn.M.template block<3, 3>(0, 0);
+  const Mat3<T> Mpa = dyn.M.template block<3, 3>(0, 3);
+  const Vec3<T> rhs = -dyn.b.template head<3>() * T(h) - Mpa * dva;
+  Eigen::Matrix<T, 4, 3> Jc;  // rows: n heel, n toe, t heel, t toe (passive columns)
+  Jc.row(0) = kin.heel.J.row(1).template head<3>();
+  Jc.row(1) = kin.toe.J.row(1).template head<3>();
+  Jc.row(2) = kin.heel.J.row(0).template head<3>();
+  Jc.row(3) = kin.toe.J.row(0).template head<3>();
+  FreeVelocity<T> f;
+  if constexpr (std::is_same_v<T, double>) {
+    const dense::Llt3 llt(Mpp);  // Eigen's LLT arithmetic, fixed-size kernels
+    f.vp_free = v.template head<3>() + llt.Solve(rhs);
+    f.A = llt.SolveBlock<4>(Jc.transpose());
+  } else {
+    const Eigen::LLT<Mat3<T>> llt(Mpp);
+    f.vp_free = v.template head<3>() + llt.solve(rhs);
+    f.A = llt.solve(Jc.transpose());
+  }
+  f.D = Jc * f.A;
+  f.c = Jc * f.vp_free;
+  return f;
+}
+
+// The events of the motion (MODEL.md §3, §4), updated after every step.
+struct MotionEvents {
+  int flight_start = -1;   // first step of the current flight phase, -1 in contact
+  int longest_flight = 0;  // steps
+  bool released = false;   // the spring was released (it never re-engages)
+};
+
+// The spring acts over step k (from t_k = k h, s) from the first step with
+// t_k >= t* (to 1e-12 s, so that a t* on a grid time up to rounding counts)
+// until it is released.
+inline bool SpringEngaged(const std::optional<double>& t_star, const MotionEvents& ev, int k,
+                          double h) {
+  return t_star && !ev.released && k * h >= *t_star - 1e-12;
+}
+
+// After step k, airborne when both normal impulses are zero. Take-off: the
+// start of the longest flight phase (a brief hop of the heel and toe early in
+// the push-off is not the jump). Release: the first airborne step while
+// engaged.
+template <typename T>
+void UpdateEvents(int k, bool airborne, bool engaged, MotionEvents* ev, Trajectory<T>* tr) {
+  if (airborne) {
+    if (ev->flight_start < 0) ev->flight_start = k;
+    if (k - ev->flight_start + 1 > ev->longest_flight) {
+      ev->longest_flight = k - ev->flight_start + 1;
+      tr->takeoff_step = ev->flight_start;
+    }
+  } else {
+    ev->flight_start = -1;
+  }
+  if (engaged && airborne) {
+    ev->released = true;
+    tr->release_step = k;
+  }
+}
+
+}  // namespace internal
+
 // Simulates the motion whose free control points are `free` (3 x num_free,
 // joint-major). `splines` must match `settings` (layout, t_final, steps).
 template <typename T>
@@ -54,12 +193,11 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
 
   // Joint control points (joint j at ctrl[j * n_ctrl]), in inline storage for
   // the usual layouts, and the spring's engagement time t*.
-  constexpr int kInlineCtrl = 24;
   const int n_ctrl = splines.layout().NumCtrl();
-  std::array<T, kNa * kInlineCtrl> ctrl_inline;
+  std::array<T, kNa * internal::kInlineCtrl> ctrl_inline;
   std::vector<T> ctrl_heap;
   T* ctrl_all = ctrl_inline.data();
-  if (n_ctrl > kInlineCtrl) {
+  if (n_ctrl > internal::kInlineCtrl) {
     ctrl_heap.resize(kNa * n_ctrl);
     ctrl_all = ctrl_heap.data();
   }
@@ -67,28 +205,9 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
   for (int j = 0; j < kNa; ++j) {
     splines.ControlPoints(j, settings.q_start, free, settings.q_final, ctrl_all + j * n_ctrl);
   }
-  std::optional<double> t_star;
-  if (model.HasSpring()) {
-    std::array<double, kInlineCtrl> knee_inline;
-    std::vector<double> knee_heap;
-    double* knee = knee_inline.data();
-    if (n_ctrl > kInlineCtrl) {
-      knee_heap.resize(n_ctrl);
-      knee = knee_heap.data();
-    }
-    for (int i = 0; i < n_ctrl; ++i) knee[i] = ScalarValue(ctrl[kKnee][i]);
-    t_star = FindEngagementTime(splines, knee, model.spring.activation_angle_rad);
-  }
-  if (t_star) {
-    tr.engages = true;
-    tr.engage_time_s = EngagementTimeT(splines.basis(), ctrl[kKnee],
-                                       model.spring.activation_angle_rad, *t_star);
-    const T qk = SplineAtTime(splines.basis(), ctrl[kKnee], *t_star, tr.engage_time_s);
-    const T qa = SplineAtTime(splines.basis(), ctrl[kAnkle], *t_star, tr.engage_time_s);
-    tr.rest_length_m = ComputeSpringLength(model, qk, qa).length;
-  }
-  bool released = false;
-  int flight_start = -1, longest_flight = 0;  // steps
+  const std::optional<double> t_star =
+      internal::FindSpringEngagement(model, splines, ctrl, n_ctrl, &tr);
+  internal::MotionEvents events;
 
   Vec6<T> q = InitialConfiguration<T>(model, settings);
   Vec6<T> v = Vec6<T>::Zero();
@@ -124,17 +243,8 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
     record_state(k);
 
     // Spring generalized force (joint torques only).
-    Vec3<T> tau_spring = Vec3<T>::Zero();
-    const SpringState<T> spring = ComputeSpringLength(model, q(3 + kKnee), q(3 + kAnkle));
-    tr.spring_length[k] = spring.length;
-    tr.spring_tension[k] = T(0.0);
-    const bool engaged = t_star && !released && k * h >= *t_star - 1e-12;
-    if (engaged) {
-      const T tension = SpringTension(model, spring.length, tr.rest_length_m);
-      tr.spring_tension[k] = tension;
-      tr.spring_engaged[k] = 1;
-      tau_spring = -spring.dl_dqa * tension;
-    }
+    const bool engaged = internal::SpringEngaged(t_star, events, k, h);
+    const Vec3<T> tau_spring = internal::SpringTorque(model, q, engaged, k, &tr);
 
     // 1. Prescribed active velocity at t_{k+1}.
     Vec3<T> va_next;
@@ -142,30 +252,11 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
     const Vec3<T> dva = va_next - v.template tail<3>();
 
     // 2. Free passive velocity and the Delassus operator.
-    const Mat3<T> Mpp = dyn.M.template block<3, 3>(0, 0);
-    const Mat3<T> Mpa = dyn.M.template block<3, 3>(0, 3);
-    const Vec3<T> rhs = -dyn.b.template head<3>() * T(h) - Mpa * dva;
-    Eigen::Matrix<T, 4, 3> Jc;  // rows: n heel, n toe, t heel, t toe (passive columns)
-    Jc.row(0) = kin.heel.J.row(1).template head<3>();
-    Jc.row(1) = kin.toe.J.row(1).template head<3>();
-    Jc.row(2) = kin.heel.J.row(0).template head<3>();
-    Jc.row(3) = kin.toe.J.row(0).template head<3>();
-    Vec3<T> vp_free;
-    Eigen::Matrix<T, 3, 4> A;  // M_pp^-1 J^T
-    if constexpr (std::is_same_v<T, double>) {
-      const dense::Llt3 llt(Mpp);  // Eigen's LLT arithmetic, fixed-size kernels
-      vp_free = v.template head<3>() + llt.Solve(rhs);
-      A = llt.SolveBlock<4>(Jc.transpose());
-    } else {
-      const Eigen::LLT<Mat3<T>> llt(Mpp);
-      vp_free = v.template head<3>() + llt.solve(rhs);
-      A = llt.solve(Jc.transpose());
-    }
-    const Eigen::Matrix<T, 4, 4> D = Jc * A;
-    const Vec4<T> c = Jc * vp_free;
+    const internal::FreeVelocity<T> free_vel = internal::ComputeFreeVelocity(kin, dyn, v, dva, h);
 
     // 3. Contact impulses.
-    const auto contact = contact::SolveContactLcp<T>(D, c, tr.gap[k], h, settings.friction,
+    const auto contact = contact::SolveContactLcp<T>(free_vel.D, free_vel.c, tr.gap[k], h,
+                                                     settings.friction,
                                                      settings.delassus_regularization,
                                                      settings.lcp, lcp_warm_ptr);
     if (!contact.trivial) {
@@ -183,7 +274,7 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
     tr.impulse[k] = Vec4<T>(p(0), p(2), p(1), p(3));  // (heel n, heel t, toe n, toe t)
 
     // 4. Update.
-    const Vec3<T> vp_next = vp_free + A * p;
+    const Vec3<T> vp_next = free_vel.vp_free + free_vel.A * p;
     const Vec3<T> dvp = vp_next - v.template head<3>();
 
     // 5. Motor torques over the step.
@@ -196,21 +287,7 @@ void Simulate(const RobotModel& model, const SimSettings& settings, const JointS
 
     // Events: take-off, release.
     const bool airborne = ScalarValue(p(0)) == 0.0 && ScalarValue(p(1)) == 0.0;
-    // Take-off: the start of the longest flight phase (a brief hop of the
-    // heel and toe early in the push-off is not the jump).
-    if (airborne) {
-      if (flight_start < 0) flight_start = k;
-      if (k - flight_start + 1 > longest_flight) {
-        longest_flight = k - flight_start + 1;
-        tr.takeoff_step = flight_start;
-      }
-    } else {
-      flight_start = -1;
-    }
-    if (engaged && airborne) {
-      released = true;
-      tr.release_step = k;
-    }
+    internal::UpdateEvents(k, airborne, engaged, &events, &tr);
 
     v.template head<3>() = vp_next;
     v.template tail<3>() = va_next;
