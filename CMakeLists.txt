@@ -62,7 +62,8 @@ target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
 add_library(js_crossseed engine/crossseed/cross_seed.cpp)
 target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 
-add_library(js_report engine/report/report.cpp)
+add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
+            engine/report/paper_tables.cpp engine/report/paper_values.cpp engine/report/format.cpp)
 target_link_libraries(js_report PUBLIC js_store)
 
 # The git commit recorded with every run, read at build time into a

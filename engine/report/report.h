@@ -1,26 +1,26 @@
 // Paper-comparison reports: each of the paper's Tables III-VIII in its own
 // layout, every cell showing the engine's value beside the paper's value.
 //
-// Cells are found by their spec values (task, robot, masses, stiffness,
-// activation angle), not by sweep name, so any database holding the runs
-// works. A cell whose run is absent, pending or running is `missing`; one
-// whose run failed or is infeasible is `failed` / `infeasible`; those cells
-// never show an engine number. Each table states the runs' settings (starts,
-// solver.max_iterations, solver.function_tolerance) and engine version.
+//   lookup.h        the runs in the database behind each cell (marks, notes)
+//   paper_tables.h  the tables
+//   paper_values.h  the paper's numbers (reports/paper_values.json)
+//   format.h        Markdown, CSV and LaTeX
+//
+// A cell whose run is absent, pending or running is `missing`; one whose run
+// failed or is infeasible is `failed` / `infeasible`; those cells never show
+// an engine number. Each table states the runs' settings (search budget,
+// starts, solver.max_iterations, solver.function_tolerance) and engine version.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/report/format.h"        // FormatNames(): the formats RenderReport accepts
+#include "engine/report/paper_tables.h"  // TableNames(): the tables it accepts, in order
 #include "engine/store/store.h"
 
 namespace jumpsweep::report {
-
-// The tables RenderReport accepts, in order.
-const std::vector<std::string>& TableNames();  // table3 ... table8
-// The formats RenderReport accepts.
-const std::vector<std::string>& FormatNames();  // md, csv, tex
 
 // One table (`table3` ... `table8`) in `format` (`md`, `csv`, `tex`).
 // `paper_values` is reports/paper_values.json. `engine_version` is the

@@ -1,0 +1,35 @@
+// A paper table as rows of cells (each the engine's text beside the paper's),
+// and its rendering as Markdown, CSV or LaTeX.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace jumpsweep::report {
+
+// One cell: display text (the engine's is a mark such as `missing` when the
+// run has no value).
+struct Cell {
+  std::string engine, paper;
+};
+
+struct Grid {
+  std::string title, corner;                // corner: the row labels' heading
+  std::vector<std::string> columns, row_labels;
+  std::vector<std::vector<Cell>> cells;     // (rows x columns)
+  std::vector<std::string> notes;           // one line each, after the table
+};
+
+// The formats Render accepts.
+const std::vector<std::string>& FormatNames();  // md, csv, tex
+
+// `g` as `md` (a Markdown table, cells "engine (paper p)", notes as a list),
+// `csv` (notes as "# " lines, an engine and a paper column per column) or
+// `tex` (a tabular, then the notes). Throws std::invalid_argument otherwise.
+std::string Render(const Grid& g, const std::string& format);
+
+// Numbers in cells: `digits` decimals ("%.*f"), or the shortest "%g" form.
+std::string Fixed(double v, int digits);
+std::string Short(double v);
+
+}  // namespace jumpsweep::report

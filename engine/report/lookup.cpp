@@ -1,0 +1,186 @@
+#include "engine/report/lookup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/report/format.h"
+
+namespace jumpsweep::report {
+namespace {
+
+using nlohmann::json;
+
+std::optional<double> AsDouble(const store::Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
+  return std::nullopt;
+}
+
+std::string AsText(const store::Value& v) {
+  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
+}
+
+bool NumberMatches(const json& spec, const char* key, double want) {
+  if (std::isnan(want)) return true;
+  const auto it = spec.find(key);
+  return it != spec.end() && it->is_number() && std::fabs(it->get<double>() - want) < 1e-9;
+}
+
+bool TextMatches(const json& spec, const char* key, const std::string& want) {
+  const auto it = spec.find(key);
+  return it != spec.end() && it->is_string() && it->get<std::string>() == want;
+}
+
+int StatusRank(const std::string& status) {
+  if (status == "ok") return 0;
+  if (status == "infeasible") return 1;
+  if (status == "failed") return 2;
+  return 3;  // running, pending
+}
+
+// The run for a cell: the best status among matching runs, then the latest.
+const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
+  const RunRow* best = nullptr;
+  for (const RunRow& r : runs) {
+    if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
+        !TextMatches(r.spec, "masses", w.masses) ||
+        !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
+        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg)) {
+      continue;
+    }
+    if (!best || StatusRank(r.status) < StatusRank(best->status) ||
+        (StatusRank(r.status) == StatusRank(best->status) && r.finished_at > best->finished_at)) {
+      best = &r;
+    }
+  }
+  return best;
+}
+
+// What a cell's number means (the README's "A run's value").
+const char* const kValueDefinition =
+    "Value: each cell is the best task performance among the motions its search found that are "
+    "feasible: |tau| <= 1.01 x 20 N m and |qdot| <= 1.01 x 20 rad/s at every step, trunk within "
+    "10 deg of upright at t_f, penetration <= 2 mm, exactly one jump (a flight of >= 20 ms "
+    "entered with upward COM velocity; lift-offs entered moving down are unweighting), and every "
+    "body point other than heel and toe at or above the ground. Penalty and regularizing terms "
+    "steer the search only; they never rank two feasible motions. A sweep's cells are "
+    "cross-seeded: every cell also tried every other cell's winner (the motion does not depend "
+    "on the spring).";
+
+// A spec value as text ("?" if absent).
+std::string SpecText(const json& spec, const char* key) {
+  const auto it = spec.find(key);
+  if (it == spec.end()) return "?";
+  return it->is_number_float() ? Short(it->get<double>()) : it->dump();
+}
+
+std::string Join(const std::set<std::string>& s) {
+  std::string out;
+  for (const auto& x : s) out += (out.empty() ? "" : " | ") + x;
+  return out;
+}
+
+}  // namespace
+
+std::vector<RunRow> LoadRuns(store::Store& store) {
+  const store::Table t = store.Select(
+      "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "
+      "s.jump_height_m, s.jump_distance_m, s.jumps, s.unweightings, s.min_clearance_m, "
+      "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin "
+      "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key ORDER BY r.key");
+  std::vector<RunRow> runs;
+  for (const auto& row : t.rows) {
+    RunRow r;
+    r.key = AsText(row[0]);
+    r.status = AsText(row[1]);
+    r.spec = json::parse(AsText(row[2]), nullptr, /*allow_exceptions=*/false);
+    if (!r.spec.is_object()) continue;
+    r.engine_version = AsText(row[3]);
+    r.wall_time_s = AsDouble(row[4]);
+    r.finished_at = AsDouble(row[5]).value_or(0);
+    r.height_m = AsDouble(row[6]);
+    r.distance_m = AsDouble(row[7]);
+    r.jumps = AsDouble(row[8]);
+    r.unweightings = AsDouble(row[9]);
+    r.min_clearance_m = AsDouble(row[10]);
+    r.min_clearance_point = AsText(row[11]);
+    r.peak_tension_N = AsDouble(row[12]);
+    r.best_origin = AsText(row[13]);
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
+  const RunRow* r = FindRun(runs_, cell);
+  Outcome o;
+  if (r) used_.insert(r);
+  if (!r || StatusRank(r->status) == 3) {
+    o.mark = "missing";
+  } else if (r->status != "ok") {
+    o.mark = r->status;
+  } else {
+    const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m;
+    if (!v) {
+      o.mark = "missing";
+    } else {
+      o.value = *v;
+      o.wall_time_s = r->wall_time_s.value_or(0);
+    }
+  }
+  counts_[o.ok() ? "ok" : o.mark]++;
+  return o;
+}
+
+std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version) const {
+  std::set<std::string> settings, versions;
+  for (const RunRow* r : used_) {
+    settings.insert("search.evaluations " + SpecText(r->spec, "search.evaluations") +
+                    ", search.polish " + SpecText(r->spec, "search.polish") + ", starts " +
+                    SpecText(r->spec, "starts") + ", solver.max_iterations " +
+                    SpecText(r->spec, "solver.max_iterations") + ", solver.function_tolerance " +
+                    SpecText(r->spec, "solver.function_tolerance"));
+    if (!r->engine_version.empty()) versions.insert(r->engine_version);
+  }
+  std::vector<std::string> notes;
+  notes.push_back(kValueDefinition);
+  notes.push_back("Settings: " + (settings.empty() ? std::string("no runs found") : Join(settings)));
+  notes.push_back("Engine version of the runs: " +
+                  (versions.empty() ? std::string("none finished") : Join(versions)) +
+                  "; report by " + engine_version);
+  // The physical-jump rules over the ok cells used.
+  int ok = 0, one_jump = 0, unweighting = 0, cross = 0;
+  double lowest = INFINITY, tension = 0;  // m, N
+  std::string lowest_point;
+  for (const RunRow* r : used_) {
+    if (r->status != "ok") continue;
+    ++ok;
+    one_jump += r->jumps.value_or(-1) == 1;
+    unweighting += r->unweightings.value_or(0) > 0;
+    cross += r->best_origin == "cross-seed";
+    tension = std::max(tension, r->peak_tension_N.value_or(0));
+    if (r->min_clearance_m && *r->min_clearance_m < lowest) {
+      lowest = *r->min_clearance_m;
+      lowest_point = r->min_clearance_point;
+    }
+  }
+  if (ok > 0) {
+    notes.push_back("Physical jump: " + std::to_string(one_jump) + " of " + std::to_string(ok) +
+                    " ok cells jump exactly once (" + std::to_string(unweighting) +
+                    " after an unweighting lift-off); lowest body point over the cells " +
+                    Fixed(lowest * 1000, 1) + " mm (" + lowest_point + ")");
+    notes.push_back("Winners: " + std::to_string(cross) + " of " + std::to_string(ok) +
+                    " cells hold a motion found by cross-seeding (another cell's winner, "
+                    "replayed and polished); largest peak spring tension " + Fixed(tension, 1) +
+                    " N");
+  }
+  std::string cells = "Cells:";
+  for (const char* s : {"ok", "infeasible", "failed", "missing"}) {
+    const auto it = counts_.find(s);
+    cells += std::string(" ") + s + " " + std::to_string(it == counts_.end() ? 0 : it->second);
+  }
+  notes.push_back(cells);
+  return notes;
+}
+
+}  // namespace jumpsweep::report

@@ -1,0 +1,75 @@
+// Finding a paper table's cells among the runs in the database.
+//
+// Cells are found by their spec values (task, robot, masses, stiffness,
+// activation angle), not by sweep name or run key, so any database holding
+// the runs works whatever their search settings. A cell whose run is absent,
+// pending or running is `missing`; one whose run failed or is infeasible is
+// `failed` / `infeasible`; those cells never show an engine number.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/store/store.h"
+
+namespace jumpsweep::report {
+
+// Not compared (a conventional robot's spring keys).
+inline constexpr double kAny = std::numeric_limits<double>::quiet_NaN();
+
+// The spec values that identify one cell of a paper table.
+struct CellSpec {
+  std::string task, robot, masses;               // masses: a set name
+  double stiffness = kAny, angle_deg = kAny;     // N/m, deg; kAny for conventional
+};
+
+// One run in the database with the result columns the tables use.
+struct RunRow {
+  std::string key, status, engine_version;
+  nlohmann::json spec;
+  std::optional<double> wall_time_s, height_m, distance_m;
+  double finished_at = 0;
+  // The winner's flights, lowest body point and spring.
+  std::optional<double> jumps, unweightings, min_clearance_m, peak_tension_N;
+  std::string min_clearance_point, best_origin;
+};
+
+// Every run with a readable spec, with its result if any.
+std::vector<RunRow> LoadRuns(store::Store& store);
+
+enum class Metric { kHeight, kDistance };
+
+// The engine's outcome for one cell: a number only when the run is ok.
+struct Outcome {
+  std::string mark;  // "" (value valid), missing, failed, infeasible
+  double value = 0;  // m: jump height or distance
+  double wall_time_s = 0;
+  bool ok() const { return mark.empty(); }
+};
+
+// Looks cells up and collects the runs a table used, for its notes.
+class Lookup {
+ public:
+  explicit Lookup(const std::vector<RunRow>& runs) : runs_(runs) {}
+
+  // The run for a cell (the best status among matching runs, then the
+  // latest) and its value.
+  Outcome Get(const CellSpec& cell, Metric metric);
+
+  // The notes on the runs used so far: what a value is, the runs' settings
+  // and engine versions, the physical-jump rules over the ok cells, the
+  // winners' origin and spring, and the cell counts.
+  std::vector<std::string> SettingsNotes(const std::string& engine_version) const;
+
+ private:
+  const std::vector<RunRow>& runs_;
+  std::set<const RunRow*> used_;
+  std::map<std::string, int> counts_;
+};
+
+}  // namespace jumpsweep::report
