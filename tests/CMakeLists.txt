@@ -40,7 +40,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)
 jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
 jumpsweep_test(report_test report/report_test.cpp js_report)
-target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
+                           JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
 add_test(NAME sweep_resume_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_resume_test.sh $<TARGET_FILE:jumpsweep>)
 

@@ -13,6 +13,9 @@
 #ifndef JUMPSWEEP_REPORTS_DIR
 #define JUMPSWEEP_REPORTS_DIR "reports"
 #endif
+#ifndef JUMPSWEEP_SWEEPS_DIR
+#define JUMPSWEEP_SWEEPS_DIR "sweeps"
+#endif
 
 namespace jumpsweep::cli {
 namespace {
@@ -23,6 +26,7 @@ struct ReportArgs {
   std::string format = "md";
   std::string out_dir;
   std::string paper_values = JUMPSWEEP_REPORTS_DIR "/paper_values.json";
+  std::string sweeps_dir = JUMPSWEEP_SWEEPS_DIR;  // table3.json ... table8.json: the tables' cells
 };
 
 bool Contains(const std::vector<std::string>& names, const std::string& name) {
@@ -55,7 +59,8 @@ int RunReport(const ReportArgs& a) {
   if (a.out_dir.empty()) {
     for (size_t i = 0; i < chosen.size(); ++i) {
       std::cout << (i ? "\n" : "")
-                << report::RenderReport(store, chosen[i], a.format, paper, EngineVersion());
+                << report::RenderReport(store, chosen[i], a.format, paper, a.sweeps_dir,
+                                        EngineVersion());
     }
     return kExitOk;
   }
@@ -63,7 +68,7 @@ int RunReport(const ReportArgs& a) {
   for (const auto& t : chosen) {
     const std::filesystem::path file = std::filesystem::path(a.out_dir) / (t + "." + a.format);
     std::ofstream out(file);
-    out << report::RenderReport(store, t, a.format, paper, EngineVersion());
+    out << report::RenderReport(store, t, a.format, paper, a.sweeps_dir, EngineVersion());
     if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
     std::cout << "wrote " << file.string() << "\n";
   }
@@ -82,6 +87,10 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--format", args->format, "md, csv or tex")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Write one file per table (table3.md, ...) into DIR");
   cmd->add_option("--paper-values", args->paper_values, "The paper's values (JSON)")
+      ->capture_default_str();
+  cmd->add_option("--sweeps", args->sweeps_dir,
+                  "Folder of the tables' sweep files (table3.json ... table8.json), which give "
+                  "each table its cells")
       ->capture_default_str();
   cmd->callback([args, run] { *run = [args] { return RunReport(*args); }; });
 }

@@ -82,6 +82,19 @@ std::string Join(const std::set<std::string>& s) {
 
 }  // namespace
 
+CellSpec CellSpecOf(const json& canonical) {
+  CellSpec c;
+  c.task = canonical.at("task").get<std::string>();
+  c.robot = canonical.at("robot").get<std::string>();
+  const json& masses = canonical.at("masses");
+  c.masses = masses.is_string() ? masses.get<std::string>() : masses.dump();
+  if (c.robot != "conventional") {
+    c.stiffness = canonical.at("spring.stiffness").get<double>();
+    c.angle_deg = canonical.at("spring.activation_angle_deg").get<double>();
+  }
+  return c;
+}
+
 std::vector<RunRow> LoadRuns(store::Store& store) {
   const store::Table t = store.Select(
       "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "

@@ -28,6 +28,10 @@ struct CellSpec {
   double stiffness = kAny, angle_deg = kAny;     // N/m, deg; kAny for conventional
 };
 
+// The cell of a run's canonical spec JSON (CanonicalJson): its task, robot
+// and mass set, and its spring unless the robot is conventional.
+CellSpec CellSpecOf(const nlohmann::json& canonical);
+
 // One run in the database with the result columns the tables use.
 struct RunRow {
   std::string key, status, engine_version;

@@ -1,12 +1,14 @@
 #include "engine/report/paper_tables.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "engine/model/robot_model.h"
+#include "engine/model/run_spec.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -34,87 +36,136 @@ std::string PaperRatio(const std::optional<double>& a, const std::optional<doubl
   return a && b && *b != 0 ? Fixed(*a / *b, 4) : "n/a";
 }
 
-// ---- the tables ----
+// ---- the sweep's cells ----
 
-struct RobotCase {
-  std::string name, label;
-  double stiffness, angle_deg;
+std::vector<CellSpec> CellsOf(const Sweep& sweep) {
+  std::vector<CellSpec> cells;
+  for (const SweepRun& r : sweep.runs) cells.push_back(CellSpecOf(r.canonical));
+  return cells;
+}
+
+// The paper's robot names: Table III's column heads, and Tables VII's and VIII's.
+const std::map<std::string, std::string> kTable3Robots = {{"conventional", "Conventional"},
+                                                          {"monoarticular", "Mono-articulated"},
+                                                          {"biarticular", "Bi-articulated"}};
+const std::map<std::string, std::string> kRobotNames = {{"conventional", "Conventional robot"},
+                                                        {"monoarticular", "Monoarticulated robot"},
+                                                        {"biarticular", "Biarticulated robot"}};
+
+// "Bi-articulated (k=10000, θ0=-90°)": the robot, with its spring's k (N/m)
+// and θ0 (deg) unless it is conventional.
+std::string RobotLabel(const std::map<std::string, std::string>& names, const CellSpec& c) {
+  std::string label = names.at(c.robot);
+  if (c.robot != "conventional") {
+    label += " (k=" + Short(c.stiffness) + ", θ0=" + Short(c.angle_deg) + "°)";
+  }
+  return label;
+}
+
+using Label = std::function<std::string(const CellSpec&)>;
+
+// A sweep's cells as the product of a row and a column axis: the distinct
+// row and column labels in the sweep's order, and the cell of each pair
+// (the first run with it). Every pair must have a run.
+struct CellGrid {
+  std::vector<std::string> rows, cols;
+  std::map<std::pair<std::string, std::string>, CellSpec> at;
 };
 
-// Height (or distance) and time rows for a few robots; the ratio
-// biarticular / conventional in the notes (Tables III and VIII).
-Grid RobotsTable(Lookup& lk, const PaperValues& paper, const std::string& table,
-                 const std::string& title, const std::string& task, Metric metric,
+CellGrid ToGrid(const Sweep& sweep, const Label& row_of, const Label& col_of) {
+  CellGrid g;
+  for (const CellSpec& c : CellsOf(sweep)) {
+    const std::string row = row_of(c), col = col_of(c);
+    if (std::find(g.rows.begin(), g.rows.end(), row) == g.rows.end()) g.rows.push_back(row);
+    if (std::find(g.cols.begin(), g.cols.end(), col) == g.cols.end()) g.cols.push_back(col);
+    g.at.emplace(std::make_pair(row, col), c);
+  }
+  for (const auto& row : g.rows) {
+    for (const auto& col : g.cols) {
+      if (!g.at.count({row, col})) {
+        throw SpecError(sweep.path, "a paper table's sweep must run every row with every column; "
+                                    "no run for (" + row + ", " + col + ")");
+      }
+    }
+  }
+  return g;
+}
+
+// ---- the tables ----
+
+// Height (or distance) and time rows, one column per run of the sweep; the
+// ratio of each spring robot to the conventional one in the notes (Tables
+// III and VIII).
+Grid RobotsTable(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
+                 const std::string& table, const std::string& title, Metric metric,
                  const std::string& value_row, const std::string& value_key,
-                 const std::vector<RobotCase>& robots, const std::string& engine_version) {
+                 const std::map<std::string, std::string>& robot_names,
+                 const std::string& engine_version) {
   Grid g;
   g.title = title;
   g.corner = "";
   g.row_labels = {value_row, "Optimization time (engine s, paper min)"};
   g.cells.resize(2);
+  const std::vector<CellSpec> robots = CellsOf(sweep);
   std::map<std::string, Outcome> got;
-  for (const RobotCase& rc : robots) {
-    g.columns.push_back(rc.label);
-    const Outcome o = lk.Get({task, rc.name, "paper", rc.stiffness, rc.angle_deg}, metric);
-    got[rc.name] = o;
-    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.name}))});
-    const auto paper_min = paper.At({table, "optimization_time_min", rc.name});
+  for (const CellSpec& rc : robots) {
+    g.columns.push_back(RobotLabel(robot_names, rc));
+    const Outcome o = lk.Get(rc, metric);
+    got[rc.robot] = o;
+    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.robot}))});
+    const auto paper_min = paper.At({table, "optimization_time_min", rc.robot});
     g.cells[1].push_back({o.ok() ? Fixed(o.wall_time_s, 1) + " s" : o.mark,
                           paper_min ? Short(*paper_min) + " min" : "n/a"});
   }
   g.notes = lk.SettingsNotes(engine_version);
   const std::string what = metric == Metric::kHeight ? "height" : "distance";
-  for (const RobotCase& rc : robots) {
-    if (rc.name == "conventional") continue;
-    g.notes.push_back("Ratio " + rc.name + "/conventional (" + what + "): engine " +
-                      Ratio(got[rc.name], got["conventional"], rc.name, "conventional") +
+  for (const CellSpec& rc : robots) {
+    if (rc.robot == "conventional") continue;
+    g.notes.push_back("Ratio " + rc.robot + "/conventional (" + what + "): engine " +
+                      Ratio(got[rc.robot], got["conventional"], rc.robot, "conventional") +
                       ", paper " +
-                      PaperRatio(paper.At({table, value_key, rc.name}),
+                      PaperRatio(paper.At({table, value_key, rc.robot}),
                                  paper.At({table, value_key, "conventional"})));
   }
   return g;
 }
 
-Grid Table3(Lookup& lk, const PaperValues& paper, const std::string& v) {
-  return RobotsTable(lk, paper, "table3", "Table III: Optimization of vertical jump", "vertical",
-                     Metric::kHeight, "Maximum jump height (m)", "jump_height_m",
-                     {{"conventional", "Conventional", kAny, kAny},
-                      {"monoarticular", "Mono-articulated (k=10000, θ0=-90°)", 10000, -90},
-                      {"biarticular", "Bi-articulated (k=10000, θ0=-90°)", 10000, -90}},
-                     v);
+Grid Table3(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
+  return RobotsTable(lk, paper, sweep, "table3", "Table III: Optimization of vertical jump",
+                     Metric::kHeight, "Maximum jump height (m)", "jump_height_m", kTable3Robots, v);
 }
 
-Grid Table8(Lookup& lk, const PaperValues& paper, const std::string& v) {
-  return RobotsTable(lk, paper, "table8", "Table VIII: Maximum distance broad jump (t_f = 0.8 s)",
-                     "broad", Metric::kDistance, "Maximum distance (m)", "jump_distance_m",
-                     {{"conventional", "Conventional robot", kAny, kAny},
-                      {"biarticular", "Biarticulated robot (k=5000, θ0=-80°)", 5000, -80}},
-                     v);
+Grid Table8(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
+  return RobotsTable(lk, paper, sweep, "table8",
+                     "Table VIII: Maximum distance broad jump (t_f = 0.8 s)", Metric::kDistance,
+                     "Maximum distance (m)", "jump_distance_m", kRobotNames, v);
 }
 
-// A biarticular height grid: rows x columns of (stiffness, angle), plus a
-// row with the best row value per column (engine and paper).
-Grid HeightGrid(Lookup& lk, const PaperValues& paper, const std::string& table,
-                const std::string& title, const std::string& corner,
-                const std::vector<double>& rows, bool rows_are_angles,
-                const std::vector<double>& cols, const std::string& best_label,
+// A jump-height grid over the spring: the sweep's activation angles (deg)
+// by its stiffnesses (N/m), or the other way round, plus a row with the best
+// row value per column (engine and paper).
+Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
+                const std::string& table, const std::string& title, const std::string& corner,
+                bool rows_are_angles, const std::string& best_label,
                 const std::string& engine_version) {
+  const Label angle = [](const CellSpec& c) { return Short(c.angle_deg); };
+  const Label stiffness = [](const CellSpec& c) { return Short(c.stiffness); };
+  const CellGrid cg = rows_are_angles ? ToGrid(sweep, angle, stiffness)
+                                      : ToGrid(sweep, stiffness, angle);
+  const std::vector<std::string>& rows = cg.rows;
+  const std::vector<std::string>& cols = cg.cols;
   Grid g;
   g.title = title;
   g.corner = corner;
-  for (double c : cols) {
-    g.columns.push_back(rows_are_angles ? "k=" + Short(c) : "θ0=" + Short(c) + "°");
-  }
+  for (const auto& c : cols) g.columns.push_back(rows_are_angles ? "k=" + c : "θ0=" + c + "°");
   std::vector<std::vector<Outcome>> got(rows.size());
   std::vector<std::vector<std::optional<double>>> paper_value(rows.size());
   for (size_t r = 0; r < rows.size(); ++r) {
-    g.row_labels.push_back(Short(rows[r]));
+    g.row_labels.push_back(rows[r]);
     g.cells.emplace_back();
-    for (double c : cols) {
-      const double k = rows_are_angles ? c : rows[r];
-      const double angle = rows_are_angles ? rows[r] : c;
-      got[r].push_back(lk.Get({"vertical", "biarticular", "paper", k, angle}, Metric::kHeight));
-      paper_value[r].push_back(paper.At({table, Short(rows[r]), Short(c)}));
+    for (const auto& c : cols) {
+      got[r].push_back(lk.Get(cg.at.at({rows[r], c}), Metric::kHeight));
+      paper_value[r].push_back(paper.At({table, rows[r], c}));
       g.cells[r].push_back({EngineText(got[r].back()), PaperText(paper_value[r].back())});
     }
   }
@@ -133,43 +184,43 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const std::string& table,
     }
     Cell cell;
     cell.engine = eb < 0 ? "n/a (no ok cell)"
-                         : Short(rows[eb]) + " at " + Fixed(got[eb][c].value, 4) +
+                         : rows[eb] + " at " + Fixed(got[eb][c].value, 4) +
                                (ok < static_cast<int>(rows.size())
                                     ? ", of " + std::to_string(ok) + "/" + std::to_string(rows.size())
                                     : "");
-    cell.paper = pb < 0 ? "n/a" : Short(rows[pb]) + " at " + Fixed(*paper_value[pb][c], 4);
+    cell.paper = pb < 0 ? "n/a" : rows[pb] + " at " + Fixed(*paper_value[pb][c], 4);
     g.cells.back().push_back(cell);
   }
   g.notes = lk.SettingsNotes(engine_version);
   return g;
 }
 
-Grid Table4(Lookup& lk, const PaperValues& paper, const std::string& v) {
-  return HeightGrid(lk, paper, "table4",
+Grid Table4(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
+  return HeightGrid(lk, paper, sweep, "table4",
                     "Table IV: Activation moment angle optimization for selected stiffness "
                     "(jump height, m)",
-                    "Activation angle (°)", {-70, -80, -90, -100, -110}, true, {5000, 10000, 15000},
-                    "Best θ0 (°) per k", v);
+                    "Activation angle (°)", /*rows_are_angles=*/true, "Best θ0 (°) per k", v);
 }
 
-Grid Table5(Lookup& lk, const PaperValues& paper, const std::string& v) {
-  return HeightGrid(lk, paper, "table5",
+Grid Table5(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
+  return HeightGrid(lk, paper, sweep, "table5",
                     "Table V: Stiffness optimization for selected activation angles (jump height, m)",
-                    "Stiffness (N/m)", {5000, 7000, 9000, 11000, 13000}, false, {-80, -90, -100},
-                    "Best k (N/m) per θ0", v);
+                    "Stiffness (N/m)", /*rows_are_angles=*/false, "Best k (N/m) per θ0", v);
 }
 
-const std::vector<std::string> kMassSets = {"I", "II", "III", "IV", "V"};
+const Label kMasses = [](const CellSpec& c) { return c.masses; };
+const Label kRobot = [](const CellSpec& c) { return RobotLabel(kRobotNames, c); };
 
-Grid Table6(const PaperValues& paper, const std::string& v) {
+// The engine's link masses (kg) of the mass sets Table VII's sweep runs.
+Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v) {
   Grid g;
   g.title = "Table VI: Selected link masses set (kg)";
   g.corner = "Link";
-  g.columns = kMassSets;
+  g.columns = ToGrid(table7, kRobot, kMasses).cols;
   const std::vector<std::pair<std::string, std::string>> links = {
       {"Trunk", "trunk"}, {"Thigh", "thigh"}, {"Calf", "calf"}, {"Foot", "foot"}};
   std::vector<MassSet> sets;
-  for (const auto& s : kMassSets) sets.push_back(MassSetByName(s));
+  for (const auto& s : g.columns) sets.push_back(MassSetByName(s));
   std::vector<double> engine_total(sets.size(), 0), paper_total(sets.size(), 0);
   for (size_t l = 0; l < links.size(); ++l) {
     g.row_labels.push_back(links[l].first);
@@ -177,7 +228,7 @@ Grid Table6(const PaperValues& paper, const std::string& v) {
     for (size_t s = 0; s < sets.size(); ++s) {
       const MassSet& m = sets[s];
       const double e = l == 0 ? m.trunk_kg : l == 1 ? m.thigh_kg : l == 2 ? m.calf_kg : m.foot_kg;
-      const auto p = paper.At({"table6", kMassSets[s], links[l].second});
+      const auto p = paper.At({"table6", g.columns[s], links[l].second});
       engine_total[s] += e;
       paper_total[s] += p.value_or(0);
       g.cells.back().push_back({Short(e), p ? Short(*p) : "n/a"});
@@ -188,26 +239,45 @@ Grid Table6(const PaperValues& paper, const std::string& v) {
   for (size_t s = 0; s < sets.size(); ++s) {
     g.cells.back().push_back({Short(engine_total[s]), Short(paper_total[s])});
   }
-  g.notes = {"Engine: the mass sets the engine uses (masses = \"I\" ... \"V\"); no runs involved",
+  g.notes = {"Engine: the mass sets the engine uses (masses = \"" + g.columns.front() + "\" ... \"" +
+                 g.columns.back() + "\"); no runs involved",
              "Report by " + v};
   return g;
 }
 
-Grid Table7(Lookup& lk, const PaperValues& paper, const std::string& v) {
+// Mass sets (rows) by robots (columns), then each spring robot's ratio to
+// the conventional robot.
+Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
+  const CellGrid cg = ToGrid(sweep, kMasses, kRobot);
   Grid g;
   g.title = "Table VII: Maximum height jumps for selected link masses (jump height, m)";
   g.corner = "Link masses set";
-  g.columns = {"Conventional robot", "Biarticulated robot (k=10000, θ0=-90°)",
-               "Ratio biarticular/conventional"};
-  for (const auto& set : kMassSets) {
-    const Outcome conv = lk.Get({"vertical", "conventional", set, kAny, kAny}, Metric::kHeight);
-    const Outcome bi = lk.Get({"vertical", "biarticular", set, 10000, -90}, Metric::kHeight);
-    const auto pc = paper.At({"table7", set, "conventional"});
-    const auto pb = paper.At({"table7", set, "biarticular"});
+  g.columns = cg.cols;
+  const auto robot_of = [&](const std::string& col) { return cg.at.at({cg.rows[0], col}).robot; };
+  std::optional<std::string> conventional;  // its column
+  std::vector<std::string> ratios;          // the spring robots' columns
+  for (const auto& col : cg.cols) {
+    if (robot_of(col) == "conventional") conventional = col;
+  }
+  for (const auto& col : cg.cols) {
+    if (conventional && robot_of(col) != "conventional") ratios.push_back(col);
+  }
+  for (const auto& col : ratios) g.columns.push_back("Ratio " + robot_of(col) + "/conventional");
+  for (const auto& set : cg.rows) {
     g.row_labels.push_back(set);
-    g.cells.push_back({{EngineText(conv), PaperText(pc)},
-                       {EngineText(bi), PaperText(pb)},
-                       {Ratio(bi, conv, "biarticular", "conventional"), PaperRatio(pb, pc)}});
+    g.cells.emplace_back();
+    std::map<std::string, Outcome> got;
+    std::map<std::string, std::optional<double>> paper_value;
+    for (const auto& col : cg.cols) {
+      const std::string robot = robot_of(col);
+      got[col] = lk.Get(cg.at.at({set, col}), Metric::kHeight);
+      paper_value[col] = paper.At({"table7", set, robot});
+      g.cells.back().push_back({EngineText(got[col]), PaperText(paper_value[col])});
+    }
+    for (const auto& col : ratios) {
+      g.cells.back().push_back({Ratio(got[col], got[*conventional], robot_of(col), "conventional"),
+                                PaperRatio(paper_value[col], paper_value[*conventional])});
+    }
   }
   g.notes = lk.SettingsNotes(v);
   return g;
@@ -221,16 +291,24 @@ const std::vector<std::string>& TableNames() {
   return names;
 }
 
+std::string TableSweepFile(const std::string& table) {
+  if (table == "table6") return "table7.json";
+  if (std::find(TableNames().begin(), TableNames().end(), table) == TableNames().end()) {
+    throw std::invalid_argument("unknown report table '" + table + "' (table3 ... table8)");
+  }
+  return table + ".json";
+}
+
 bool TableUsesRuns(const std::string& table) { return table != "table6"; }
 
-Grid BuildPaperTable(const std::string& table, Lookup& lk, const PaperValues& paper,
-                     const std::string& engine_version) {
-  if (table == "table3") return Table3(lk, paper, engine_version);
-  if (table == "table4") return Table4(lk, paper, engine_version);
-  if (table == "table5") return Table5(lk, paper, engine_version);
-  if (table == "table6") return Table6(paper, engine_version);
-  if (table == "table7") return Table7(lk, paper, engine_version);
-  if (table == "table8") return Table8(lk, paper, engine_version);
+Grid BuildPaperTable(const std::string& table, const Sweep& sweep, Lookup& lk,
+                     const PaperValues& paper, const std::string& engine_version) {
+  if (table == "table3") return Table3(lk, paper, sweep, engine_version);
+  if (table == "table4") return Table4(lk, paper, sweep, engine_version);
+  if (table == "table5") return Table5(lk, paper, sweep, engine_version);
+  if (table == "table6") return Table6(paper, sweep, engine_version);
+  if (table == "table7") return Table7(lk, paper, sweep, engine_version);
+  if (table == "table8") return Table8(lk, paper, sweep, engine_version);
   throw std::invalid_argument("unknown report table '" + table + "' (table3 ... table8)");
 }
 

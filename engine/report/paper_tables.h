@@ -1,5 +1,11 @@
 // The paper's Tables III-VIII, each in the paper's layout, every cell the
-// engine's value beside the paper's. The paper's numbers come from
+// engine's value beside the paper's.
+//
+// A table's cells, their order and its axes (stiffnesses, angles, mass sets,
+// robots) are the runs of the sweep that computes it, sweeps/tableN.json:
+// changing a sweep file changes its table, and nothing in here repeats its
+// values. What the code holds is the paper's layout: which key runs along
+// the rows, the captions and the labels. The paper's numbers come from
 // PaperValues (reports/paper_values.json).
 #pragma once
 
@@ -9,18 +15,25 @@
 #include "engine/report/format.h"
 #include "engine/report/lookup.h"
 #include "engine/report/paper_values.h"
+#include "engine/sweep/sweep.h"
 
 namespace jumpsweep::report {
 
 const std::vector<std::string>& TableNames();  // table3 ... table8
 
+// The sweep file (in the sweeps folder) whose runs are the table's cells:
+// tableN.json, and for Table VI (the link-mass sets) table7.json, whose mass
+// sets they are. Throws std::invalid_argument for an unknown table.
+std::string TableSweepFile(const std::string& table);
+
 // Whether the table shows runs (Table VI shows only the engine's mass sets).
 bool TableUsesRuns(const std::string& table);
 
-// `table` from the runs behind `lk` and the paper's values. `engine_version`:
-// the binary rendering the report. Throws std::invalid_argument for an
-// unknown table.
-Grid BuildPaperTable(const std::string& table, Lookup& lk, const PaperValues& paper,
-                     const std::string& engine_version);
+// `table` from `sweep` (loaded from TableSweepFile), the runs behind `lk`
+// and the paper's values. `engine_version`: the binary rendering the report.
+// Throws std::invalid_argument for an unknown table, SpecError when the
+// sweep does not have the table's shape (e.g. Table IV's grid has a hole).
+Grid BuildPaperTable(const std::string& table, const Sweep& sweep, Lookup& lk,
+                     const PaperValues& paper, const std::string& engine_version);
 
 }  // namespace jumpsweep::report

@@ -7,30 +7,30 @@
 #include "engine/report/lookup.h"
 #include "engine/report/paper_tables.h"
 #include "engine/report/paper_values.h"
+#include "engine/sweep/sweep.h"
 
 namespace jumpsweep::report {
 
 std::string RenderReport(store::Store& store, const std::string& table, const std::string& format,
-                         const nlohmann::json& paper_values, const std::string& engine_version) {
+                         const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                         const std::string& engine_version) {
   const auto& formats = FormatNames();
   if (std::find(formats.begin(), formats.end(), format) == formats.end()) {
     throw std::invalid_argument("unknown report format '" + format + "' (md, csv or tex)");
   }
-  const auto& tables = TableNames();
-  if (std::find(tables.begin(), tables.end(), table) == tables.end()) {
-    throw std::invalid_argument("unknown report table '" + table + "' (table3 ... table8)");
-  }
+  const Sweep sweep = LoadSweep(sweeps_dir + "/" + TableSweepFile(table));
   const std::vector<RunRow> runs = TableUsesRuns(table) ? LoadRuns(store) : std::vector<RunRow>{};
   Lookup lk(runs);
-  return Render(BuildPaperTable(table, lk, PaperValues(paper_values), engine_version), format);
+  return Render(BuildPaperTable(table, sweep, lk, PaperValues(paper_values), engine_version), format);
 }
 
 std::string RenderAll(store::Store& store, const std::string& format,
-                      const nlohmann::json& paper_values, const std::string& engine_version) {
+                      const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                      const std::string& engine_version) {
   std::string out;
   for (const auto& t : TableNames()) {
     if (!out.empty()) out += "\n";
-    out += RenderReport(store, t, format, paper_values, engine_version);
+    out += RenderReport(store, t, format, paper_values, sweeps_dir, engine_version);
   }
   return out;
 }

@@ -2,7 +2,7 @@
 // layout, every cell showing the engine's value beside the paper's value.
 //
 //   lookup.h        the runs in the database behind each cell (marks, notes)
-//   paper_tables.h  the tables
+//   paper_tables.h  the tables, their cells and axes taken from sweeps/tableN.json
 //   paper_values.h  the paper's numbers (reports/paper_values.json)
 //   format.h        Markdown, CSV and LaTeX
 //
@@ -23,14 +23,19 @@
 namespace jumpsweep::report {
 
 // One table (`table3` ... `table8`) in `format` (`md`, `csv`, `tex`).
-// `paper_values` is reports/paper_values.json. `engine_version` is the
-// version of the binary rendering the report (runs carry their own).
-// Throws std::invalid_argument for an unknown table or format.
+// `paper_values` is reports/paper_values.json; `sweeps_dir` holds the
+// tables' sweep files (sweeps/table3.json ... table8.json), which give each
+// table its cells. `engine_version` is the version of the binary rendering
+// the report (runs carry their own). Throws std::invalid_argument for an
+// unknown table or format, SpecError for a sweep file that cannot be loaded
+// or does not have its table's shape.
 std::string RenderReport(store::Store& store, const std::string& table, const std::string& format,
-                         const nlohmann::json& paper_values, const std::string& engine_version);
+                         const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                         const std::string& engine_version);
 
 // Every table, in order, separated by blank lines.
 std::string RenderAll(store::Store& store, const std::string& format,
-                      const nlohmann::json& paper_values, const std::string& engine_version);
+                      const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                      const std::string& engine_version);
 
 }  // namespace jumpsweep::report

@@ -21,6 +21,8 @@ struct TempDir : jumpsweep::testing::TempDir {
   TempDir() : jumpsweep::testing::TempDir("report_test") {}
 };
 
+const std::string kSweeps = JUMPSWEEP_SWEEPS_DIR;
+
 nlohmann::json PaperValues() {
   std::ifstream in(JUMPSWEEP_REPORTS_DIR "/paper_values.json");
   REQUIRE(in);
@@ -78,7 +80,7 @@ struct Fixture {
 TEST_CASE("Table III in markdown: values, marks, ratio, settings") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string md = report::RenderReport(s, "table3", "md", PaperValues(), "reporter 1.0");
+  const std::string md = report::RenderReport(s, "table3", "md", PaperValues(), kSweeps, "reporter 1.0");
   CAPTURE(md);
   CHECK(md.find("Table III") != std::string::npos);
   CHECK(md.find("| Maximum jump height (m) | 0.1100 (paper 0.1230) |") != std::string::npos);
@@ -102,12 +104,12 @@ TEST_CASE("Table III in markdown: values, marks, ratio, settings") {
 TEST_CASE("Table III in csv and tex") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string csv = report::RenderReport(s, "table3", "csv", PaperValues(), "r");
+  const std::string csv = report::RenderReport(s, "table3", "csv", PaperValues(), kSweeps, "r");
   CAPTURE(csv);
   CHECK(csv.find("Maximum jump height (m),0.1100,0.1230,infeasible,0.1294,missing,0.1509\n") !=
         std::string::npos);
   CHECK(csv.find("Conventional engine,Conventional paper") != std::string::npos);
-  const std::string tex = report::RenderReport(s, "table3", "tex", PaperValues(), "r");
+  const std::string tex = report::RenderReport(s, "table3", "tex", PaperValues(), kSweeps, "r");
   CAPTURE(tex);
   CHECK(tex.find("\\begin{tabular}") != std::string::npos);
   CHECK(tex.find("\\end{tabular}") != std::string::npos);
@@ -120,7 +122,7 @@ TEST_CASE("Table III in csv and tex") {
 TEST_CASE("Table IV: grid layout, failed mark, best angle per stiffness") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string md = report::RenderReport(s, "table4", "md", PaperValues(), "r");
+  const std::string md = report::RenderReport(s, "table4", "md", PaperValues(), kSweeps, "r");
   CAPTURE(md);
   CHECK(md.find("| Activation angle (°) | k=5000 | k=10000 | k=15000 |") != std::string::npos);
   CHECK(md.find("| -70 | failed (paper 0.0758) | missing (paper 0.0753) | missing (paper 0.0997) |") !=
@@ -136,7 +138,7 @@ TEST_CASE("Tables V-VIII and all render; bad names throw") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
   const nlohmann::json paper = PaperValues();
-  const std::string all = report::RenderAll(s, "md", paper, "r");
+  const std::string all = report::RenderAll(s, "md", paper, kSweeps, "r");
   for (const char* t : {"Table III", "Table IV", "Table V:", "Table VI", "Table VII", "Table VIII"}) {
     CHECK(all.find(t) != std::string::npos);
   }
@@ -146,6 +148,54 @@ TEST_CASE("Tables V-VIII and all render; bad names throw") {
                  "n/a (biarticular missing) (paper 2.5511) |") != std::string::npos);
   CHECK(all.find("missing (paper 0.5695)") != std::string::npos);
   CHECK(all.find("Best k (N/m) per θ0") != std::string::npos);
-  CHECK_THROWS_AS(report::RenderReport(s, "table9", "md", paper, "r"), std::invalid_argument);
-  CHECK_THROWS_AS(report::RenderReport(s, "table3", "html", paper, "r"), std::invalid_argument);
+  CHECK_THROWS_AS(report::RenderReport(s, "table9", "md", paper, kSweeps, "r"), std::invalid_argument);
+  CHECK_THROWS_AS(report::RenderReport(s, "table3", "html", paper, kSweeps, "r"), std::invalid_argument);
+}
+
+TEST_CASE("a table's cells and axes are its sweep file's runs") {
+  Fixture f;
+  store::Store s = store::Store::Open(f.db, true);
+  const nlohmann::json paper = PaperValues();
+  // A sweeps folder whose Table IV has other stiffnesses and angles, whose
+  // Table VII has two mass sets and whose Table III has no monoarticular robot.
+  TempDir sweeps;
+  for (const char* name : {"table5.json", "table8.json"}) {
+    fs::copy_file(kSweeps + "/" + name, sweeps.path / name);
+  }
+  auto write = [&](const char* name, const char* text) { std::ofstream(sweeps.File(name)) << text; };
+  write("table4.json", R"({"name": "table4", "base": {"robot": "biarticular"},
+    "grid": {"spring.activation_angle_deg": [-100, -60], "spring.stiffness": [5000, 20000]}})");
+  write("table7.json", R"({"name": "table7", "grid": {"masses": ["V", "II"]},
+    "cases": [{"robot": "conventional"}, {"robot": "biarticular"}]})");
+  write("table3.json", R"({"name": "table3", "cases": [{"robot": "conventional"},
+    {"robot": "biarticular", "spring.stiffness": 10000, "spring.activation_angle_deg": -90}]})");
+  const std::string dir = sweeps.path.string();
+
+  const std::string t4 = report::RenderReport(s, "table4", "md", paper, dir, "r");
+  CAPTURE(t4);
+  CHECK(t4.find("| Activation angle (°) | k=5000 | k=20000 |\n") != std::string::npos);
+  CHECK(t4.find("| -100 | 0.1333 (paper 0.1503) | missing (paper n/a) |") != std::string::npos);
+  CHECK(t4.find("| -60 | missing (paper n/a) | missing (paper n/a) |") != std::string::npos);
+  CHECK(t4.find("| -70 |") == std::string::npos);
+  CHECK(t4.find("Cells: ok 1 infeasible 0 failed 0 missing 3") != std::string::npos);
+
+  const std::string t6 = report::RenderReport(s, "table6", "md", paper, dir, "r");
+  CHECK(t6.find("| Link | V | II |\n") != std::string::npos);
+  const std::string t7 = report::RenderReport(s, "table7", "md", paper, dir, "r");
+  CHECK(t7.find("| Link masses set | Conventional robot | Biarticulated robot (k=10000, θ0=-90°) | "
+                "Ratio biarticular/conventional |") != std::string::npos);
+  CHECK(t7.find("| V | missing (paper 0.0755) |") < t7.find("| II | missing (paper 0.0753) |"));
+  CHECK(t7.find("| I |") == std::string::npos);
+
+  const std::string t3 = report::RenderReport(s, "table3", "md", paper, dir, "r");
+  CHECK(t3.find("|  | Conventional | Bi-articulated (k=10000, θ0=-90°) |\n") != std::string::npos);
+  CHECK(t3.find("monoarticular") == std::string::npos);
+
+  // A grid with a hole has no table layout; a missing sweep file is bad input.
+  write("table4.json", R"({"name": "table4", "base": {"robot": "biarticular"},
+    "cases": [{"spring.stiffness": 5000, "spring.activation_angle_deg": -70},
+              {"spring.stiffness": 10000, "spring.activation_angle_deg": -80}]})");
+  CHECK_THROWS_WITH_AS(report::RenderReport(s, "table4", "md", paper, dir, "r"),
+                       doctest::Contains("no run for (-70, 10000)"), SpecError);
+  CHECK_THROWS_AS(report::RenderReport(s, "table8", "md", paper, dir + "/nowhere", "r"), SpecError);
 }
