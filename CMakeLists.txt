@@ -33,28 +33,36 @@ target_link_libraries(js_contact INTERFACE js_common)
 add_library(js_spline engine/spline/bspline.cpp engine/spline/joint_splines.cpp)
 target_link_libraries(js_spline PUBLIC js_common)
 
-add_library(js_model engine/model/robot_model.cpp engine/model/run_spec.cpp)
-target_link_libraries(js_model PUBLIC js_common js_spline js_contact nlohmann_json::nlohmann_json
-                      PRIVATE OpenSSL::Crypto)
+add_library(js_model engine/model/robot_model.cpp)
+target_link_libraries(js_model PUBLIC js_common)
 
 add_library(js_dynamics INTERFACE)  # header-only, templated on the scalar
 target_link_libraries(js_dynamics INTERFACE js_model)
 
 add_library(js_sim engine/sim/engagement.cpp engine/sim/simulate_double.cpp
-            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/initial_guess.cpp
-            engine/sim/simulate_jet.cpp)
-target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model)
+            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/simulate_jet.cpp)
+target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model
+                      nlohmann_json::nlohmann_json)
+
+# A run: its keys (one definition each), the resolved RunSpec and its key.
+add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp)
+target_link_libraries(js_spec PUBLIC js_sim nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+
+# A run's outcome as plain data (what the store writes and the report reads).
+add_library(js_result engine/result/run_result.cpp)
+target_link_libraries(js_result PUBLIC js_spec)
 
 add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
-            engine/search/global_search.cpp)
-target_link_libraries(js_search PUBLIC js_sim)
+            engine/search/global_search.cpp engine/search/initial_guess.cpp)
+target_link_libraries(js_search PUBLIC js_spec)
 
-add_library(js_opt engine/opt/run_result.cpp engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
-target_link_libraries(js_opt PUBLIC js_sim js_search Ceres::ceres)
+add_library(js_opt engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
+target_link_libraries(js_opt PUBLIC js_result js_search Ceres::ceres)
 
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)
 include(engine/store/targets.cmake)
+include(engine/validate/targets.cmake)
 
 add_library(js_sched engine/sched/scheduler.cpp)
 target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
@@ -78,13 +86,15 @@ add_custom_target(js_git_commit
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
-            engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp)
+            engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
+            engine/cli/keys_command.cpp engine/cli/validate_command.cpp)
 add_dependencies(js_cli js_git_commit)
 target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
                            JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
-target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report TBB::tbb)
+target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
+                      js_validation_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
 target_link_libraries(jumpsweep PRIVATE js_cli)

@@ -24,9 +24,9 @@ target_link_libraries(jumpsweep_bench PRIVATE js_opt js_sched benchmark::benchma
 
 jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
-jumpsweep_test(sim_test sim/simulate_test.cpp js_sim)
-jumpsweep_test(summary_test sim/summary_test.cpp js_sim)
-jumpsweep_test(spec_test model/run_spec_test.cpp js_model)
+jumpsweep_test(sim_test sim/simulate_test.cpp js_search)
+jumpsweep_test(summary_test sim/summary_test.cpp js_spec)
+jumpsweep_test(spec_test spec/run_spec_test.cpp js_spec)
 
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)
@@ -38,6 +38,7 @@ jumpsweep_test(progress_test cli/progress_test.cpp js_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/validate/tests.cmake OPTIONAL)
 jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
 jumpsweep_test(report_test report/report_test.cpp js_report)
 target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
@@ -56,5 +57,7 @@ jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sch
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
 target_link_libraries(jumpsweep_search_bench PRIVATE js_opt TBB::tbb)
-jumpsweep_test(best_known_test opt/best_known_test.cpp js_sim)
+jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+add_test(NAME readme_keys_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_keys_test.sh $<TARGET_FILE:jumpsweep>)

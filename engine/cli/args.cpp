@@ -3,7 +3,7 @@
 #include <cstdlib>
 
 #include "engine/cli/git_commit.h"  // generated at build time (engine/cli/git_commit.cmake)
-#include "engine/model/run_spec.h"
+#include "engine/spec/run_spec.h"
 
 #ifndef JUMPSWEEP_VERSION
 #define JUMPSWEEP_VERSION "0.0.0"

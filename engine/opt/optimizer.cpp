@@ -1,5 +1,7 @@
 #include "engine/opt/optimizer.h"
 
+#include "engine/common/check.h"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -12,8 +14,9 @@
 #include <optional>
 
 #include "engine/opt/jump_cost.h"
+#include "engine/spec/run_motion.h"
 #include "engine/search/global_search.h"
-#include "engine/sim/initial_guess.h"
+#include "engine/search/initial_guess.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/timeseries.h"
@@ -102,15 +105,26 @@ void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSp
   s->feasible = ms.feasibility.feasible;
   s->violation = ms.feasibility.violation;
   if (!tr.ok) {
-    s->status = "failed";
+    s->status = RunStatus::kFailed;
     s->error = tr.error;
   } else {
-    s->status = s->feasible ? "ok" : "infeasible";
+    s->status = s->feasible ? RunStatus::kOk : RunStatus::kInfeasible;
     s->error = JoinViolations(ms.feasibility.violations);
   }
 }
 
 }  // namespace
+
+JumpCostParams JumpCostParamsOf(const RunSpec& spec) {
+  JumpCostParams p;
+  p.task = spec.task;
+  p.sim = spec.sim;
+  p.weights = spec.weights;
+  p.torque_limit_Nm = spec.torque_limit_Nm;
+  p.velocity_limit_radps = spec.velocity_limit_radps;
+  p.velocity_on = spec.velocity_on;
+  return p;
+}
 
 StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s, int stages) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -118,14 +132,15 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     const RobotModel model = spec.Model();
     const JointSplines splines = MakeJointSplines(spec.sim);
     // The start's cost in the spec's own weights (0 if it does not simulate).
-    s.initial_cost = CostAt(JumpCost(spec, model, splines), x).value_or(0.0);
+    s.initial_cost = CostAt(JumpCost(JumpCostParamsOf(spec), model, splines), x).value_or(0.0);
     // Penalty continuation: stage i of S solves with the penalty weights
     // scaled by 10^(i - S + 1), from the previous stage's point, so the last
     // stage is the spec's own problem. Each stage gets an equal share of
     // max_iterations, the last what is left.
     s.iterations = 0;
+    ceres::TerminationType termination = ceres::CONVERGENCE;
     for (int stage = 0; stage < stages; ++stage) {
-      RunSpec staged = spec;
+      JumpCostParams staged = JumpCostParamsOf(spec);
       staged.weights = ScalePenalties(spec.weights, std::pow(10.0, stage - stages + 1));
       const JumpCost cost(staged, model, splines);
       ceres::Problem::Options popt;
@@ -137,31 +152,32 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
                              : spec.solver.max_iterations / stages;
       ceres::Solver::Summary summary;
       ceres::Solve(SolverOptions(spec.solver, budget), &problem, &summary);
-      // Debugging aid: JUMPSWEEP_CERES_REPORT=1 prints Ceres' full report per stage.
-      if (const char* e = std::getenv("JUMPSWEEP_CERES_REPORT"); e && *e == '1') {
+      // Debugging aid (optimize --ceres-report): Ceres' full report per stage.
+      if (spec.solver.print_ceres_report) {
         std::cerr << "start " << s.index << " stage " << stage << "\n" << summary.FullReport() << "\n";
       }
       s.final_cost = summary.final_cost;
       s.iterations += std::max(static_cast<int>(summary.iterations.size()) - 1, 0);
-      s.termination = ceres::TerminationTypeToString(summary.termination_type);
+      termination = summary.termination_type;
+      s.termination = ceres::TerminationTypeToString(termination);
       s.message = summary.message;
-      if (summary.termination_type == ceres::FAILURE) break;
+      if (termination == ceres::FAILURE) break;
     }
     s.evaluations = s.iterations + 1;
     // The simulated motion is that of the projected point (see jump_cost.h).
     const int F = spec.sim.layout.num_free;
-    const auto lo = JointLowerLimits(), hi = JointUpperLimits();
+    const auto &lo = kJointLower, &hi = kJointUpper;
     for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
     s.free_points = x;
     JudgeFinalPoint(spec, model, splines, &s);
-    if (s.termination == "FAILURE") {
+    if (termination == ceres::FAILURE) {
       // The functor reports a failed simulation to Ceres only as `false`;
       // the re-simulation above gave the reason.
-      s.error = "Ceres: " + s.message + (s.status == "failed" ? "; simulation: " + s.error : "");
-      s.status = "failed";
+      s.error = "Ceres: " + s.message + (s.status == RunStatus::kFailed ? "; simulation: " + s.error : "");
+      s.status = RunStatus::kFailed;
     }
   } catch (const std::exception& e) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
   }
   s.wall_time_s = Seconds(t0);
@@ -203,7 +219,7 @@ StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, i
     const RobotModel model = spec.Model();
     JudgeFinalPoint(spec, model, MakeJointSplines(spec.sim), &s);
   } catch (const std::exception& e) {
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
   }
   return s;
@@ -213,24 +229,27 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
   RunResult r;
   int best_ok = -1, best_any = -1;
   for (const auto& s : starts) {
-    if (s.status == "ok" && (best_ok < 0 || s.performance > starts[best_ok].performance)) {
+    // The winner is looked up by index: row i must be start i.
+    JS_CHECK(s.index == &s - starts.data(), "start row " + std::to_string(&s - starts.data()) +
+                                                " holds index " + std::to_string(s.index));
+    if (s.status == RunStatus::kOk && (best_ok < 0 || s.performance > starts[best_ok].performance)) {
       best_ok = s.index;
     }
-    if (s.status != "failed" && (best_any < 0 || s.violation < starts[best_any].violation)) {
+    if (s.status != RunStatus::kFailed && (best_any < 0 || s.violation < starts[best_any].violation)) {
       best_any = s.index;
     }
   }
   r.starts = std::move(starts);
   if (best_ok >= 0) {
-    r.status = "ok";
+    r.status = RunStatus::kOk;
     r.best_start = best_ok;
   } else if (best_any >= 0) {
-    r.status = "infeasible";
+    r.status = RunStatus::kInfeasible;
     r.best_start = best_any;
     r.error = "no feasible start; closest (start " + std::to_string(best_any) +
               "): " + r.starts[best_any].error;
   } else {
-    r.status = "failed";
+    r.status = RunStatus::kFailed;
     r.error = r.starts.empty() ? "no starts" : "every start failed; start 0: " + r.starts[0].error;
     return r;
   }
@@ -303,7 +322,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
 GradientCheck CheckGradient(const RunSpec& spec, const std::vector<double>& x, double step) {
   const RobotModel model = spec.Model();
   const JointSplines splines = MakeJointSplines(spec.sim);
-  const JumpCost cost(spec, model, splines);
+  const JumpCost cost(JumpCostParamsOf(spec), model, splines);
   std::unique_ptr<ceres::CostFunction> f(MakeCostFunction(&cost));
   const int n = cost.layout().num_params, m = cost.layout().num_residuals;
   std::vector<double> r(m), J(static_cast<size_t>(m) * n);

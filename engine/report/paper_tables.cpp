@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "engine/model/robot_model.h"
-#include "engine/model/run_spec.h"
+#include "engine/spec/spec_error.h"
 
 namespace jumpsweep::report {
 namespace {
