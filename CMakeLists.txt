@@ -18,22 +18,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
-# The git commit, recorded with every run.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE JUMPSWEEP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT JUMPSWEEP_GIT_COMMIT)
-  set(JUMPSWEEP_GIT_COMMIT "unknown")
-endif()
-
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 # One target per concept folder under engine/.
-add_library(js_common INTERFACE)
-target_include_directories(js_common INTERFACE ${CMAKE_SOURCE_DIR})
-target_link_libraries(js_common INTERFACE Eigen3::Eigen)
+add_library(js_common engine/common/host.cpp)
+target_include_directories(js_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(js_common PUBLIC Eigen3::Eigen)
 # ceres/jet.h only (header): the Jet type for code templated on the scalar.
-target_include_directories(js_common SYSTEM INTERFACE ${CERES_INCLUDE_DIRS})
+target_include_directories(js_common SYSTEM PUBLIC ${CERES_INCLUDE_DIRS})
 
 add_library(js_contact INTERFACE)
 target_link_libraries(js_contact INTERFACE js_common)
@@ -79,22 +71,33 @@ target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
 add_library(js_crossseed engine/crossseed/cross_seed.cpp)
 target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 
-add_library(js_report engine/report/report.cpp)
-target_link_libraries(js_report PUBLIC js_store)
+add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
+            engine/report/paper_tables.cpp engine/report/paper_values.cpp engine/report/format.cpp)
+target_link_libraries(js_report PUBLIC js_store js_sweep)
+
+# The git commit recorded with every run, read at build time into a
+# generated header (rewritten only when the commit changes).
+set(JS_GIT_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/engine/cli/git_commit.h)
+add_custom_target(js_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUTPUT=${JS_GIT_COMMIT_HEADER}
+                          -P ${CMAKE_SOURCE_DIR}/engine/cli/git_commit.cmake
+                  BYPRODUCTS ${JS_GIT_COMMIT_HEADER}
+                  COMMENT "Reading the git commit" VERBATIM)
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
-            engine/cli/motion_print.cpp engine/cli/args.cpp engine/cli/keys_command.cpp
-            engine/cli/validate_command.cpp)
-target_compile_definitions(js_cli PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
-                           JUMPSWEEP_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+            engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
+            engine/cli/keys_command.cpp engine/cli/validate_command.cpp)
+add_dependencies(js_cli js_git_commit)
+target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
+                           JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
 target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
                       js_validation_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
-target_compile_definitions(jumpsweep PRIVATE JUMPSWEEP_GIT_COMMIT="${JUMPSWEEP_GIT_COMMIT}"
-                           JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jumpsweep PRIVATE js_cli)
 
 option(JUMPSWEEP_BUILD_TESTS "Build the doctest suites" ON)

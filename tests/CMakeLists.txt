@@ -31,18 +31,25 @@ jumpsweep_test(design_test spec/design_test.cpp js_spec)
 
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)
+add_test(NAME git_commit_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/git_commit_test.sh $<TARGET_FILE:jumpsweep>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(git_commit_test PROPERTIES SKIP_RETURN_CODE 77)
+jumpsweep_test(progress_test cli/progress_test.cpp js_cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/validate/tests.cmake OPTIONAL)
 jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
 jumpsweep_test(report_test report/report_test.cpp js_report)
-target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
+                           JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
 add_test(NAME sweep_resume_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_resume_test.sh $<TARGET_FILE:jumpsweep>)
 
 add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)
+set_tests_properties(figures_test PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 jumpsweep_test(search_test search/search_test.cpp js_search)

@@ -15,6 +15,9 @@
 #ifndef JUMPSWEEP_REPORTS_DIR
 #define JUMPSWEEP_REPORTS_DIR "reports"
 #endif
+#ifndef JUMPSWEEP_SWEEPS_DIR
+#define JUMPSWEEP_SWEEPS_DIR "sweeps"
+#endif
 
 namespace jumpsweep::cli {
 namespace {
@@ -25,6 +28,7 @@ struct ReportArgs {
   std::string format = "md";
   std::string out_dir;
   std::string paper_values = JUMPSWEEP_REPORTS_DIR "/paper_values.json";
+  std::string sweeps_dir = JUMPSWEEP_SWEEPS_DIR;  // table3.json ... table8.json: the tables' cells
   double drift_threshold = 0.02;  // validation tables: flag relative changes above this
 };
 
@@ -91,7 +95,8 @@ int RunReport(const ReportArgs& a) {
   if (a.out_dir.empty()) {
     for (size_t i = 0; i < chosen.size(); ++i) {
       std::cout << (i ? "\n" : "")
-                << report::RenderReport(store, chosen[i], a.format, paper, EngineVersion());
+                << report::RenderReport(store, chosen[i], a.format, paper, a.sweeps_dir,
+                                        EngineVersion());
     }
     return kExitOk;
   }
@@ -99,7 +104,7 @@ int RunReport(const ReportArgs& a) {
   for (const auto& t : chosen) {
     const std::filesystem::path file = std::filesystem::path(a.out_dir) / (t + "." + a.format);
     std::ofstream out(file);
-    out << report::RenderReport(store, t, a.format, paper, EngineVersion());
+    out << report::RenderReport(store, t, a.format, paper, a.sweeps_dir, EngineVersion());
     if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
     std::cout << "wrote " << file.string() << "\n";
   }
@@ -123,6 +128,10 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
                   "Validation tables: flag a cell whose value moves by more than this (relative)")
       ->capture_default_str();
   cmd->add_option("--paper-values", args->paper_values, "The paper's values (JSON)")
+      ->capture_default_str();
+  cmd->add_option("--sweeps", args->sweeps_dir,
+                  "Folder of the tables' sweep files (table3.json ... table8.json), which give "
+                  "each table its cells")
       ->capture_default_str();
   cmd->callback([args, run] { *run = [args] { return RunReport(*args); }; });
 }
