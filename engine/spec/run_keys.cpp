@@ -75,7 +75,6 @@ RunKeyDef Joints(const char* name, const char* doc, Field field) {
 }
 
 std::vector<RunKeyDef> MakeTable() {
-  const Range positive{0.0, INFINITY, true};
   const Range weight{0.0, 1e9};
   const Range tolerance{0.0, 1.0, true};
   std::vector<RunKeyDef> t;

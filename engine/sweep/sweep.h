@@ -45,7 +45,7 @@ struct Sweep {
   std::string name, title;     // of the top-level file
   std::string path;            // as given to LoadSweep
   std::vector<SweepRun> runs;  // unique, in deterministic expansion order
-  int expanded_count = 0;      // runs before removing duplicates
+  int expanded_count = 0;      // runs before equal run keys are merged
 };
 
 // Reads, validates and expands the sweep file at `path`. Throws SpecError
