@@ -31,11 +31,13 @@ bool TextMatches(const json& spec, const char* key, const std::string& want) {
   return it != spec.end() && it->is_string() && it->get<std::string>() == want;
 }
 
-int StatusRank(const std::string& status) {
-  if (status == "ok") return 0;
-  if (status == "infeasible") return 1;
-  if (status == "failed") return 2;
-  return 3;  // running, pending
+int StatusRank(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk: return 0;
+    case RunStatus::kInfeasible: return 1;
+    case RunStatus::kFailed: return 2;
+    default: return 3;  // running, pending
+  }
 }
 
 // The run for a cell: the best status among matching runs, then the latest.
@@ -45,7 +47,8 @@ const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
     if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
         !TextMatches(r.spec, "masses", w.masses) ||
         !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
-        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg)) {
+        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
+        r.spec.contains("design")) {  // a co-design run is no fixed cell
       continue;
     }
     if (!best || StatusRank(r.status) < StatusRank(best->status) ||
@@ -105,7 +108,7 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
   for (const auto& row : t.rows) {
     RunRow r;
     r.key = AsText(row[0]);
-    r.status = AsText(row[1]);
+    r.status = store::StatusOf(AsText(row[1]));
     r.spec = json::parse(AsText(row[2]), nullptr, /*allow_exceptions=*/false);
     if (!r.spec.is_object()) continue;
     r.engine_version = AsText(row[3]);
@@ -130,8 +133,8 @@ Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
   if (r) used_.insert(r);
   if (!r || StatusRank(r->status) == 3) {
     o.mark = "missing";
-  } else if (r->status != "ok") {
-    o.mark = r->status;
+  } else if (r->status != RunStatus::kOk) {
+    o.mark = StatusName(r->status);
   } else {
     const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m;
     if (!v) {
@@ -166,7 +169,7 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
   double lowest = INFINITY, tension = 0;  // m, N
   std::string lowest_point;
   for (const RunRow* r : used_) {
-    if (r->status != "ok") continue;
+    if (r->status != RunStatus::kOk) continue;
     ++ok;
     one_jump += r->jumps.value_or(-1) == 1;
     unweighting += r->unweightings.value_or(0) > 0;

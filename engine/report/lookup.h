@@ -34,7 +34,8 @@ CellSpec CellSpecOf(const nlohmann::json& canonical);
 
 // One run in the database with the result columns the tables use.
 struct RunRow {
-  std::string key, status, engine_version;
+  std::string key, engine_version;
+  RunStatus status = RunStatus::kPending;
   nlohmann::json spec;
   std::optional<double> wall_time_s, height_m, distance_m;
   double finished_at = 0;
