@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the paper: sets up and builds, runs sweeps/paper.json into a
 # database (resumable: finished runs are reused), prints Tables III-VIII and
-# writes the md/csv/tex tables and the figures into one output folder.
+# writes the md/csv/tex tables, the HTML report (html/index.html) and the
+# figures into one output folder.
 #   OUT=dir  (default out/)   DB=file (default $OUT/jumpsweep.db)   JOBS=n (default all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +19,9 @@ if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi   # 3: some runs fail
 
 "$JS" report all --db "$DB" --format md
 for fmt in md csv tex; do "$JS" report all --db "$DB" --format "$fmt" --out "$OUT/tables" >/dev/null; done
+"$JS" report --db "$DB" --format html --out "$OUT/html"
 /usr/bin/python3 scripts/figures.py --db "$DB" --out "$OUT/figures"
 echo
 echo "reproduce: database $DB"
 echo "reproduce: tables (md, csv, tex) in $OUT/tables, figures in $OUT/figures"
+echo "reproduce: browsable report $OUT/html/index.html"

@@ -11,6 +11,7 @@ PACKAGES=(
   libsiconos-numerics-dev           # test-only: reference Lemke solver
   libmujoco-dev                     # jumpsweep validate: the replay in MuJoCo
   /usr/bin/python3 python3-matplotlib python3-numpy   # figures
+  chromium chromium-driver python3-selenium           # test-only: the HTML report in a headless browser
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

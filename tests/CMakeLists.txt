@@ -50,6 +50,10 @@ add_test(NAME sweep_resume_test
 add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(figures_test PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME html_report_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/html_report_test.sh $<TARGET_FILE:jumpsweep>
+                 ${CMAKE_CURRENT_BINARY_DIR}/html_report.png)
+set_tests_properties(html_report_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 jumpsweep_test(search_test search/search_test.cpp js_search)

@@ -8,6 +8,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/report/html_page.h"
 #include "engine/report/report.h"
 #include "engine/report/validation_report.h"
 #include "engine/store/store.h"
@@ -74,6 +75,24 @@ int RunValidationReport(const ReportArgs& a) {
   return kExitOk;
 }
 
+// `report --format html --out DIR`: DIR/index.html and DIR/runs/*.html
+// (engine/report/html_page.h), every table at once.
+int RunHtmlReport(const ReportArgs& a) {
+  if (a.out_dir.empty()) throw UsageError("--format html writes a folder: give --out DIR");
+  if (a.table != "all") {
+    throw UsageError("--format html writes every table (leave out '" + a.table + "')");
+  }
+  const nlohmann::json paper = ReadPaperValues(a.paper_values);
+  const std::string path = DatabasePath(a.db);
+  if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
+  store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const report::HtmlReportStats stats =
+      report::WriteHtmlReport(store, a.out_dir, paper, a.sweeps_dir, EngineVersion());
+  std::cout << "wrote " << (std::filesystem::path(a.out_dir) / "index.html").string() << " and "
+            << stats.runs << " run pages (" << stats.bytes << " bytes)\n";
+  return kExitOk;
+}
+
 int RunReport(const ReportArgs& a) {
   if (a.table == "validation" || Contains(report::ValidationTableNames(), a.table)) {
     return RunValidationReport(a);
@@ -82,8 +101,9 @@ int RunReport(const ReportArgs& a) {
   if (a.table != "all" && !Contains(tables, a.table)) {
     throw UsageError("unknown table '" + a.table + "' (table3 ... table8, all, validation3 ... validation8 or validation)");
   }
+  if (a.format == "html") return RunHtmlReport(a);
   if (!Contains(report::FormatNames(), a.format)) {
-    throw UsageError("unknown --format '" + a.format + "' (md, csv or tex)");
+    throw UsageError("unknown --format '" + a.format + "' (md, csv, tex or html)");
   }
   const nlohmann::json paper = ReadPaperValues(a.paper_values);
   const std::string path = DatabasePath(a.db);
@@ -122,8 +142,8 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
                   "validation5, validation7, validation8 or validation")
       ->capture_default_str();
   cmd->add_option("--db", args->db, "Database file");
-  cmd->add_option("--format", args->format, "md, csv or tex")->capture_default_str();
-  cmd->add_option("--out", args->out_dir, "Write one file per table (table3.md, ...) into DIR");
+  cmd->add_option("--format", args->format, "md, csv, tex, or html (a browsable folder: needs --out)")->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "Write one file per table (table3.md, ...) into DIR; html: DIR/index.html and DIR/runs/");
   cmd->add_option("--drift-threshold", args->drift_threshold,
                   "Validation tables: flag a cell whose value moves by more than this (relative)")
       ->capture_default_str();

@@ -11,6 +11,7 @@ namespace jumpsweep::report {
 // run has no value).
 struct Cell {
   std::string engine, paper;
+  std::string run;  // the run key behind the engine's text ("" if none, e.g. a ratio)
 };
 
 struct Grid {

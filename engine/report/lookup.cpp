@@ -127,7 +127,10 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
 Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
   const RunRow* r = FindRun(runs_, cell);
   Outcome o;
-  if (r) used_.insert(r);
+  if (r) {
+    used_.insert(r);
+    o.key = r->key;
+  }
   if (!r || StatusRank(r->status) == 3) {
     o.mark = "missing";
   } else if (r->status != "ok") {

@@ -53,6 +53,7 @@ struct Outcome {
   std::string mark;  // "" (value valid), missing, failed, infeasible
   double value = 0;  // m: jump height or distance
   double wall_time_s = 0;
+  std::string key;   // the run found ("" when none matched)
   bool ok() const { return mark.empty(); }
 };
 

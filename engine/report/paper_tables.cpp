@@ -112,10 +112,10 @@ Grid RobotsTable(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     g.columns.push_back(RobotLabel(robot_names, rc));
     const Outcome o = lk.Get(rc, metric);
     got[rc.robot] = o;
-    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.robot}))});
+    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.robot})), o.key});
     const auto paper_min = paper.At({table, "optimization_time_min", rc.robot});
     g.cells[1].push_back({o.ok() ? Fixed(o.wall_time_s, 1) + " s" : o.mark,
-                          paper_min ? Short(*paper_min) + " min" : "n/a"});
+                          paper_min ? Short(*paper_min) + " min" : "n/a", o.key});
   }
   g.notes = lk.SettingsNotes(engine_version);
   const std::string what = metric == Metric::kHeight ? "height" : "distance";
@@ -166,7 +166,8 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     for (const auto& c : cols) {
       got[r].push_back(lk.Get(cg.at.at({rows[r], c}), Metric::kHeight));
       paper_value[r].push_back(paper.At({table, rows[r], c}));
-      g.cells[r].push_back({EngineText(got[r].back()), PaperText(paper_value[r].back())});
+      g.cells[r].push_back(
+          {EngineText(got[r].back()), PaperText(paper_value[r].back()), got[r].back().key});
     }
   }
   g.row_labels.push_back(best_label);
@@ -189,6 +190,7 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
                                     ? ", of " + std::to_string(ok) + "/" + std::to_string(rows.size())
                                     : "");
     cell.paper = pb < 0 ? "n/a" : rows[pb] + " at " + Fixed(*paper_value[pb][c], 4);
+    if (eb >= 0) cell.run = got[eb][c].key;
     g.cells.back().push_back(cell);
   }
   g.notes = lk.SettingsNotes(engine_version);
@@ -272,7 +274,8 @@ Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
       const std::string robot = robot_of(col);
       got[col] = lk.Get(cg.at.at({set, col}), Metric::kHeight);
       paper_value[col] = paper.At({"table7", set, robot});
-      g.cells.back().push_back({EngineText(got[col]), PaperText(paper_value[col])});
+      g.cells.back().push_back(
+          {EngineText(got[col]), PaperText(paper_value[col]), got[col].key});
     }
     for (const auto& col : ratios) {
       g.cells.back().push_back({Ratio(got[col], got[*conventional], robot_of(col), "conventional"),

@@ -1,0 +1,218 @@
+#include "engine/report/html_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/report/html_run_page.h"
+#include "engine/report/html_text.h"
+#include "engine/report/lookup.h"
+#include "engine/report/paper_tables.h"
+#include "engine/report/paper_values.h"
+#include "engine/sweep/sweep.h"
+
+namespace jumpsweep::report {
+namespace {
+
+bool IsMark(const std::string& engine) {
+  return engine == "missing" || engine == "failed" || engine == "infeasible" ||
+         engine.rfind("n/a", 0) == 0;
+}
+
+std::string CellHtml(const Cell& c) {
+  std::string engine = "<span class=\"engine" + std::string(IsMark(c.engine) ? " mark" : "") +
+                       "\">" + HtmlEscape(c.engine) + "</span>";
+  if (!c.run.empty()) {
+    engine = "<a href=\"runs/" + Key12(c.run) + ".html\">" + engine + "</a>";
+  }
+  return engine + " <span class=\"paper\">(paper <span class=\"paper-value\">" +
+         HtmlEscape(c.paper) + "</span>)</span>";
+}
+
+// The engine's number of a cell, if it is one.
+bool CellNumber(const Cell& c, double* v) {
+  if (c.run.empty() || IsMark(c.engine)) return false;
+  char* end = nullptr;
+  *v = std::strtod(c.engine.c_str(), &end);
+  return end != c.engine.c_str() && *end == '\0';
+}
+
+// White (lowest) to blue (highest).
+std::string HeatColor(double f) {
+  const int r = static_cast<int>(std::lround(255 - 190 * f));
+  const int g = static_cast<int>(std::lround(255 - 120 * f));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, 255);
+  return buf;
+}
+
+// The grid's run cells colored by the engine's value; marked cells grey.
+// Rows without runs (e.g. "Best ... per ...") are left out.
+std::string HeatMap(const Grid& g) {
+  double lo = INFINITY, hi = -INFINITY, v = 0;
+  for (const auto& row : g.cells) {
+    for (const Cell& c : row) {
+      if (CellNumber(c, &v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  }
+  std::ostringstream out;
+  out << "<table class=\"heat\">\n<caption>Heat map: " << HtmlEscape(g.title)
+      << " (engine; white " << (std::isfinite(lo) ? Fixed(lo, 4) : "-") << ", blue "
+      << (std::isfinite(hi) ? Fixed(hi, 4) : "-") << "; click a cell for its run)</caption>\n"
+      << "<thead><tr><th scope=\"col\">" << HtmlEscape(g.corner) << "</th>";
+  for (const auto& c : g.columns) out << "<th scope=\"col\">" << HtmlEscape(c) << "</th>";
+  out << "</tr></thead>\n<tbody>\n";
+  for (size_t r = 0; r < g.cells.size(); ++r) {
+    const bool has_run = std::any_of(g.cells[r].begin(), g.cells[r].end(),
+                                     [](const Cell& c) { return !c.run.empty(); });
+    if (!has_run || g.row_labels[r].rfind("Best", 0) == 0) continue;
+    out << "<tr><th scope=\"row\">" << HtmlEscape(g.row_labels[r]) << "</th>";
+    for (const Cell& c : g.cells[r]) {
+      if (c.run.empty()) {
+        out << "<td></td>";
+        continue;
+      }
+      const bool number = CellNumber(c, &v);
+      const double f = number && hi > lo ? (v - lo) / (hi - lo) : 1.0;
+      out << "<td style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
+          << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
+          << "</a></td>";
+    }
+    out << "</tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+std::string StatusSection(store::Store& store) {
+  std::ostringstream out;
+  out << "<h2 id=\"status\">Sweeps: status</h2>\n<table>\n<caption>Runs per sweep and "
+         "status</caption>\n<thead><tr><th scope=\"col\">sweep</th><th scope=\"col\">title</th>"
+         "<th scope=\"col\">runs</th>";
+  const char* const statuses[] = {"ok", "infeasible", "failed", "pending", "running"};
+  for (const char* s : statuses) out << "<th scope=\"col\">" << s << "</th>";
+  out << "<th scope=\"col\">wall time (s)</th></tr></thead>\n<tbody>\n";
+  const std::vector<store::SweepStatus> sweeps = store.Summary();
+  for (const auto& s : sweeps) {
+    out << "<tr><th scope=\"row\">" << HtmlEscape(s.name.empty() ? "(no sweep)" : s.name)
+        << "</th><td>" << HtmlEscape(s.title) << "</td><td>" << s.total << "</td>";
+    for (const char* st : statuses) {
+      const auto it = s.counts.find(st);
+      out << "<td>" << (it == s.counts.end() ? 0 : it->second) << "</td>";
+    }
+    out << "<td>" << Fixed(s.wall_time_s, 1) << "</td></tr>\n";
+  }
+  out << "</tbody>\n</table>\n";
+  out << "<table>\n<caption>Failures and infeasible runs, with their reasons</caption>\n"
+         "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
+         "<th scope=\"col\">reason</th></tr></thead>\n<tbody>\n";
+  const store::Table bad = store.Select(
+      "SELECT key, status, error FROM runs WHERE status IN ('failed', 'infeasible') ORDER BY key");
+  for (const auto& row : bad.rows) {
+    const std::string key = store::ValueToString(row[0]);
+    out << "<tr><td><a href=\"runs/" << Key12(key) << ".html\">" << Key12(key) << "</a></td><td>"
+        << HtmlEscape(store::ValueToString(row[1])) << "</td><td>"
+        << HtmlEscape(store::ValueToString(row[2])) << "</td></tr>\n";
+  }
+  if (bad.rows.empty()) out << "<tr><td colspan=\"3\">none</td></tr>\n";
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+std::string ProvenanceSection(store::Store& store, const std::string& engine_version) {
+  std::ostringstream out;
+  out << "<h2 id=\"provenance\">Provenance</h2>\n<p>Report written by jumpsweep "
+      << HtmlEscape(engine_version) << ".</p>\n<table>\n<caption>Engine versions and commits "
+      << "of the finished runs</caption>\n<thead><tr><th scope=\"col\">engine version</th>"
+      << "<th scope=\"col\">git commit</th><th scope=\"col\">runs</th></tr></thead>\n<tbody>\n";
+  const store::Table t = store.Select(
+      "SELECT coalesce(engine_version, ''), coalesce(git_commit, ''), count(*) FROM runs "
+      "WHERE finished_at IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
+  for (const auto& row : t.rows) {
+    out << "<tr><td>" << HtmlEscape(store::ValueToString(row[0])) << "</td><td>"
+        << HtmlEscape(store::ValueToString(row[1])) << "</td><td>"
+        << store::ValueToString(row[2]) << "</td></tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text, size_t* bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  *bytes += text.size();
+}
+
+}  // namespace
+
+std::string GridHtml(const Grid& g, const std::string& id) {
+  std::ostringstream out;
+  out << "<table class=\"paper-table\" id=\"" << HtmlEscape(id) << "\">\n<caption>"
+      << HtmlEscape(g.title) << "</caption>\n<thead><tr><th scope=\"col\">" << HtmlEscape(g.corner)
+      << "</th>";
+  for (const auto& c : g.columns) out << "<th scope=\"col\">" << HtmlEscape(c) << "</th>";
+  out << "</tr></thead>\n<tbody>\n";
+  for (size_t r = 0; r < g.row_labels.size(); ++r) {
+    out << "<tr><th scope=\"row\">" << HtmlEscape(g.row_labels[r]) << "</th>";
+    for (const Cell& c : g.cells[r]) out << "<td>" << CellHtml(c) << "</td>";
+    out << "</tr>\n";
+  }
+  out << "</tbody>\n</table>\n<ul class=\"notes\">\n";
+  for (const auto& n : g.notes) out << "<li>" << HtmlEscape(n) << "</li>\n";
+  return out.str() + "</ul>\n";
+}
+
+HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
+                                const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                                const std::string& engine_version) {
+  const PaperValues paper(paper_values);
+  const std::vector<RunRow> runs = LoadRuns(store);
+  std::ostringstream tables, heat, toc;
+  for (const auto& t : TableNames()) {
+    const Sweep sweep = LoadSweep(sweeps_dir + "/" + TableSweepFile(t));
+    const std::vector<RunRow> none;
+    Lookup lk(TableUsesRuns(t) ? runs : none);
+    const Grid g = BuildPaperTable(t, sweep, lk, paper, engine_version);
+    toc << "<li><a href=\"#" << t << "\">" << HtmlEscape(g.title) << "</a></li>\n";
+    tables << GridHtml(g, t);
+    if (t == "table4" || t == "table5" || t == "table7") heat << HeatMap(g);
+  }
+  std::ostringstream body;
+  body << "<h1>jumpsweep report</h1>\n<p>The paper's tables from this database: each cell is "
+          "the engine's value (a link to its run) beside the paper's; <span class=\"mark\">"
+          "missing</span>, failed and infeasible cells are marked, never filled.</p>\n"
+       << "<nav><ul>\n" << toc.str()
+       << "<li><a href=\"#heat\">Heat maps</a></li>\n<li><a href=\"#status\">Status</a></li>\n"
+          "<li><a href=\"#provenance\">Provenance</a></li>\n<li><a href=\"#runs\">All runs</a>"
+          "</li>\n</ul></nav>\n"
+       << "<h2>Tables</h2>\n" << tables.str() << "<h2 id=\"heat\">Heat maps of the 2-D sweeps</h2>\n"
+       << heat.str() << StatusSection(store) << ProvenanceSection(store, engine_version);
+
+  const std::filesystem::path dir(out_dir);
+  std::filesystem::create_directories(dir / "runs");
+  HtmlReportStats stats;
+  body << "<h2 id=\"runs\">All runs</h2>\n<table>\n<caption>Every run in the database</caption>\n"
+          "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
+          "<th scope=\"col\">task</th><th scope=\"col\">robot</th><th scope=\"col\">value (m)</th>"
+          "</tr></thead>\n<tbody>\n";
+  const store::Table all = store.Select("SELECT key FROM runs ORDER BY key");
+  for (const RunRow& r : runs) {
+    const auto value = r.height_m ? r.height_m : r.distance_m;
+    body << "<tr><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)
+         << "</a></td><td>" << HtmlEscape(r.status) << "</td><td>"
+         << HtmlEscape(r.spec.value("task", "")) << "</td><td>" << HtmlEscape(r.spec.value("robot", ""))
+         << "</td><td>" << (value && r.status == "ok" ? Fixed(*value, 4) : "") << "</td></tr>\n";
+  }
+  body << "</tbody>\n</table>\n";
+  for (const auto& row : all.rows) {
+    const std::string key = store::ValueToString(row[0]);
+    WriteFile(dir / "runs" / (Key12(key) + ".html"), RenderRunPage(store, key), &stats.bytes);
+    ++stats.runs;
+  }
+  WriteFile(dir / "index.html", HtmlPage("jumpsweep report", body.str()), &stats.bytes);
+  return stats;
+}
+
+}  // namespace jumpsweep::report

@@ -1,0 +1,34 @@
+// The HTML report: DIR/index.html (every paper table with links to the runs
+// behind its cells, heat maps of the 2-D sweeps, the sweeps' status,
+// provenance and settings) and DIR/runs/<key12>.html (html_run_page.h).
+// Self-contained: no scripts, no network; plots are inline data: URIs.
+// The tables are the same Grids as `report --format md|csv|tex`
+// (paper_tables.h), so the numbers are the same.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/report/format.h"
+#include "engine/store/store.h"
+
+namespace jumpsweep::report {
+
+// A paper table's grid as an HTML table: each cell the engine's text (a
+// link to its run's page when it has a run) beside the paper's, marks
+// (missing, failed, infeasible) flagged.
+std::string GridHtml(const Grid& g, const std::string& id);
+
+struct HtmlReportStats {
+  int runs = 0;        // run pages written
+  size_t bytes = 0;    // of all files written
+};
+
+// Writes index.html and runs/*.html into `out_dir` (created). The arguments
+// are RenderReport's (report.h). Throws as RenderReport does, and
+// std::runtime_error when a file cannot be written.
+HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
+                                const nlohmann::json& paper_values, const std::string& sweeps_dir,
+                                const std::string& engine_version);
+
+}  // namespace jumpsweep::report

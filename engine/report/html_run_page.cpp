@@ -1,0 +1,170 @@
+#include "engine/report/html_run_page.h"
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/report/html_text.h"
+#include "engine/report/svg_plot.h"
+
+namespace jumpsweep::report {
+namespace {
+
+using nlohmann::json;
+
+std::string Text(const store::Value& v) {
+  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
+}
+
+double Number(const store::Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
+  return NAN;
+}
+
+// A query's rows as an HTML table (a header row, then one row per row).
+std::string HtmlTable(const store::Table& t, const std::string& caption) {
+  std::ostringstream out;
+  out << "<table>\n<caption>" << HtmlEscape(caption) << "</caption>\n<thead><tr>";
+  for (const auto& h : t.header) out << "<th scope=\"col\">" << HtmlEscape(h) << "</th>";
+  out << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : t.rows) {
+    out << "<tr>";
+    for (const auto& v : row) out << "<td>" << HtmlEscape(Text(v)) << "</td>";
+    out << "</tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+// A single row as a two-column table (name, value), NULLs left out.
+std::string KeyValueTable(const store::Table& t, const std::string& caption) {
+  std::ostringstream out;
+  out << "<table>\n<caption>" << HtmlEscape(caption) << "</caption>\n<tbody>\n";
+  for (size_t c = 0; !t.rows.empty() && c < t.header.size(); ++c) {
+    const std::string v = Text(t.rows[0][c]);
+    if (v.empty()) continue;
+    out << "<tr><th scope=\"row\">" << HtmlEscape(t.header[c]) << "</th><td>" << HtmlEscape(v)
+        << "</td></tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+// The plots of the stored time series: (title, y label, the columns plotted).
+struct PlotDef {
+  std::string title, y_label;
+  std::vector<std::pair<std::string, std::string>> columns;  // (legend, samples column)
+};
+
+const std::vector<PlotDef>& Plots() {
+  static const std::vector<PlotDef> plots = {
+      {"Joint angles", "rad", {{"hip", "q_hip_rad"}, {"knee", "q_knee_rad"}, {"ankle", "q_ankle_rad"}}},
+      {"Joint torques", "N m", {{"hip", "tau_hip_Nm"}, {"knee", "tau_knee_Nm"}, {"ankle", "tau_ankle_Nm"}}},
+      {"Joint power", "W", {{"hip", "power_hip_W"}, {"knee", "power_knee_W"}, {"ankle", "power_ankle_W"}}},
+      {"Centre of mass", "m", {{"x", "com_x_m"}, {"z", "com_z_m"}}},
+      {"Contact normal forces", "N", {{"heel", "f_heel_n_N"}, {"toe", "f_toe_n_N"}}},
+      {"Spring tension", "N", {{"tension", "spring_tension_N"}}},
+  };
+  return plots;
+}
+
+std::string TimeSeries(store::Store& store, const std::string& key) {
+  std::string cols = "t_s";
+  for (const PlotDef& p : Plots()) {
+    for (const auto& c : p.columns) cols += ", " + c.second;
+  }
+  const store::Table t =
+      store.Select("SELECT " + cols + " FROM samples WHERE run_key = ? ORDER BY k", {key});
+  if (t.rows.empty()) return "<p>No time series stored (the run has no feasible or closest motion).</p>\n";
+  std::vector<double> time;
+  for (const auto& row : t.rows) time.push_back(Number(row[0]));
+  std::ostringstream out;
+  size_t col = 1;
+  for (const PlotDef& p : Plots()) {
+    std::vector<Series> series;
+    for (const auto& c : p.columns) {
+      Series s{c.first, {}};
+      for (const auto& row : t.rows) s.y.push_back(Number(row[col]));
+      series.push_back(std::move(s));
+      ++col;
+    }
+    const std::string svg = SvgLinePlot(p.title, "t (s)", p.y_label, time, series);
+    std::string alt = p.title + " (" + p.y_label + ") against time over " +
+                      std::to_string(t.rows.size()) + " samples:";
+    for (const auto& c : p.columns) alt += " " + c.first;
+    out << "<figure><img src=\"" << DataUri("image/svg+xml", svg) << "\" alt=\""
+        << HtmlEscape(alt) << "\" width=\"480\" height=\"300\"><figcaption>" << HtmlEscape(p.title)
+        << "</figcaption></figure>\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string RenderRunPage(store::Store& store, const std::string& key) {
+  const store::Table run = store.Select(
+      "SELECT key, status, error, attempts, host, shard, wall_time_s, engine_version, git_commit, "
+      "datetime(finished_at, 'unixepoch') AS finished_utc, spec_json FROM runs WHERE key = ?",
+      {key});
+  if (run.rows.empty()) throw std::invalid_argument("no run '" + key + "' in the database");
+  const std::string status = Text(run.rows[0][1]);
+  std::ostringstream body;
+  body << "<p><a href=\"../index.html\">Back to the report</a></p>\n"
+       << "<h1>Run " << HtmlEscape(Key12(key)) << "</h1>\n<p>Status: <strong"
+       << (status == "ok" ? "" : " class=\"mark\"") << ">" << HtmlEscape(status) << "</strong>";
+  if (!Text(run.rows[0][2]).empty()) body << " — " << HtmlEscape(Text(run.rows[0][2]));
+  body << "</p>\n";
+
+  const store::Table sweeps = store.Select(
+      "SELECT sweep_name AS sweep, position FROM sweep_runs WHERE run_key = ? ORDER BY sweep_name",
+      {key});
+  body << "<h2>Run</h2>\n";
+  store::Table meta = run;
+  meta.header.pop_back();
+  meta.rows[0].pop_back();
+  body << KeyValueTable(meta, "The run") << HtmlTable(sweeps, "Sweeps holding it");
+
+  body << "<h2>Spec</h2>\n";
+  store::Table spec;
+  spec.header = {"key", "value"};
+  const json j = json::parse(Text(run.rows[0][10]), nullptr, /*allow_exceptions=*/false);
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) spec.rows.push_back({k, v.is_string() ? v.get<std::string>() : v.dump()});
+  }
+  body << HtmlTable(spec, "Resolved run keys (canonical spec)");
+
+  body << "<h2>Result</h2>\n";
+  const store::Table result = store.Select("SELECT * FROM results WHERE run_key = ?", {key});
+  if (result.rows.empty()) {
+    body << "<p>No result stored.</p>\n";
+  } else {
+    body << KeyValueTable(result, std::string("The winner's scalars (") +
+                                      (status == "ok" ? "feasible" : "not feasible") + ")");
+  }
+
+  body << "<h2>Search</h2>\n"
+       << HtmlTable(store.Select("SELECT idx, origin, guess, status, feasible, performance_m, "
+                                 "violation, evaluations, iterations, termination, donor_key, "
+                                 "pass, wall_time_s, error FROM starts WHERE run_key = ? "
+                                 "ORDER BY idx",
+                                 {key}),
+                    "Every start of the search, with its origin (global, local, polish, "
+                    "cross-seed) and, for cross-seed rows, the donor run");
+
+  body << "<h2>Time series</h2>\n" << TimeSeries(store, key);
+
+  const store::Table validation = store.Select(
+      "SELECT scenario, kind, dt_s, status, performance_m, jump_height_m, takeoff_time_s, "
+      "feasible, error FROM validation WHERE run_key = ? ORDER BY kind, scenario",
+      {key});
+  body << "<h2>Validation</h2>\n";
+  if (validation.rows.empty()) {
+    body << "<p>Not validated (no rows in the validation table).</p>\n";
+  } else {
+    body << HtmlTable(validation, "Re-simulations of the stored optimum (jumpsweep validate)");
+  }
+  return HtmlPage("jumpsweep run " + Key12(key), body.str());
+}
+
+}  // namespace jumpsweep::report

@@ -1,0 +1,21 @@
+// Small helpers for the HTML report: escaping, data: URIs, the page frame.
+#pragma once
+
+#include <string>
+
+namespace jumpsweep::report {
+
+// `s` with & < > " ' escaped for HTML text and attribute values.
+std::string HtmlEscape(const std::string& s);
+
+// `bytes` as a data: URI of `mime` (base64).
+std::string DataUri(const std::string& mime, const std::string& bytes);
+
+// A complete page: doctype, charset, title, the shared inline style sheet,
+// then `body` (already HTML).
+std::string HtmlPage(const std::string& title, const std::string& body);
+
+// The first 12 hex digits of a run key: its page is runs/<key12>.html.
+std::string Key12(const std::string& key);
+
+}  // namespace jumpsweep::report

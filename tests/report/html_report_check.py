@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""Checks an HTML report against the CSV report of the same database.
+
+html_report_check.py numbers HTML_DIR CSV_DIR
+    Every paper table of HTML_DIR/index.html equals CSV_DIR/tableN.csv cell
+    by cell (engine and paper text), and every link in a table cell is an
+    existing run page.
+html_report_check.py browser HTML_DIR SCREENSHOT
+    Opens index.html and every run page in headless chromium (selenium):
+    no console errors, every <img> loaded (naturalWidth > 0), a screenshot
+    of index.html; prints the page's render time. Exit 77 without chromium,
+    chromedriver or selenium.
+"""
+import csv
+import os
+import sys
+import time
+from html.parser import HTMLParser
+
+
+class PaperTables(HTMLParser):
+    """The tables with class paper-table: {id: [[label, engine, paper, ...], ...]} and their links."""
+
+    def __init__(self):
+        super().__init__()
+        self.tables, self.links = {}, []
+        self.table = None   # id of the paper table being read
+        self.row = None     # the row being read
+        self.field = None   # "label", "engine", "paper-value": what text goes where
+        self.text = ""
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        classes = (a.get("class") or "").split()
+        if tag == "table" and "paper-table" in classes:
+            self.table = a["id"]
+            self.tables[self.table] = []
+        if self.table is None:
+            return
+        if tag == "tr":
+            self.row = []
+        elif tag == "th" and self.row is not None:
+            self.field, self.text = "label", ""
+        elif tag == "span" and ("engine" in classes or "paper-value" in classes):
+            self.field, self.text = ("engine" if "engine" in classes else "paper-value"), ""
+        elif tag == "a" and "href" in a:
+            self.links.append(a["href"])
+
+    def handle_endtag(self, tag):
+        if self.table is None:
+            return
+        if tag == "table":
+            self.table = None
+        elif tag == "tr" and self.row is not None:
+            self.tables[self.table].append(self.row)
+            self.row = None
+        elif (tag == "th" and self.field == "label") or (tag == "span" and self.field in ("engine", "paper-value")):
+            self.row.append(self.text)
+            self.field = None
+
+    def handle_data(self, data):
+        if self.field:
+            self.text += data
+
+
+def check_numbers(html_dir, csv_dir):
+    p = PaperTables()
+    with open(os.path.join(html_dir, "index.html"), encoding="utf-8") as f:
+        p.feed(f.read())
+    failures, cells = [], 0
+    names = sorted(n for n in os.listdir(csv_dir) if n.endswith(".csv"))
+    if not names:
+        failures.append("no CSV tables in " + csv_dir)
+    for name in names:
+        table = name[:-4]
+        with open(os.path.join(csv_dir, name), encoding="utf-8") as f:
+            rows = [r for r in csv.reader(line for line in f if not line.startswith("# "))]
+        header, body = rows[0], rows[1:]
+        html_rows = p.tables.get(table)
+        if html_rows is None:
+            failures.append(f"{table}: not in index.html")
+            continue
+        # The HTML header row holds the corner and column names; its body the cells.
+        html_body = html_rows[1:]
+        if len(html_body) != len(body):
+            failures.append(f"{table}: {len(html_body)} rows in HTML, {len(body)} in CSV")
+        for r, (h, c) in enumerate(zip(html_body, body)):
+            if h != c:
+                failures.append(f"{table} row {r}: HTML {h} != CSV {c}")
+            cells += len(c) - 1
+        if len(html_rows[0]) != 1 + (len(header) - 1) // 2:
+            failures.append(f"{table}: header {html_rows[0]} vs CSV {header}")
+    run_links = [l for l in p.links if l.startswith("runs/")]
+    for link in p.links:
+        if not os.path.isfile(os.path.join(html_dir, link)):
+            failures.append(f"link {link} does not resolve to a file")
+    if not run_links:
+        failures.append("no table cell links to a run")
+    for f in failures:
+        print("FAIL:", f)
+    print(f"numbers: {cells} cells of {len(names)} tables equal the CSV; {len(run_links)} cell links resolve")
+    return 1 if failures else 0
+
+
+def check_browser(html_dir, screenshot):
+    chromium = "/usr/bin/chromium"
+    driver_path = "/usr/bin/chromedriver"
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        print("SKIP: no selenium (python3-selenium)")
+        return 77
+    if not (os.access(chromium, os.X_OK) and os.access(driver_path, os.X_OK)):
+        print("SKIP: no chromium/chromedriver (chromium, chromium-driver)")
+        return 77
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = chromium
+    for a in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--window-size=1280,2000"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(driver_path), options=opts)
+    failures = []
+    try:
+        pages = [os.path.join(html_dir, "index.html")] + sorted(
+            os.path.join(html_dir, "runs", n) for n in os.listdir(os.path.join(html_dir, "runs")))
+        render_ms = None
+        images = 0
+        for i, page in enumerate(pages):
+            driver.get("file://" + os.path.abspath(page))
+            if i == 0:
+                render_ms = driver.execute_script(
+                    "const t = performance.getEntriesByType('navigation')[0];"
+                    "return t.loadEventEnd - t.startTime;")
+                driver.save_screenshot(screenshot)
+            broken = driver.execute_script(
+                "return Array.from(document.images).filter(i => !i.complete || i.naturalWidth === 0)"
+                ".map(i => i.alt);")
+            images += driver.execute_script("return document.images.length;")
+            for alt in broken:
+                failures.append(f"{page}: image not loaded: {alt}")
+            for entry in driver.get_log("browser"):
+                if entry["level"] in ("SEVERE", "ERROR"):
+                    failures.append(f"{page}: console: {entry['message']}")
+        size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(html_dir) for f in fs)
+        print(f"browser: {len(pages)} pages, {images} images loaded, "
+              f"index.html rendered in {render_ms:.0f} ms; report {size} bytes; screenshot {screenshot}")
+    finally:
+        driver.quit()
+    for f in failures:
+        print("FAIL:", f)
+    if not os.path.getsize(screenshot):
+        failures.append("empty screenshot")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 4 and sys.argv[1] == "numbers":
+        sys.exit(check_numbers(sys.argv[2], sys.argv[3]))
+    if len(sys.argv) == 4 and sys.argv[1] == "browser":
+        sys.exit(check_browser(sys.argv[2], sys.argv[3]))
+    print(__doc__, file=sys.stderr)
+    sys.exit(2)

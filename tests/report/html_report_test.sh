@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# html_report_test.sh JUMPSWEEP SCREENSHOT: a small sweep (tiny budgets) into
+# a temp database, then `report --format html`: its tables equal
+# `report --format csv` cell by cell, every cell link is a run page, and in
+# headless chromium every page loads its images without console errors
+# (a screenshot of index.html is kept at SCREENSHOT). The checks are shown
+# to fail on a broken page. Bad input exits 2. Exits 77 (CTest: skipped)
+# without chromium, chromedriver or selenium.
+set -uo pipefail
+
+bin=${1:?usage: html_report_test.sh PATH_TO_JUMPSWEEP SCREENSHOT}
+shot=${2:?usage: html_report_test.sh PATH_TO_JUMPSWEEP SCREENSHOT}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+py=/usr/bin/python3
+check="$py $here/html_report_check.py"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+ok() { echo "ok: $1"; }
+bad() { echo "FAIL: $1"; fail=1; }
+
+"$bin" run "$here/sweeps/html_small.json" --db "$tmp/s.db" --jobs 2 >/dev/null 2>&1
+rc=$?
+[ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "FAIL: the sweep exited $rc"; exit 1; }
+"$bin" report --format html --out "$tmp/html" --db "$tmp/s.db" || bad "report --format html"
+"$bin" report --format csv --out "$tmp/csv" --db "$tmp/s.db" >/dev/null || bad "report --format csv"
+
+runs=$(sqlite3 "$tmp/s.db" "select count(*) from runs")
+pages=$(ls "$tmp/html/runs" | wc -l)
+[ "$pages" -eq "$runs" ] && ok "a page per run ($pages)" || bad "$pages run pages for $runs runs"
+grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.html &&
+  bad "a page refers to the network" || ok "no network references"
+grep -q '<script' "$tmp/html/index.html" && bad "index.html has a script" || ok "no JavaScript needed"
+
+$check numbers "$tmp/html" "$tmp/csv" && ok "HTML numbers equal the CSV's" || bad "HTML numbers vs CSV"
+
+# The checks must fail on a broken report: a changed number, a missing run page.
+cp -r "$tmp/html" "$tmp/broken"
+sed -i '0,/<span class="engine">[0-9]/s//<span class="engine">9/' "$tmp/broken/index.html"
+$check numbers "$tmp/broken" "$tmp/csv" >/dev/null && bad "a changed number passed" || ok "a changed number fails"
+cp -r "$tmp/html" "$tmp/nopage"
+rm "$(ls "$tmp/nopage/runs/"*.html | head -1)"
+$check numbers "$tmp/nopage" "$tmp/csv" >/dev/null && bad "a missing run page passed" || ok "a missing run page fails"
+
+# Bad input: exit 2, nothing written.
+"$bin" report --format html --db "$tmp/s.db" >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && ok "html without --out exits 2" || bad "html without --out exited $rc"
+"$bin" report table4 --format html --out "$tmp/x" --db "$tmp/s.db" >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/x" ] && ok "html of one table exits 2" || bad "html of one table exited $rc"
+"$bin" report --format html --out "$tmp/y" --db "$tmp/none.db" >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/y" ] && ok "html of a missing database exits 2" || bad "missing database exited $rc"
+
+[ $fail -eq 0 ] || exit 1
+
+mkdir -p "$(dirname "$shot")"
+$check browser "$tmp/html" "$shot"; rc=$?
+if [ $rc -eq 77 ]; then echo "html_report_test: SKIP: no headless browser"; exit 77; fi
+[ $rc -eq 0 ] && ok "pages load in headless chromium" || bad "headless chromium"
+# A broken image must fail in the browser too.
+sed -i '0,/data:image\/svg+xml;base64,/s//data:image\/svg+xml;base64,AAAA/' "$(ls "$tmp/broken/runs/"*.html | head -1)"
+$check browser "$tmp/broken" "$tmp/broken.png" >/dev/null && bad "a broken image passed" || ok "a broken image fails"
+[ $fail -eq 0 ] && echo "html_report_test: OK" || exit 1
