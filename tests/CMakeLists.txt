@@ -50,6 +50,7 @@ add_test(NAME sweep_resume_test
 add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(figures_test PROPERTIES SKIP_RETURN_CODE 77)
+jumpsweep_test(html_test report/html_test.cpp js_report)
 add_test(NAME html_report_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/html_report_test.sh $<TARGET_FILE:jumpsweep>
                  ${CMAKE_CURRENT_BINARY_DIR}/html_report.png)

@@ -1,6 +1,8 @@
 // Paper-comparison reports on a small hand-made database.
 #include "engine/report/report.h"
 
+#include "engine/report/html_page.h"
+
 #include <doctest/doctest.h>
 #include <unistd.h>
 
@@ -198,4 +200,27 @@ TEST_CASE("a table's cells and axes are its sweep file's runs") {
   CHECK_THROWS_WITH_AS(report::RenderReport(s, "table4", "md", paper, dir, "r"),
                        doctest::Contains("no run for (-70, 10000)"), SpecError);
   CHECK_THROWS_AS(report::RenderReport(s, "table8", "md", paper, dir + "/nowhere", "r"), SpecError);
+}
+
+TEST_CASE("HTML report: cells link their runs, a page per run, marks and reasons") {
+  Fixture f;
+  store::Store s = store::Store::Open(f.db, true);
+  const fs::path out = f.dir.path / "html";
+  const report::HtmlReportStats stats =
+      report::WriteHtmlReport(s, out.string(), PaperValues(), kSweeps, "reporter 1.0");
+  CHECK(stats.runs == 5);
+  std::ifstream in(out / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CAPTURE(html);
+  const std::string conv = Run({{"robot", "conventional"}}).first.substr(0, 12);
+  CHECK(html.find("<a href=\"runs/" + conv + ".html\"><span class=\"engine\">0.1100</span></a> "
+                  "<span class=\"paper\">(paper <span class=\"paper-value\">0.1230</span>)") !=
+        std::string::npos);
+  CHECK(html.find("<span class=\"engine mark\">infeasible</span>") != std::string::npos);
+  CHECK(html.find("0.1777") == std::string::npos);  // the infeasible height is never shown
+  CHECK(html.find("trunk angle 12 deg &gt; 10 deg") != std::string::npos);  // the reason
+  CHECK(html.find("test-engine 9.9") != std::string::npos);                // provenance
+  CHECK(html.find("class=\"heat\"") != std::string::npos);
+  for (const auto& e : fs::directory_iterator(out / "runs")) CHECK(fs::file_size(e.path()) > 0);
+  CHECK(fs::exists(out / "runs" / (conv + ".html")));
 }
