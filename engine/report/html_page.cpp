@@ -1,13 +1,12 @@
 #include "engine/report/html_page.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/report/html_heat_map.h"
 #include "engine/report/html_run_page.h"
 #include "engine/report/html_text.h"
 #include "engine/report/lookup.h"
@@ -31,60 +30,6 @@ std::string CellHtml(const Cell& c) {
   }
   return engine + " <span class=\"paper\">(paper <span class=\"paper-value\">" +
          HtmlEscape(c.paper) + "</span>)</span>";
-}
-
-// The engine's number of a cell, if it is one.
-bool CellNumber(const Cell& c, double* v) {
-  if (c.run.empty() || IsMark(c.engine)) return false;
-  char* end = nullptr;
-  *v = std::strtod(c.engine.c_str(), &end);
-  return end != c.engine.c_str() && *end == '\0';
-}
-
-// White (lowest) to blue (highest).
-std::string HeatColor(double f) {
-  const int r = static_cast<int>(std::lround(255 - 190 * f));
-  const int g = static_cast<int>(std::lround(255 - 120 * f));
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, 255);
-  return buf;
-}
-
-// The grid's run cells colored by the engine's value; marked cells grey.
-// Rows without runs (e.g. "Best ... per ...") are left out.
-std::string HeatMap(const Grid& g) {
-  double lo = INFINITY, hi = -INFINITY, v = 0;
-  for (const auto& row : g.cells) {
-    for (const Cell& c : row) {
-      if (CellNumber(c, &v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-  }
-  std::ostringstream out;
-  out << "<table class=\"heat\">\n<caption>Heat map: " << HtmlEscape(g.title)
-      << " (engine; white " << (std::isfinite(lo) ? Fixed(lo, 4) : "-") << ", blue "
-      << (std::isfinite(hi) ? Fixed(hi, 4) : "-") << "; click a cell for its run)</caption>\n"
-      << "<thead><tr><th scope=\"col\">" << HtmlEscape(g.corner) << "</th>";
-  for (const auto& c : g.columns) out << "<th scope=\"col\">" << HtmlEscape(c) << "</th>";
-  out << "</tr></thead>\n<tbody>\n";
-  for (size_t r = 0; r < g.cells.size(); ++r) {
-    const bool has_run = std::any_of(g.cells[r].begin(), g.cells[r].end(),
-                                     [](const Cell& c) { return !c.run.empty(); });
-    if (!has_run || g.row_labels[r].rfind("Best", 0) == 0) continue;
-    out << "<tr><th scope=\"row\">" << HtmlEscape(g.row_labels[r]) << "</th>";
-    for (const Cell& c : g.cells[r]) {
-      if (c.run.empty()) {
-        out << "<td></td>";
-        continue;
-      }
-      const bool number = CellNumber(c, &v);
-      const double f = number && hi > lo ? (v - lo) / (hi - lo) : 1.0;
-      out << "<td style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
-          << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
-          << "</a></td>";
-    }
-    out << "</tr>\n";
-  }
-  return out.str() + "</tbody>\n</table>\n";
 }
 
 std::string StatusSection(store::Store& store) {
@@ -177,7 +122,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
     const Grid g = BuildPaperTable(t, sweep, lk, paper, engine_version);
     toc << "<li><a href=\"#" << t << "\">" << HtmlEscape(g.title) << "</a></li>\n";
     tables << GridHtml(g, t);
-    if (t == "table4" || t == "table5" || t == "table7") heat << HeatMap(g);
+    if (t == "table4" || t == "table5" || t == "table7") heat << GridHeatMap(g);
   }
   std::ostringstream body;
   body << "<h1>jumpsweep report</h1>\n<p>The paper's tables from this database: each cell is "
@@ -187,8 +132,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
        << "<li><a href=\"#heat\">Heat maps</a></li>\n<li><a href=\"#status\">Status</a></li>\n"
           "<li><a href=\"#provenance\">Provenance</a></li>\n<li><a href=\"#runs\">All runs</a>"
           "</li>\n</ul></nav>\n"
-       << "<h2>Tables</h2>\n" << tables.str() << "<h2 id=\"heat\">Heat maps of the 2-D sweeps</h2>\n"
-       << heat.str() << StatusSection(store) << ProvenanceSection(store, engine_version);
+       << "<h2>Tables</h2>\n" << tables.str()
+       << "<h2 id=\"heat\">Heat maps: Tables IV, V, VII and every 2-D sweep</h2>\n" << heat.str()
+       << SweepHeatMaps(store) << StatusSection(store) << ProvenanceSection(store, engine_version);
 
   const std::filesystem::path dir(out_dir);
   std::filesystem::create_directories(dir / "runs");

@@ -13,6 +13,7 @@ html_report_check.py browser HTML_DIR SCREENSHOT
 """
 import csv
 import os
+import re
 import sys
 import time
 from html.parser import HTMLParser
@@ -91,14 +92,18 @@ def check_numbers(html_dir, csv_dir):
         if len(html_rows[0]) != 1 + (len(header) - 1) // 2:
             failures.append(f"{table}: header {html_rows[0]} vs CSV {header}")
     run_links = [l for l in p.links if l.startswith("runs/")]
-    for link in p.links:
+    # Every link of the page (tables, heat maps, status) must resolve.
+    with open(os.path.join(html_dir, "index.html"), encoding="utf-8") as f:
+        all_links = re.findall(r'href="(runs/[^"#]+)"', f.read())
+    for link in sorted(set(p.links + all_links)):
         if not os.path.isfile(os.path.join(html_dir, link)):
             failures.append(f"link {link} does not resolve to a file")
     if not run_links:
         failures.append("no table cell links to a run")
     for f in failures:
         print("FAIL:", f)
-    print(f"numbers: {cells} cells of {len(names)} tables equal the CSV; {len(run_links)} cell links resolve")
+    print(f"numbers: {cells} cells of {len(names)} tables equal the CSV; {len(run_links)} cell links "
+          f"and {len(all_links)} links in all resolve")
     return 1 if failures else 0
 
 

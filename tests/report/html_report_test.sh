@@ -30,6 +30,8 @@ pages=$(ls "$tmp/html/runs" | wc -l)
 [ "$pages" -eq "$runs" ] && ok "a page per run ($pages)" || bad "$pages run pages for $runs runs"
 grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.html &&
   bad "a page refers to the network" || ok "no network references"
+heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
+[ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
 grep -q '<script' "$tmp/html/index.html" && bad "index.html has a script" || ok "no JavaScript needed"
 
 $check numbers "$tmp/html" "$tmp/csv" && ok "HTML numbers equal the CSV's" || bad "HTML numbers vs CSV"

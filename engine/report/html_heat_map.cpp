@@ -1,0 +1,160 @@
+#include "engine/report/html_heat_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "engine/report/html_text.h"
+
+namespace jumpsweep::report {
+namespace {
+
+using nlohmann::json;
+
+bool IsMark(const std::string& engine) {
+  return engine == "missing" || engine == "failed" || engine == "infeasible" ||
+         engine.rfind("n/a", 0) == 0;
+}
+
+// The engine's number of a cell, if it is one.
+bool CellNumber(const Cell& c, double* v) {
+  if (c.run.empty() || IsMark(c.engine)) return false;
+  char* end = nullptr;
+  *v = std::strtod(c.engine.c_str(), &end);
+  return end != c.engine.c_str() && *end == '\0';
+}
+
+// White (lowest) to blue (highest).
+std::string HeatColor(double f) {
+  const int r = static_cast<int>(std::lround(255 - 190 * f));
+  const int g = static_cast<int>(std::lround(255 - 120 * f));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, 255);
+  return buf;
+}
+
+// One heat map: `cells[r][c]` (a cell with no run is blank).
+std::string HeatTable(const std::string& caption, const std::string& corner,
+                      const std::vector<std::string>& columns,
+                      const std::vector<std::string>& row_labels,
+                      const std::vector<std::vector<Cell>>& cells) {
+  double lo = INFINITY, hi = -INFINITY, v = 0;
+  for (const auto& row : cells) {
+    for (const Cell& c : row) {
+      if (CellNumber(c, &v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  }
+  std::ostringstream out;
+  out << "<table class=\"heat\">\n<caption>Heat map: " << HtmlEscape(caption) << " (white "
+      << (std::isfinite(lo) ? Fixed(lo, 4) : "-") << ", blue "
+      << (std::isfinite(hi) ? Fixed(hi, 4) : "-") << "; click a cell for its run)</caption>\n"
+      << "<thead><tr><th scope=\"col\">" << HtmlEscape(corner) << "</th>";
+  for (const auto& c : columns) out << "<th scope=\"col\">" << HtmlEscape(c) << "</th>";
+  out << "</tr></thead>\n<tbody>\n";
+  for (size_t r = 0; r < cells.size(); ++r) {
+    out << "<tr><th scope=\"row\">" << HtmlEscape(row_labels[r]) << "</th>";
+    for (const Cell& c : cells[r]) {
+      if (c.run.empty()) {
+        out << "<td></td>";
+        continue;
+      }
+      const bool number = CellNumber(c, &v);
+      const double f = number && hi > lo ? (v - lo) / (hi - lo) : 1.0;
+      out << "<td style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
+          << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
+          << "</a></td>";
+    }
+    out << "</tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
+std::string Text(const store::Value& v) {
+  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
+}
+
+std::string ValueText(const json& v) {
+  return v.is_string() ? v.get<std::string>() : v.is_number() ? Short(v.get<double>()) : v.dump();
+}
+
+}  // namespace
+
+std::string GridHeatMap(const Grid& g) {
+  std::vector<std::string> labels;
+  std::vector<std::vector<Cell>> cells;
+  for (size_t r = 0; r < g.cells.size(); ++r) {
+    const bool has_run = std::any_of(g.cells[r].begin(), g.cells[r].end(),
+                                     [](const Cell& c) { return !c.run.empty(); });
+    if (!has_run || g.row_labels[r].rfind("Best", 0) == 0) continue;
+    labels.push_back(g.row_labels[r]);
+    cells.push_back(g.cells[r]);
+  }
+  return HeatTable(g.title + " (engine)", g.corner, g.columns, labels, cells);
+}
+
+std::string SweepHeatMaps(store::Store& store) {
+  const store::Table t = store.Select(
+      "SELECT w.sweep_name, coalesce(s.title, ''), r.key, r.status, r.spec_json, p.performance_m "
+      "FROM sweep_runs AS w JOIN runs AS r ON r.key = w.run_key "
+      "LEFT JOIN sweeps AS s ON s.name = w.sweep_name "
+      "LEFT JOIN results AS p ON p.run_key = r.key ORDER BY w.sweep_name, w.position");
+  struct Run {
+    std::string key, status;
+    json spec;
+    std::string value;  // the performance, or the status when not ok
+  };
+  std::map<std::string, std::vector<Run>> sweeps;
+  std::map<std::string, std::string> titles;
+  for (const auto& row : t.rows) {
+    Run r{Text(row[2]), Text(row[3]), json::parse(Text(row[4]), nullptr, false), ""};
+    if (!r.spec.is_object()) continue;
+    const auto* perf = std::get_if<double>(&row[5]);
+    r.value = r.status == "ok" && perf ? Fixed(*perf, 4) : r.status == "ok" ? "missing" : r.status;
+    if (r.status == "pending" || r.status == "running") r.value = "missing";
+    titles[Text(row[0])] = Text(row[1]);
+    sweeps[Text(row[0])].push_back(std::move(r));
+  }
+  std::ostringstream out;
+  for (const auto& [name, runs] : sweeps) {
+    // The keys whose values differ between the runs, in the first run's key order.
+    std::vector<std::string> axes;
+    for (const auto& [k, v] : runs.front().spec.items()) {
+      for (const Run& r : runs) {
+        if (!r.spec.contains(k) || r.spec.at(k) != v) {
+          axes.push_back(k);
+          break;
+        }
+      }
+    }
+    if (axes.size() != 2) continue;
+    std::vector<std::string> rows, cols;
+    std::map<std::pair<std::string, std::string>, Cell> at;
+    for (const Run& r : runs) {
+      const std::string a = ValueText(r.spec.value(axes[0], json())),
+                        b = ValueText(r.spec.value(axes[1], json()));
+      if (std::find(rows.begin(), rows.end(), a) == rows.end()) rows.push_back(a);
+      if (std::find(cols.begin(), cols.end(), b) == cols.end()) cols.push_back(b);
+      at.emplace(std::make_pair(a, b), Cell{r.value, "", r.key});
+    }
+    std::vector<std::vector<Cell>> cells(rows.size(), std::vector<Cell>(cols.size()));
+    for (size_t i = 0; i < rows.size(); ++i) {
+      for (size_t j = 0; j < cols.size(); ++j) {
+        const auto it = at.find({rows[i], cols[j]});
+        if (it != at.end()) cells[i][j] = it->second;
+      }
+    }
+    std::vector<std::string> col_labels;
+    for (const auto& c : cols) col_labels.push_back(axes[1] + "=" + c);
+    out << HeatTable("sweep " + name + (titles[name].empty() ? "" : ": " + titles[name]) +
+                         " (task performance, m)",
+                     axes[0], col_labels, rows, cells);
+  }
+  return out.str();
+}
+
+}  // namespace jumpsweep::report
