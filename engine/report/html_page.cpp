@@ -147,9 +147,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   for (const RunRow& r : runs) {
     const auto value = r.height_m ? r.height_m : r.distance_m;
     body << "<tr><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)
-         << "</a></td><td>" << HtmlEscape(r.status) << "</td><td>"
+         << "</a></td><td>" << HtmlEscape(StatusName(r.status)) << "</td><td>"
          << HtmlEscape(r.spec.value("task", "")) << "</td><td>" << HtmlEscape(r.spec.value("robot", ""))
-         << "</td><td>" << (value && r.status == "ok" ? Fixed(*value, 4) : "") << "</td></tr>\n";
+         << "</td><td>" << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "") << "</td></tr>\n";
   }
   body << "</tbody>\n</table>\n";
   for (const auto& row : all.rows) {
