@@ -166,7 +166,9 @@ def main():
             continue
         ks, ths, g = m
         mark = None
-        des = [r for r in cd if r["robot"] == robot and "spring.stiffness" in design_of(r)]
+        # The spring co-design at the map's own (paper) masses.
+        des = [r for r in cd if r["robot"] == robot and "spring.stiffness" in design_of(r)
+               and "masses.trunk" not in design_of(r)]
         if des:
             b = max(des, key=lambda r: r["jump_height_m"])
             mark = (design_of(b)["spring.stiffness"], design_of(b)["spring.activation_angle_deg"])
