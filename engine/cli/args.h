@@ -12,6 +12,7 @@ namespace jumpsweep::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRunsFailed = 3;
+constexpr int kExitDbError = 4;  // the database failed (I/O, disk full, read-only, corrupt, locked)
 constexpr int kExitInterrupted = 130;
 
 // Bad command-line input that is not a run-key problem; exit code 2.

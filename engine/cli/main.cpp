@@ -4,6 +4,7 @@
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/spec/run_spec.h"
+#include "engine/store/sqlite.h"
 
 int main(int argc, char** argv) {
   using namespace jumpsweep::cli;
@@ -36,6 +37,12 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "jumpsweep: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const jumpsweep::store::DbInputError& e) {  // the file given is unusable: nothing written
+    std::cerr << "jumpsweep: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const jumpsweep::store::DbError& e) {
+    std::cerr << "jumpsweep: database error: " << e.what() << "\n";
+    return kExitDbError;
   } catch (const std::exception& e) {
     std::cerr << "jumpsweep: error: " << e.what() << "\n";
     return 1;

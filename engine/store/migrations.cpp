@@ -23,9 +23,9 @@ int SchemaVersion(const Database& db) {
 void CheckNotNewer(int version) {
   const int latest = LatestSchemaVersion();
   if (version > latest) {
-    throw DbError("database schema version " + std::to_string(version) +
-                  " is newer than this jumpsweep (knows up to " + std::to_string(latest) +
-                  "); upgrade jumpsweep");
+    throw DbInputError("database schema version " + std::to_string(version) +
+                       " is newer than this jumpsweep (knows up to " + std::to_string(latest) +
+                       "); upgrade jumpsweep");
   }
 }
 

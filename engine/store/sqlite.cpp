@@ -63,8 +63,16 @@ double NowUnix() {
 
 Database::Database(const std::string& path, bool read_only) : path_(path), read_only_(read_only) {
   struct stat st;
-  if (read_only && ::stat(path.c_str(), &st) != 0) {
-    throw DbError("no database at " + path, SQLITE_CANTOPEN);
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (read_only && !exists) throw DbInputError("no database at " + path, SQLITE_CANTOPEN);
+  // A directory cannot be opened; a FIFO or a device would block or never
+  // end (SQLite reads them as files).
+  if (exists && S_ISDIR(st.st_mode)) {
+    throw DbInputError(path + " is a directory, not a database file", SQLITE_CANTOPEN);
+  }
+  if (exists && !S_ISREG(st.st_mode)) {
+    throw DbInputError(path + " is not a regular file (a FIFO, device or socket), not a database",
+                       SQLITE_CANTOPEN);
   }
   const int flags =
       (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
@@ -79,6 +87,14 @@ Database::Database(const std::string& path, bool read_only) : path_(path), read_
   sqlite3_extended_result_codes(db_, 0);
   sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
+    // SQLite reads the file lazily: read its schema now, so that a file
+    // that is not a database is named as such (bad input), before anything
+    // else is done to it.
+    const int probe = sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+    if (probe == SQLITE_NOTADB) {
+      throw DbInputError(path + " is not an SQLite database", probe);
+    }
+    Check(probe, db_, path.c_str());
     Exec("PRAGMA foreign_keys = ON");
     if (!read_only) {
       // Switching to WAL needs a brief exclusive lock; retry if another

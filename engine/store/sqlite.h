@@ -25,6 +25,16 @@ class DbError : public std::runtime_error {
   int code_;
 };
 
+// The database file is unusable as given: missing (read-only), not an
+// SQLite file, not a jumpsweep database, or of a schema version this binary
+// does not read. Nothing was written. The CLI maps it to exit code 2 (bad
+// input); every other DbError (I/O, disk full, read-only storage for a
+// writing command, corruption, lock timeouts) to 4.
+class DbInputError : public DbError {
+ public:
+  using DbError::DbError;
+};
+
 // Bad user input to a query (unknown column, malformed filter, unknown
 // sweep or run). The CLI maps it to exit code 2.
 class QueryError : public std::invalid_argument {

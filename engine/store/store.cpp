@@ -31,11 +31,11 @@ Store Store::Open(const std::string& path, bool read_only) {
   }
   const int version = SchemaVersion(db), latest = LatestSchemaVersion();
   CheckNotNewer(version);
-  if (version == 0) throw DbError(path + " is not a jumpsweep database (schema version 0)");
+  if (version == 0) throw DbInputError(path + " is not a jumpsweep database (schema version 0)");
   if (version < latest) {
-    throw DbError("database schema version " + std::to_string(version) +
-                  " is older than this jumpsweep's (" + std::to_string(latest) +
-                  "); open it once with a writing command (e.g. jumpsweep run) to upgrade it");
+    throw DbInputError("database schema version " + std::to_string(version) +
+                       " is older than this jumpsweep's (" + std::to_string(latest) +
+                       "); open it once with a writing command (e.g. jumpsweep run) to upgrade it");
   }
   return Store(std::move(db));
 }

@@ -274,16 +274,16 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
   for (const std::string& p : in_paths) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec)) {
-      throw DbError("cannot merge " + p + ": " +
-                    (std::filesystem::exists(p, ec) ? "not a regular file" : "no such file") +
-                    " (nothing was written)");
+      throw DbInputError("cannot merge " + p + ": " +
+                         (std::filesystem::exists(p, ec) ? "not a regular file" : "no such file") +
+                         " (nothing was written)");
     }
     Database in(p, /*read_only=*/true);
     const int v = SchemaVersion(in);
     if (v != ours) {
-      throw DbError("cannot merge " + p + ": its schema version is " + std::to_string(v) +
-                    ", this jumpsweep's is " + std::to_string(ours) +
-                    " (merge databases of the same schema version; nothing was written)");
+      throw DbInputError("cannot merge " + p + ": its schema version is " + std::to_string(v) +
+                         ", this jumpsweep's is " + std::to_string(ours) +
+                         " (merge databases of the same schema version; nothing was written)");
     }
     inputs.push_back(std::move(in));
   }

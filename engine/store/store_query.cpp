@@ -263,16 +263,23 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
   db.Exec("PRAGMA query_only = ON");
   AuthState auth;
   sqlite3_set_authorizer(db.handle(), Authorize, &auth);
-  auto fail = [&](const std::string& why) -> QueryError {
+  // The statement's own errors (syntax, unknown names, refused actions) are
+  // bad input; the database's (corruption, I/O, locks, memory) are DbError.
+  auto fail = [&](int rc) {
     if (!auth.denied.empty()) {
-      return QueryError("jumpsweep sql is read-only: " + auth.denied + " is not allowed");
+      throw QueryError("jumpsweep sql is read-only: " + auth.denied + " is not allowed");
     }
-    return QueryError(why);
+    const std::string why = sqlite3_errmsg(db.handle());
+    if (rc == SQLITE_ERROR || rc == SQLITE_AUTH || rc == SQLITE_RANGE || rc == SQLITE_MISMATCH ||
+        rc == SQLITE_TOOBIG) {
+      throw QueryError(why);
+    }
+    throw DbError(why, rc);
   };
   sqlite3_stmt* raw = nullptr;
   const char* tail = nullptr;
-  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &raw, &tail) != SQLITE_OK) {
-    throw fail(sqlite3_errmsg(db.handle()));
+  if (const int rc = sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &raw, &tail); rc != SQLITE_OK) {
+    fail(rc);
   }
   std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
   if (!stmt) throw QueryError("no SQL statement given");
@@ -294,7 +301,7 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
   for (;;) {
     const int step = sqlite3_step(stmt.get());
     if (step == SQLITE_DONE) break;
-    if (step != SQLITE_ROW) throw fail(sqlite3_errmsg(db.handle()));
+    if (step != SQLITE_ROW) fail(step);
     std::vector<Value> row;
     for (int i = 0; i < n; ++i) {
       switch (sqlite3_column_type(stmt.get(), i)) {

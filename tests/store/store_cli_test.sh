@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The database commands on real files that are not what they should be:
+# every command gives the same exit code for the same kind of database
+# problem (2: the file given is unusable, nothing written; 4: the database
+# failed), with a message naming it.
+set -u
+JS="$1"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+# run_js NAME ARGS...: runs jumpsweep, stderr to $tmp/NAME.err, exit code in $rc.
+run_js() { local name=$1; shift; timeout 60 "$JS" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"; rc=$?; }
+
+# A small real database: two cheap runs.
+printf '{"name": "tiny", "base": {"search.evaluations": 0, "starts": 1, "solver.max_iterations": 2, "search.polish": 0}, "grid": {"spring.stiffness": [1000, 2000]}}' >"$tmp/tiny.json"
+"$JS" run "$tmp/tiny.json" --db "$tmp/good.db" --jobs 1 >/dev/null 2>&1
+key=$(sqlite3 "$tmp/good.db" "select key from runs limit 1")
+check "the fixture database has 2 runs" "[ \$(sqlite3 '$tmp/good.db' 'select count(*) from runs') -eq 2 ]"
+
+# Each read command, then the writing ones, on database file $1.
+read_commands() {
+  run_js status status --db "$1"; echo "status $rc"
+  run_js query query --db "$1"; echo "query $rc"
+  run_js export export "$key" --db "$1"; echo "export $rc"
+  run_js report report table3 --db "$1"; echo "report $rc"
+  run_js sql sql "select count(*) from runs" --db "$1"; echo "sql $rc"
+  run_js dry run "$tmp/tiny.json" --dry-run --db "$1"; echo "dry-run $rc"
+}
+write_commands() {
+  run_js run run "$tmp/tiny.json" --db "$1" --jobs 1; echo "run $rc"
+  run_js merge merge "$tmp/merged_$2.db" "$1"; echo "merge $rc"
+  run_js validate validate "$key" --db "$1" --no-mujoco --no-robust; echo "validate $rc"
+}
+# every_exit CODE PATTERN FILE TAG [SKIP]: every command (but SKIP) exits
+# CODE and says PATTERN.
+every_exit() {
+  local code=$1 pattern=$2 file=$3 tag=$4 skip=${5:-} bad=""
+  while read -r cmd c; do
+    [ "$cmd" = "$skip" ] && continue
+    if [ "$c" != "$code" ] || ! grep -Eqi -- "$pattern" "$tmp/${cmd/dry-run/dry}.err"; then
+      bad="$bad $cmd=$c($(head -c 200 "$tmp/${cmd/dry-run/dry}.err" | tr '\n' ' '))"
+    fi
+  done < <(read_commands "$file"; write_commands "$file" "$tag")
+  [ -z "$bad" ] || echo "  $tag:$bad"
+  [ -z "$bad" ]
+}
+
+# Not an SQLite file at all: bad input (2), and the file is left as it was.
+printf 'this is a text file, not a database\n%.0s' {1..200} >"$tmp/text.db"
+sum=$(md5sum <"$tmp/text.db")
+check "a text file: every command exits 2 naming it" "every_exit 2 'not an SQLite database' '$tmp/text.db' text"
+check "a text file is left byte-identical" "[ \"\$(md5sum <'$tmp/text.db')\" = \"$sum\" ]"
+
+# A directory and a FIFO as --db: bad input, no hang.
+mkdir "$tmp/dir.db"
+check "a directory: every command exits 2 naming it" "every_exit 2 'is a directory|merge .*not a regular file' '$tmp/dir.db' dir"
+mkfifo "$tmp/fifo.db"
+check "a FIFO: every command exits 2 (none hangs)" "every_exit 2 'not a regular file' '$tmp/fifo.db' fifo"
+
+# A newer schema: bad input (2) for every command, nothing written.
+cp "$tmp/good.db" "$tmp/newer.db"
+sqlite3 "$tmp/newer.db" "pragma user_version = 99"
+sum=$(md5sum <"$tmp/newer.db")
+check "a newer schema: every command exits 2 naming it" "every_exit 2 'is newer than this jumpsweep|schema version is 99, this' '$tmp/newer.db' newer sql"
+check "a newer schema is left byte-identical" "[ \"\$(md5sum <'$tmp/newer.db')\" = \"$sum\" ]"
+
+# A corrupt database (its pages after the schema overwritten): a database
+# error (4) for every command.
+cp "$tmp/good.db" "$tmp/corrupt.db"
+pages=$(( $(stat -c %s "$tmp/corrupt.db") / 4096 ))
+head -c $(( (pages - 1) * 4096 )) /dev/urandom | dd of="$tmp/corrupt.db" bs=4096 seek=1 conv=notrunc status=none
+check "a corrupt database: every command exits 4 naming it" "every_exit 4 'database error: .*malformed' '$tmp/corrupt.db' corrupt"
+
+# Only the time series' root page corrupt (the schema reads fine): the
+# statements that read it fail as a database error too.
+cp "$tmp/good.db" "$tmp/corrupt2.db"
+root=$(sqlite3 "$tmp/corrupt2.db" "select rootpage from sqlite_master where name = 'samples'")
+head -c 4096 /dev/urandom | dd of="$tmp/corrupt2.db" bs=4096 seek=$((root - 1)) conv=notrunc status=none
+run_js sql2 sql "select count(*) from samples" --db "$tmp/corrupt2.db"
+check "sql on a corrupt table exits 4 (not 2: the statement is fine)" "[ $rc -eq 4 ] && grep -q 'database error: .*malformed' '$tmp/sql2.err'"
+run_js export2 export "$key" --db "$tmp/corrupt2.db"
+check "export of a corrupt table exits 4" "[ $rc -eq 4 ] && grep -q 'database error: .*malformed' '$tmp/export2.err'"
+
+exit $fail
