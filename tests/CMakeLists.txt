@@ -40,6 +40,9 @@ target_compile_definitions(report_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SO
 add_test(NAME sweep_resume_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_resume_test.sh $<TARGET_FILE:jumpsweep>)
 
+add_test(NAME dead_worker_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/dead_worker_test.sh $<TARGET_FILE:jumpsweep>)
+
 add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.sh $<TARGET_FILE:jumpsweep>)

@@ -13,6 +13,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRunsFailed = 3;
 constexpr int kExitDbError = 4;  // the database failed (I/O, disk full, read-only, corrupt, locked)
+constexpr int kExitUnfinished = 5;  // run: runs (or cross-seeding) left held by other processes
 constexpr int kExitInterrupted = 130;
 
 // Bad command-line input that is not a run-key problem; exit code 2.

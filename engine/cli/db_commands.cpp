@@ -5,6 +5,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/sched/scheduler.h"  // HostName
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
 
@@ -86,13 +87,19 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     cmd->callback([=] {
       *run = [=] {
         store::Store s = OpenExisting(*db);
-        for (const auto& st : s.Summary(*sweep)) {
+        for (const auto& st : s.Summary(*sweep, sched::HostName())) {
           std::cout << "sweep " << (st.name.empty() ? "(none)" : st.name)
                     << (st.title.empty() ? "" : ": " + st.title) << "\n  " << st.total << " runs:";
           for (const auto& [k, n] : st.counts) std::cout << " " << k << " " << n;
           std::cout << "\n  time spent: " << std::fixed << std::setprecision(1) << st.wall_time_s << " s";
           if (st.stale_running) std::cout << ", " << st.stale_running << " running with an expired lease (will be reclaimed)";
           std::cout << "\n";
+          if (st.dead_local_running) {
+            std::cout << "  warning: " << st.dead_local_running
+                      << " run(s) 'running' under the lease of a process on this host that is gone (pid";
+            for (int64_t pid : st.dead_local_pids) std::cout << " " << pid;
+            std::cout << "): killed? The next `jumpsweep run` here reclaims them at once\n";
+          }
           if (!st.workers.empty()) {
             std::cout << "  by shard/host:\n";
             for (const auto& w : st.workers) {

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <map>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "engine/cli/args.h"
@@ -115,6 +116,7 @@ int RunRun(const RunArgs& args) {
     std::cout.flush();
     std::_Exit(kExitInterrupted);
   }
+  bool cross_seed_left = false;  // to another process, or to runs not finished
   if (!args.no_cross_seed && shard_label.empty()) {
     crossseed::CrossSeedOptions copt;
     copt.jobs = opt.jobs;
@@ -129,6 +131,7 @@ int RunRun(const RunArgs& args) {
       std::_Exit(kExitInterrupted);
     }
     if (!cs.skipped.empty()) {
+      cross_seed_left = true;
       std::cerr << "cross-seeding not done now: " << cs.skipped << "\n";
     } else {
       std::cerr << "cross-seeding: " << cs.passes << " pass(es), " << cs.improved
@@ -144,6 +147,33 @@ int RunRun(const RunArgs& args) {
   for (const auto& [k, s] : db.Statuses(keys)) failed += s == RunStatus::kFailed;
   std::cerr << "done in " << rep.wall_time_s << " s: ok " << rep.ok << ", infeasible "
             << rep.infeasible << ", failed " << rep.failed << " (this process)\n";
+  // Runs this process could not claim: the sweep is not finished. Say who
+  // holds them, and exit non-zero.
+  const std::vector<store::Lease> left = db.UnfinishedRuns(keys, sched::HostName());
+  if (!left.empty()) {
+    std::map<std::string, int> by_holder;
+    const double now = store::NowUnix();
+    for (const store::Lease& l : left) {
+      std::ostringstream h;
+      if (l.host.empty() || !(l.expires_at > 0)) {
+        h << "pending (returned by another process after this one stopped claiming)";
+      } else {
+        h << "host " << l.host << " pid " << l.pid << ", lease expires in "
+          << static_cast<int64_t>(std::max(l.expires_at - now, 0.0)) << " s"
+          << (l.holder_gone ? " (that process is gone: the next run here reclaims them)" : "");
+      }
+      ++by_holder[h.str()];
+    }
+    std::cerr << left.size() << " run(s) of this sweep are not finished, held by other processes:\n";
+    for (const auto& [holder, n] : by_holder) std::cerr << "  " << n << " run(s): " << holder << "\n";
+    std::cerr << "run `jumpsweep run` again when they are done or their leases expire "
+                 "(`jumpsweep status` shows them)\n";
+    return kExitUnfinished;
+  }
+  if (cross_seed_left) {
+    std::cerr << "the sweep is not finished: run it again to cross-seed it\n";
+    return kExitUnfinished;
+  }
   if (failed > 0) {
     std::cerr << failed << " run(s) of this sweep failed; see `jumpsweep status`\n";
     return kExitRunsFailed;

@@ -2,6 +2,7 @@
 #include "engine/store/store.h"
 
 #include "engine/store/migrations.h"
+#include "engine/store/process.h"
 
 namespace jumpsweep::store {
 
@@ -10,8 +11,12 @@ RunStatus StatusOf(const std::string& text) {
   throw DbError("the database holds an unknown run status '" + text + "'");
 }
 
-namespace {
+bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
+                const std::string& identity) {
+  return !local_host.empty() && host == local_host && LocalProcessGone(pid, identity);
+}
 
+namespace {
 
 void InsertMissingRuns(Database& db, const RunList& runs) {
   Statement ins(db, "INSERT INTO runs (key, spec_json) VALUES (?, ?) ON CONFLICT (key) DO NOTHING");
@@ -136,25 +141,29 @@ std::vector<std::string> Store::ClaimRuns(const std::vector<std::string>& candid
                                           double lease_s) {
   std::vector<std::string> claimed;
   if (n <= 0 || candidates.empty()) return claimed;
+  const std::string identity = ProcessIdentity(pid);
   Transaction tx(db_);
   const double now = NowUnix();  // after the lock: leases are judged at claim time
-  Statement sel(db_, "SELECT status, lease_expires_at FROM runs WHERE key = ?");
+  Statement sel(db_, "SELECT status, lease_expires_at, host, pid, pid_start FROM runs WHERE key = ?");
   Statement upd(db_,
-                "UPDATE runs SET status = 'running', host = ?, pid = ?, lease_expires_at = ?, "
-                "attempts = attempts + 1, started_at = ?, finished_at = NULL, wall_time_s = NULL, "
-                "error = NULL WHERE key = ?");
+                "UPDATE runs SET status = 'running', host = ?, pid = ?, pid_start = ?, "
+                "lease_expires_at = ?, attempts = attempts + 1, started_at = ?, finished_at = NULL, "
+                "wall_time_s = NULL, error = NULL WHERE key = ?");
   for (const std::string& key : candidates) {
     sel.Reset();
     sel.Bind(1, key);
     if (!sel.Step()) continue;
     const RunStatus status = StatusOf(sel.ColumnText(0));
     const double lease = sel.ColumnDouble(1);  // NaN when NULL: counts as expired
-    const bool claimable = status == RunStatus::kPending ||
-                           (status == RunStatus::kRunning && !(lease > now)) ||
-                           (status == RunStatus::kFailed && retry_failed);
+    const bool claimable =
+        status == RunStatus::kPending ||
+        (status == RunStatus::kRunning &&
+         (!(lease > now) || HolderGone(host, sel.ColumnText(2), sel.ColumnInt64(3), sel.ColumnText(4)))) ||
+        (status == RunStatus::kFailed && retry_failed);
     if (!claimable) continue;
     upd.Reset();
-    upd.Bind(1, host).Bind(2, pid).Bind(3, now + lease_s).Bind(4, now).Bind(5, key).Run();
+    upd.Bind(1, host).Bind(2, pid).BindTextOrNull(3, identity).Bind(4, now + lease_s).Bind(5, now);
+    upd.Bind(6, key).Run();
     claimed.push_back(key);
     if (static_cast<int>(claimed.size()) >= n) break;
   }
@@ -193,9 +202,31 @@ void Store::ReleaseRuns(const std::vector<std::string>& keys) {
   tx.Commit();
 }
 
+std::vector<Lease> Store::UnfinishedRuns(const std::vector<std::string>& keys,
+                                       const std::string& local_host) const {
+  std::vector<Lease> out;
+  Statement st(db_,
+               "SELECT host, pid, pid_start, lease_expires_at FROM runs "
+               "WHERE key = ? AND status IN ('running', 'pending')");
+  for (const std::string& key : keys) {
+    st.Reset();
+    st.Bind(1, key);
+    if (!st.Step()) continue;
+    Lease l;
+    l.key = key;
+    l.host = st.ColumnText(0);
+    l.pid = st.ColumnInt64(1);
+    l.expires_at = st.ColumnDouble(3);
+    l.holder_gone = HolderGone(local_host, l.host, l.pid, st.ColumnText(2));
+    out.push_back(l);
+  }
+  return out;
+}
+
 // ---- status ----
 
-std::vector<SweepStatus> Store::Summary(const std::string& sweep) const {
+std::vector<SweepStatus> Store::Summary(const std::string& sweep,
+                                        const std::string& local_host) const {
   std::vector<SweepStatus> out;
   {
     Statement st(db_, "SELECT name, title FROM sweeps WHERE ?1 = '' OR name = ?1 ORDER BY name");
@@ -235,6 +266,8 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep) const {
                              "), total(r.status = 'running'), total(CASE WHEN " + finished +
                              " THEN r.wall_time_s END)" + in_sweep +
                              " AND r.host IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
+  Statement holders(db_, "SELECT r.pid, r.pid_start" + in_sweep +
+                             " AND r.status = 'running' AND r.host = ?2 ORDER BY r.pid");
   const double now = NowUnix();
   for (SweepStatus& s : out) {
     for (RunStatus status : kAllRunStatuses) s.counts[StatusName(status)] = 0;
@@ -250,6 +283,16 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep) const {
     failures.Reset();
     failures.Bind(1, s.name);
     while (failures.Step()) s.failures.push_back({failures.ColumnText(0), failures.ColumnText(1)});
+    if (!local_host.empty()) {
+      holders.Reset();
+      holders.Bind(1, s.name).Bind(2, local_host);
+      while (holders.Step()) {
+        const int64_t pid = holders.ColumnInt64(0);
+        if (!LocalProcessGone(pid, holders.ColumnText(1))) continue;
+        ++s.dead_local_running;
+        if (s.dead_local_pids.empty() || s.dead_local_pids.back() != pid) s.dead_local_pids.push_back(pid);
+      }
+    }
     workers.Reset();
     workers.Bind(1, s.name);
     while (workers.Step()) {

@@ -70,10 +70,27 @@ struct SweepStatus {
   int64_t total = 0;
   std::map<std::string, int64_t> counts;  // every status -> runs (zeros included)
   int64_t stale_running = 0;              // running with an expired lease (dead worker)
+  int64_t dead_local_running = 0;         // running, held by a process of local_host that is gone
+  std::vector<int64_t> dead_local_pids;   // those processes' pids
   double wall_time_s = 0;                 // sum over finished runs, s
   std::vector<Failure> failures;
   std::vector<Worker> workers;
 };
+
+// A run not finished (running or pending): who holds or last held it. For
+// `run` to say why it ends with runs left.
+struct Lease {
+  std::string key, host;   // host "" when never claimed
+  int64_t pid = 0;
+  double expires_at = 0;   // unix s; NaN when none
+  bool holder_gone = false;  // on local_host, and that process is gone
+};
+
+// True when a lease taken by (host, pid, identity) is held by a process of
+// local_host (this machine) that is gone (see process.h). "" local_host:
+// never.
+bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
+                const std::string& identity);
 
 struct MergeReport {
   int64_t sweeps_added = 0;
@@ -129,9 +146,12 @@ class Store {
 
   // ---- claiming (leases make kill -9 and several workers safe) ----
   // Atomically claims the first candidate that is 'pending', or 'running'
-  // with an expired lease (its worker died), or 'failed' if retry_failed:
-  // status 'running', host, pid, lease_expires_at = now + lease_s,
-  // attempts + 1, started_at = now. nullopt when none is claimable.
+  // with an expired lease or held by a gone process of this host (its
+  // worker died), or 'failed' if retry_failed: status 'running', host, pid
+  // and its identity (process.h), lease_expires_at = now + lease_s,
+  // attempts + 1, started_at = now. nullopt when none is claimable. `host`
+  // must be this machine's name and `pid` a process on it: a lease of the
+  // same host is judged by /proc.
   std::optional<std::string> ClaimRun(const std::vector<std::string>& candidates, bool retry_failed,
                                       const std::string& host, int64_t pid, double lease_s);
   // The same for up to n candidates in one transaction, in candidate order.
@@ -144,6 +164,10 @@ class Store {
                   double lease_s);
   // Returns running runs to 'pending' (Ctrl-C). Finished runs are untouched.
   void ReleaseRuns(const std::vector<std::string>& keys);
+  // The keys' runs that are running or pending, with their (last) holders,
+  // in the keys' order; holder_gone judged for local_host.
+  std::vector<Lease> UnfinishedRuns(const std::vector<std::string>& keys,
+                                   const std::string& local_host) const;
 
   // ---- results ----
   // One transaction: the runs row (status, error, finished_at, wall time,
@@ -169,7 +193,8 @@ class Store {
   void WriteCrossSeed(const CrossSeedRecord& record);
   void WriteCrossSeedPass(const std::string& sweep, int pass, int improved_runs, double max_gain_m);
   // Claims the sweep's cross-seeding for (host, pid) until now + lease_s,
-  // unless another live claim holds it; renewing is claiming again.
+  // unless another live claim holds it (not expired, not a gone process of
+  // this host); renewing is claiming again.
   bool ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid, double lease_s);
   void ReleaseCrossSeed(const std::string& sweep, const std::string& host, int64_t pid);
 
@@ -179,7 +204,10 @@ class Store {
   // ---- status ----
   // Per sweep (all sweeps when `sweep` is "", plus an entry named "" for
   // runs in no sweep if any). Throws QueryError for an unknown sweep.
-  std::vector<SweepStatus> Summary(const std::string& sweep = "") const;
+  // local_host (this machine's name): count the runs held by its gone
+  // processes.
+  std::vector<SweepStatus> Summary(const std::string& sweep = "",
+                                   const std::string& local_host = "") const;
 
   // ---- queries ----
   // Runs (optionally of one sweep, in sweep order) left-joined with their

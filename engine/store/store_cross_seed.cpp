@@ -1,6 +1,7 @@
 // Store: reading the frozen winners and progress of cross-seeding.
 #include <nlohmann/json.hpp>
 
+#include "engine/store/process.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::store {
@@ -73,18 +74,23 @@ std::pair<int, double> Store::LastCrossSeedPass(const std::string& sweep) const 
 
 bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid,
                            double lease_s) {
+  const std::string identity = ProcessIdentity(pid);
   Transaction tx(db_);
   const double now = NowUnix();
-  Statement sel(db_, "SELECT host, pid, lease_expires_at FROM cross_seed_claims WHERE sweep_name = ?");
+  Statement sel(db_,
+                "SELECT host, pid, lease_expires_at, pid_start FROM cross_seed_claims "
+                "WHERE sweep_name = ?");
   sel.Bind(1, sweep);
   if (sel.Step()) {
     const bool mine = sel.ColumnText(0) == host && sel.ColumnInt64(1) == pid;
-    if (!mine && sel.ColumnDouble(2) > now) return false;  // held by a live claim
+    const bool live = sel.ColumnDouble(2) > now &&
+                      !HolderGone(host, sel.ColumnText(0), sel.ColumnInt64(1), sel.ColumnText(3));
+    if (!mine && live) return false;  // held by a live claim
   }
   Statement up(db_,
-               "INSERT OR REPLACE INTO cross_seed_claims (sweep_name, host, pid, lease_expires_at) "
-               "VALUES (?, ?, ?, ?)");
-  up.Bind(1, sweep).Bind(2, host).Bind(3, pid).Bind(4, now + lease_s).Run();
+               "INSERT OR REPLACE INTO cross_seed_claims "
+               "(sweep_name, host, pid, pid_start, lease_expires_at) VALUES (?, ?, ?, ?, ?)");
+  up.Bind(1, sweep).Bind(2, host).Bind(3, pid).BindTextOrNull(4, identity).Bind(5, now + lease_s).Run();
   tx.Commit();
   return true;
 }

@@ -35,5 +35,6 @@ add_library(js_store
             ${CMAKE_SOURCE_DIR}/engine/store/store_query.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_merge.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_cross_seed.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/process.cpp
             ${_js_sql_out})
 target_link_libraries(js_store PUBLIC js_result SQLite::SQLite3)

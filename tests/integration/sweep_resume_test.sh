@@ -29,9 +29,8 @@ for delay in 0.2 0.5 0.9 1.4; do
 done
 done_before=$(sqlite3 "$tmp/k.db" "select count(*) from runs where status in ('ok','infeasible','failed')")
 echo "finished before the final resume: $done_before of $N"
-# Leases of the killed processes must expire before their runs are reclaimed:
-# shorten them for the test by expiring them in the database (as time would).
-sqlite3 "$tmp/k.db" "update runs set lease_expires_at = 0 where status = 'running'"
+# The killed processes' leases have not expired, but their processes, on
+# this host, are gone: the resume reclaims their runs at once.
 "$JS" run "$SWEEP" --db "$tmp/k.db" --jobs 2 >/dev/null 2>&1
 check "after kills and resume: exactly $N runs" "[ \$(sqlite3 '$tmp/k.db' 'select count(*) from runs') -eq $N ]"
 check "after kills and resume: none pending or running" "[ \$(sqlite3 '$tmp/k.db' \"select count(*) from runs where status in ('pending','running')\") -eq 0 ]"

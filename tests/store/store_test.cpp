@@ -3,7 +3,9 @@
 #include "tests/temp_dir.h"
 
 #include <doctest/doctest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "engine/spec/run_spec.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/migrations.h"
+#include "engine/store/process.h"
 
 using namespace jumpsweep;
 using namespace jumpsweep::store;
@@ -252,6 +255,63 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
   CHECK(s.ClaimRun(keys, false, "h", 1, 60) == keys[2]);
   CHECK(!s.ClaimRun(keys, false, "h", 1, 60));
   CHECK(s.ClaimRun(keys, true, "h", 1, 60) == keys[0]);
+}
+
+TEST_CASE("a lease of this host whose process is gone is reclaimed at once; a reused pid holds none") {
+  const int64_t me = getpid();
+  const std::string mine = ProcessIdentity(me);
+  REQUIRE(!mine.empty());
+  CHECK(!LocalProcessGone(me, mine));
+  CHECK(!LocalProcessGone(me, ""));  // unknown identity: judged by the pid
+  CHECK(LocalProcessGone(me, "1@" + mine.substr(mine.find('@') + 1)));  // the pid, another process
+  CHECK(!LocalProcessGone(0, ""));  // not a pid
+  // A real child: alive, then killed (a zombie until reaped), then reaped.
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    pause();
+    _exit(0);
+  }
+  const std::string child_id = ProcessIdentity(child);
+  CHECK(!child_id.empty());
+  CHECK(!LocalProcessGone(child, child_id));
+  TempDir dir;
+  Store s = Store::Open(dir.File("l.db"));
+  const RunList runs = Runs({1000, 2000});
+  s.RegisterSweep("l", "", "", runs);
+  const std::string a = runs[0].first, b = runs[1].first;
+  REQUIRE(s.ClaimRun({a}, false, "here", child, 600) == a);
+  REQUIRE(s.ClaimRun({b}, false, "there", child, 600) == b);
+  CHECK(Count(s, "SELECT count(*) FROM runs WHERE pid_start = ?", {child_id}) == 2);
+  CHECK(!s.ClaimRun({a, b}, false, "here", me, 60));  // its holder is alive
+  CHECK(s.Summary("l", "here")[0].dead_local_running == 0);
+  kill(child, SIGKILL);
+  for (int i = 0; i < 200 && ProcessIdentity(child) == child_id; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  CHECK(ProcessIdentity(child).empty());  // a zombie has no identity
+  CHECK(LocalProcessGone(child, child_id));
+  const SweepStatus st = s.Summary("l", "here")[0];
+  CHECK(st.dead_local_running == 1);
+  CHECK(st.dead_local_pids == std::vector<int64_t>{child});
+  CHECK(s.Summary("l")[0].dead_local_running == 0);  // no local host given: not judged
+  waitpid(child, nullptr, 0);
+  CHECK(LocalProcessGone(child, child_id));
+  // Reclaimed at once by a claimer of the same host; the other host's lease
+  // is not judged here and waits for its expiry.
+  CHECK(s.ClaimRuns({a, b}, 2, false, "here", me, 60) == std::vector<std::string>{a});
+  CHECK(Count(s, "SELECT attempts FROM runs WHERE key = ?", {a}) == 2);
+  CHECK(Count(s, "SELECT count(*) FROM runs WHERE key = ? AND pid_start = ?", {a, mine}) == 1);
+  const std::vector<Lease> left = s.UnfinishedRuns({a, b}, "here");
+  REQUIRE(left.size() == 2);
+  CHECK(left[1].host == "there");
+  CHECK(!left[1].holder_gone);
+  // The cross-seeding claim likewise.
+  CHECK(s.ClaimCrossSeed("l", "there", child, 600));
+  CHECK(!s.ClaimCrossSeed("l", "here", me, 600));  // another host's lease: waits
+  s.ReleaseCrossSeed("l", "there", child);
+  CHECK(s.ClaimCrossSeed("l", "here", child, 600));  // held by a process of this host...
+  CHECK(s.ClaimCrossSeed("l", "here", me, 600));     // ... that is gone: reclaimed at once
 }
 
 TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
