@@ -33,6 +33,7 @@ add_test(NAME simulate_cli_test
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sched/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/validate/tests.cmake OPTIONAL)
 jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
 jumpsweep_test(report_test report/report_test.cpp js_report)
@@ -42,6 +43,9 @@ add_test(NAME sweep_resume_test
 
 add_test(NAME dead_worker_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/dead_worker_test.sh $<TARGET_FILE:jumpsweep>)
+add_test(NAME disk_full_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/disk_full_test.sh $<TARGET_FILE:jumpsweep>)
+set_tests_properties(disk_full_test PROPERTIES SKIP_RETURN_CODE 77)
 
 add_test(NAME figures_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/figures_test.sh $<TARGET_FILE:jumpsweep>)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -23,6 +24,22 @@ namespace jumpsweep::sched {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Thrown by a run's start runner once the scheduler cancels its workers:
+// the run stops at its next batch of starts or generation, unrecorded.
+struct Cancelled {};
+
+// Everything a worker task touches, owned jointly by the tasks and RunAll,
+// so that no task ever reaches into RunAll's frame or its caller's (the
+// sweep's specs, the options): a task that outlives RunAll (abandoned on
+// an interrupt, the process exiting right after) touches only this.
+struct WorkerState {
+  tbb::concurrent_queue<store::FinishedRun> finished;
+  std::mutex wake_mutex;
+  std::condition_variable wake;  // a run finished
+  std::atomic<bool> cancel{false};
+  std::string engine_version, git_commit, shard;
+};
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -60,7 +77,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs + 1);
   const std::string host = HostName();
   const int64_t pid = getpid();
-  std::map<std::string, const RunSpec*> spec_of;
+  std::map<std::string, const RunSpec*> spec_of;  // read by this thread only; tasks copy theirs
   std::vector<std::string> candidates;
   for (const auto& r : runs) {
     spec_of[r.key] = &r.spec;
@@ -77,14 +94,16 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   // tasks still running (the process exits right after), never destroyed mid-run.
   auto* arena = new tbb::task_arena(jobs, /*reserved_for_masters=*/0);
   auto* tasks = new tbb::task_group;
-  tbb::concurrent_queue<store::FinishedRun> finished;
+  const auto state = std::make_shared<WorkerState>();
+  state->engine_version = opt.engine_version;
+  state->git_commit = opt.git_commit;
+  state->shard = opt.shard;
   std::set<std::string> in_flight;
   auto last_beat = Clock::now(), last_log = Clock::now();
   bool exhausted = false;
   // Two runs per worker in flight, so a worker never waits for the writer.
   const int target_in_flight = 2 * jobs;
-  std::mutex wake_mutex;
-  std::condition_variable wake;  // a run finished
+  std::exception_ptr failure;  // a claim, heartbeat or commit failed (or worse)
 
   auto progress = [&](bool final_line) {
     if (!opt.log) return;
@@ -109,8 +128,11 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     }
   };
 
-  for (;;) {
+  // Each turn is a try block: whatever fails in it (mostly the database:
+  // a claim, a heartbeat or a commit) stops the loop, and the workers with it.
+  for (;;) try {
     if (stop && stop->load()) {
+      state->cancel = true;  // abandoned tasks stop at their next batch
       std::vector<std::string> keys(in_flight.begin(), in_flight.end());
       store.ReleaseRuns(keys);
       rep.interrupted = true;
@@ -127,28 +149,41 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
       if (claimed.empty()) exhausted = true;
       for (const auto& key : claimed) {
         in_flight.insert(key);
-        const RunSpec* spec = spec_of.at(key);
-        arena->execute([&, spec, key] { tasks->run([spec, key, &finished, &opt, &wake_mutex, &wake] {
+        arena->execute([&, key] { tasks->run([spec = *spec_of.at(key), key, state] {
           store::FinishedRun f;
           f.key = key;
-          f.result = Optimize(*spec, [](int n, const std::function<void(int)>& fn) {
-            tbb::parallel_for(0, n, [&](int i) { fn(i); });
-          });
-          f.engine_version = opt.engine_version;
-          f.git_commit = opt.git_commit;
-          f.shard = opt.shard;
-          {
-            std::lock_guard<std::mutex> lock(wake_mutex);
-            finished.push(std::move(f));
+          try {
+            f.result = Optimize(spec, [&state](int n, const std::function<void(int)>& fn) {
+              if (state->cancel) throw Cancelled();
+              tbb::parallel_for(0, n, [&](int i) {
+                if (!state->cancel) fn(i);
+              });
+              if (state->cancel) throw Cancelled();  // some starts skipped: not a result
+            });
+          } catch (const Cancelled&) {
+            return;
+          } catch (const std::exception& e) {
+            // Never let a task end without a result: the run would stay in
+            // flight forever. Recorded as the run's failure.
+            f.result = RunResult();
+            f.result.status = RunStatus::kFailed;
+            f.result.error = std::string("internal error: ") + e.what();
           }
-          wake.notify_one();
+          f.engine_version = state->engine_version;
+          f.git_commit = state->git_commit;
+          f.shard = state->shard;
+          {
+            std::lock_guard<std::mutex> lock(state->wake_mutex);
+            state->finished.push(std::move(f));
+          }
+          state->wake.notify_one();
         }); });
       }
     }
     // Commit what finished, each run complete in one transaction.
     std::vector<store::FinishedRun> batch;
     store::FinishedRun f;
-    while (finished.try_pop(f)) batch.push_back(std::move(f));
+    while (state->finished.try_pop(f)) batch.push_back(std::move(f));
     if (!batch.empty()) {
       store.WriteResults(batch);
       for (const auto& b : batch) {
@@ -171,8 +206,44 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     if (!in_flight.empty()) {
       // Sleep until a run finishes (or 50 ms pass, for the heartbeat, the
       // stop flag and the progress line).
-      std::unique_lock<std::mutex> lock(wake_mutex);
-      wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return !finished.empty(); });
+      std::unique_lock<std::mutex> lock(state->wake_mutex);
+      state->wake.wait_for(lock, std::chrono::milliseconds(50),
+                           [&] { return !state->finished.empty(); });
+    }
+  } catch (...) {
+    // A full disk, an I/O error, a lost lock, ... What is committed stays;
+    // what is not is redone by a later run.
+    failure = std::current_exception();
+    break;
+  }
+  if (failure) {
+    // Stop the workers (queued runs never start, running ones stop at
+    // their next batch of starts) and wait for them, so none outlives the
+    // sweep it reads; then give their runs back.
+    state->cancel = true;
+    tasks->cancel();
+    arena->execute([&] { tasks->wait(); });
+    delete tasks;
+    delete arena;
+    const int committed = rep.ok + rep.infeasible + rep.failed;
+    std::string released;
+    try {
+      store.ReleaseRuns(std::vector<std::string>(in_flight.begin(), in_flight.end()));
+      released = std::to_string(in_flight.size()) + " unfinished run(s) returned to pending";
+    } catch (const store::DbError& e) {
+      released = "the " + std::to_string(in_flight.size()) +
+                 " unfinished run(s) could not be returned to pending (" + e.what() +
+                 "): they stay leased by this process, and the next run on this host "
+                 "reclaims them at once";
+    }
+    progress(true);
+    try {
+      std::rethrow_exception(failure);
+    } catch (const store::DbError& e) {
+      throw store::DbError("writing to " + store.path() + " failed: " + e.what() + "; stopped. " +
+                               std::to_string(committed) +
+                               " run(s) committed by this process are kept; " + released,
+                           e.code());
     }
   }
   if (!rep.interrupted) {
