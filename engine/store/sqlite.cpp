@@ -1,13 +1,17 @@
 #include "engine/store/sqlite.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <thread>
 
 namespace jumpsweep::store {
@@ -61,6 +65,57 @@ double NowUnix() {
 
 // ---- Database ----
 
+namespace {
+
+// A SQLite URI for a file path with `query` (e.g. "mode=ro"): the path made
+// absolute and percent-encoded, so '?', '#' and '%' in it stay part of it.
+std::string UriOf(const std::string& path, const char* query) {
+  const std::string abs = std::filesystem::absolute(path).string();
+  std::string uri = "file://";  // empty authority, then the absolute path
+  for (const unsigned char c : abs) {
+    if (std::isalnum(c) || std::strchr("/-._~", c)) {
+      uri += static_cast<char>(c);
+    } else {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      uri += buf;
+    }
+  }
+  return uri + "?" + query;
+}
+
+std::string DirectoryOf(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+// Whether SQLite may write here: the file and its directory (where the -wal
+// and -shm files live).
+bool WritableLocation(const std::string& path) {
+  return ::access(path.c_str(), W_OK) == 0 && ::access(DirectoryOf(path).c_str(), W_OK) == 0;
+}
+
+sqlite3* OpenHandle(const std::string& name, int flags, const std::string& path) {
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(name.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3_close_v2(db);
+    throw DbError("cannot open database " + path + ": " + msg, rc);
+  }
+  sqlite3_extended_result_codes(db, 0);
+  sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  return db;
+}
+
+// SQLite reads the file lazily: reading its schema makes it open the file
+// (and a WAL database its -wal and -shm) now.
+int Probe(sqlite3* db) {
+  return sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+}
+
+}  // namespace
+
 Database::Database(const std::string& path, bool read_only) : path_(path), read_only_(read_only) {
   struct stat st;
   const bool exists = ::stat(path.c_str(), &st) == 0;
@@ -74,25 +129,55 @@ Database::Database(const std::string& path, bool read_only) : path_(path), read_
     throw DbInputError(path + " is not a regular file (a FIFO, device or socket), not a database",
                        SQLITE_CANTOPEN);
   }
-  const int flags =
-      (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
-      SQLITE_OPEN_NOMUTEX;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
-  if (rc != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-    sqlite3_close_v2(db_);
-    db_ = nullptr;
-    throw DbError("cannot open database " + path + ": " + msg, rc);
+  if (!read_only && !exists && ::access(DirectoryOf(path).c_str(), W_OK) != 0) {
+    if (errno == ENOENT) {
+      throw DbInputError("cannot create " + path + ": there is no directory " + DirectoryOf(path),
+                         SQLITE_CANTOPEN);
+    }
+    throw DbError("cannot create " + path + ": its directory " + DirectoryOf(path) +
+                      " is not writable (" + std::strerror(errno) + ")",
+                  SQLITE_CANTOPEN);
   }
-  sqlite3_extended_result_codes(db_, 0);
-  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
-    // SQLite reads the file lazily: read its schema now, so that a file
-    // that is not a database is named as such (bad input), before anything
-    // else is done to it.
-    const int probe = sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
-    if (probe == SQLITE_NOTADB) {
-      throw DbInputError(path + " is not an SQLite database", probe);
+    if (!read_only) {
+      db_ = OpenHandle(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, path);
+    } else {
+      // Reads never write: a read-only connection (mode=ro). In WAL mode
+      // it cannot remove the -wal and -shm files it makes SQLite create, so
+      // where writing is possible a second, read-write connection that runs
+      // nothing opens first and closes last: when it is the file's last
+      // connection, SQLite checkpoints and removes them, as after a writer.
+      if (WritableLocation(path)) {
+        janitor_ = OpenHandle(path, SQLITE_OPEN_READWRITE, path);
+        Probe(janitor_);  // joins the WAL, if any; its errors show below
+      }
+      db_ = OpenHandle(UriOf(path, "mode=ro"), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, path);
+    }
+    int probe = Probe(db_);
+    if (read_only && !janitor_ && (probe == SQLITE_CANTOPEN || probe == SQLITE_READONLY)) {
+      // Read-only storage: a WAL database needs its -shm index, which
+      // SQLite cannot create here. Without pending changes in a -wal the
+      // file alone is the database: read it as immutable (no locks, no
+      // -shm). With them, the file alone would be stale: refuse.
+      struct stat wal;
+      if (::stat((path + "-wal").c_str(), &wal) == 0 && wal.st_size > 0) {
+        throw DbError("cannot read " + path + " on read-only storage: " + path +
+                          "-wal holds changes not yet in the database file and SQLite cannot "
+                          "create its -shm index here; copy the database with its -wal to "
+                          "writable storage, or open it once where it is writable",
+                      probe);
+      }
+      sqlite3_close_v2(db_);
+      db_ = nullptr;
+      db_ = OpenHandle(UriOf(path, "immutable=1"), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, path);
+      probe = Probe(db_);
+    }
+    if (probe == SQLITE_NOTADB) throw DbInputError(path + " is not an SQLite database", probe);
+    if (!read_only && (probe == SQLITE_CANTOPEN || probe == SQLITE_READONLY ||
+                       sqlite3_db_readonly(db_, "main") == 1)) {
+      throw DbError("cannot write to " + path + ": it (or its directory, where SQLite keeps " +
+                        path + "-wal and -shm) is read-only",
+                    SQLITE_READONLY);
     }
     Check(probe, db_, path.c_str());
     Exec("PRAGMA foreign_keys = ON");
@@ -103,28 +188,33 @@ Database::Database(const std::string& path, bool read_only) : path_(path), read_
       Exec("PRAGMA synchronous = NORMAL");
     }
   } catch (...) {
-    sqlite3_close_v2(db_);
-    db_ = nullptr;
+    Close();
     throw;
   }
 }
 
-Database::~Database() {
+void Database::Close() {
   if (db_) sqlite3_close_v2(db_);
+  if (janitor_) sqlite3_close_v2(janitor_);  // after db_: the last connection
+  db_ = janitor_ = nullptr;
 }
 
+Database::~Database() { Close(); }
+
 Database::Database(Database&& other) noexcept
-    : db_(other.db_), path_(std::move(other.path_)), read_only_(other.read_only_) {
-  other.db_ = nullptr;
+    : db_(other.db_), janitor_(other.janitor_), path_(std::move(other.path_)),
+      read_only_(other.read_only_) {
+  other.db_ = other.janitor_ = nullptr;
 }
 
 Database& Database::operator=(Database&& other) noexcept {
   if (this != &other) {
-    if (db_) sqlite3_close_v2(db_);
+    Close();
     db_ = other.db_;
+    janitor_ = other.janitor_;
     path_ = std::move(other.path_);
     read_only_ = other.read_only_;
-    other.db_ = nullptr;
+    other.db_ = other.janitor_ = nullptr;
   }
   return *this;
 }

@@ -65,7 +65,11 @@ class Database {
  public:
   // Read-write opens create the file; read-only opens require it to exist.
   // Either way: busy_timeout 30 s, foreign_keys ON; read-write also sets
-  // journal_mode WAL and synchronous NORMAL.
+  // journal_mode WAL and synchronous NORMAL. Read-only opens work on
+  // read-only storage too (a WAL database without pending -wal changes is
+  // then read as immutable) and leave no -wal and -shm files behind where
+  // they could be removed. Throws DbInputError for a path that is not a
+  // database file, DbError otherwise (read-write on read-only storage, ...).
   Database(const std::string& path, bool read_only);
   ~Database();
   Database(Database&& other) noexcept;
@@ -83,7 +87,10 @@ class Database {
   int Changes() const { return sqlite3_changes(db_); }
 
  private:
+  void Close();
+
   sqlite3* db_ = nullptr;
+  sqlite3* janitor_ = nullptr;  // read-only opens: see the constructor
   std::string path_;
   bool read_only_ = false;
 };
