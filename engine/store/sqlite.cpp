@@ -181,16 +181,17 @@ Database::Database(const std::string& path, bool read_only) : path_(path), read_
     }
     Check(probe, db_, path.c_str());
     Exec("PRAGMA foreign_keys = ON");
-    if (!read_only) {
-      // Switching to WAL needs a brief exclusive lock; retry if another
-      // process is opening the same file right now.
-      Check(ExecRetryingBusy(db_, "PRAGMA journal_mode = WAL"), db_, path.c_str());
-      Exec("PRAGMA synchronous = NORMAL");
-    }
   } catch (...) {
     Close();
     throw;
   }
+}
+
+void Database::EnableWal() {
+  // Switching to WAL needs a brief exclusive lock; retry if another
+  // process is opening the same file right now.
+  Check(ExecRetryingBusy(db_, "PRAGMA journal_mode = WAL"), db_, path_.c_str());
+  Exec("PRAGMA synchronous = NORMAL");
 }
 
 void Database::Close() {

@@ -64,8 +64,9 @@ double NowUnix();
 class Database {
  public:
   // Read-write opens create the file; read-only opens require it to exist.
-  // Either way: busy_timeout 30 s, foreign_keys ON; read-write also sets
-  // journal_mode WAL and synchronous NORMAL. Read-only opens work on
+  // Either way: busy_timeout 30 s, foreign_keys ON; nothing is written (a
+  // writer calls EnableWal once it knows the file is its own). Read-only
+  // opens work on
   // read-only storage too (a WAL database without pending -wal changes is
   // then read as immutable) and leave no -wal and -shm files behind where
   // they could be removed. Throws DbInputError for a path that is not a
@@ -80,6 +81,10 @@ class Database {
   sqlite3* handle() const { return db_; }
   const std::string& path() const { return path_; }
   bool read_only() const { return read_only_; }
+
+  // journal_mode WAL (persistent: it changes the file) and synchronous
+  // NORMAL, for a writer.
+  void EnableWal();
 
   // Runs one or more statements without results (sqlite3_exec).
   void Exec(const std::string& sql);

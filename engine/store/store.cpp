@@ -31,6 +31,19 @@ void InsertMissingRuns(Database& db, const RunList& runs) {
 Store Store::Open(const std::string& path, bool read_only) {
   Database db(path, read_only);
   if (!read_only) {
+    // Refuse a file that is not ours before changing anything in it (the
+    // switch to WAL rewrites its header).
+    const int version = SchemaVersion(db);
+    CheckNotNewer(version);
+    if (version == 0) {
+      Statement tables(db, "SELECT count(*) FROM sqlite_master");
+      tables.Step();
+      if (tables.ColumnInt64(0) > 0) {
+        throw DbInputError(path + " is not a jumpsweep database (it holds tables, and schema "
+                                  "version 0); nothing was written");
+      }
+    }
+    db.EnableWal();
     Migrate(db);
     return Store(std::move(db));
   }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "engine/spec/run_spec.h"
+#include "engine/store/migrations.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::store {
@@ -260,6 +261,12 @@ Table Store::Select(const std::string& sql, const std::vector<Value>& params) co
 
 Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
   Database db(path, /*read_only=*/true);
+  // Like every command: a newer schema is refused (its tables may mean
+  // something else), and so is a file that is not a jumpsweep database. An
+  // older schema is read as it is.
+  const int version = SchemaVersion(db);
+  CheckNotNewer(version);
+  if (version == 0) throw DbInputError(path + " is not a jumpsweep database (schema version 0)");
   db.Exec("PRAGMA query_only = ON");
   AuthState auth;
   sqlite3_set_authorizer(db.handle(), Authorize, &auth);

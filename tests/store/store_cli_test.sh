@@ -61,8 +61,28 @@ check "a FIFO: every command exits 2 (none hangs)" "every_exit 2 'not a regular 
 cp "$tmp/good.db" "$tmp/newer.db"
 sqlite3 "$tmp/newer.db" "pragma user_version = 99"
 sum=$(md5sum <"$tmp/newer.db")
-check "a newer schema: every command exits 2 naming it" "every_exit 2 'is newer than this jumpsweep|schema version is 99, this' '$tmp/newer.db' newer sql"
+check "a newer schema: every command exits 2 naming it" "every_exit 2 'is newer than this jumpsweep|schema version is 99, this' '$tmp/newer.db' newer"
 check "a newer schema is left byte-identical" "[ \"\$(md5sum <'$tmp/newer.db')\" = \"$sum\" ]"
+
+# The same in rollback-journal mode: the writing commands used to switch
+# it to WAL (rewriting its header) before refusing it.
+cp "$tmp/good.db" "$tmp/newer_rj.db"
+sqlite3 "$tmp/newer_rj.db" "pragma journal_mode = delete; pragma user_version = 99" >/dev/null
+sum=$(md5sum <"$tmp/newer_rj.db")
+check "a newer rollback-journal database: every command exits 2" "every_exit 2 'is newer than this jumpsweep|schema version is 99, this' '$tmp/newer_rj.db' newer_rj"
+run_js opt optimize --set starts=1 --set search.evaluations=0 --set solver.max_iterations=1 --db "$tmp/newer_rj.db"
+check "optimize --db on it exits 2 too" "[ $rc -eq 2 ] && grep -q 'is newer than this jumpsweep' '$tmp/opt.err'"
+check "it is left byte-identical, still in rollback-journal mode, no -wal" "[ \"\$(md5sum <'$tmp/newer_rj.db')\" = \"$sum\" ] && [ ! -e '$tmp/newer_rj.db-wal' ] && [ \"\$(sqlite3 '$tmp/newer_rj.db' 'pragma journal_mode')\" = delete ]"
+
+# Another program's SQLite database: not ours, bad input, left as it was
+# (a run used to add jumpsweep's tables to it and switch it to WAL).
+sqlite3 "$tmp/other.db" "create table bookmarks (url text); insert into bookmarks values ('https://example.org')"
+sum=$(md5sum <"$tmp/other.db")
+run_js other run "$tmp/tiny.json" --db "$tmp/other.db" --jobs 1
+check "another program's database: run exits 2 naming it" "[ $rc -eq 2 ] && grep -q 'is not a jumpsweep database' '$tmp/other.err'"
+run_js other_sql sql "select count(*) from bookmarks" --db "$tmp/other.db"
+check "... so does sql" "[ $rc -eq 2 ] && grep -q 'is not a jumpsweep database' '$tmp/other_sql.err'"
+check "... and it is left byte-identical" "[ \"\$(md5sum <'$tmp/other.db')\" = \"$sum\" ] && [ ! -e '$tmp/other.db-wal' ]"
 
 # A corrupt database (its pages after the schema overwritten): a database
 # error (4) for every command.

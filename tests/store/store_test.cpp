@@ -173,6 +173,21 @@ TEST_CASE("a database newer than the binary is refused") {
                              std::to_string(LatestSchemaVersion()) + "); upgrade jumpsweep";
   CHECK(ErrorOf([&] { Store::Open(path); }) == expect);
   CHECK(ErrorOf([&] { Store::Open(path, true); }) == expect);
+  CHECK(ErrorOf([&] { Store::ReadOnlySql(path, "SELECT 1"); }) == expect);
+  CHECK_THROWS_AS(Store::Open(path), DbInputError);
+  // In rollback-journal mode it stays so: refused before the switch to WAL.
+  {
+    Database db(path, false);
+    db.Exec("PRAGMA journal_mode = DELETE");
+  }
+  CHECK(ErrorOf([&] { Store::Open(path); }) == expect);
+  CHECK(!fs::exists(path + "-wal"));
+  {
+    Database db(path, true);
+    Statement mode(db, "PRAGMA journal_mode");
+    REQUIRE(mode.Step());
+    CHECK(mode.ColumnText(0) == "delete");
+  }
   CHECK_THROWS_AS(Store::Open(dir.File("missing.db"), true), DbError);
   CHECK(!fs::exists(dir.File("missing.db")));
 }
