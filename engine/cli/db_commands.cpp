@@ -176,19 +176,26 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     });
   }
   {  // sql
-    struct A { std::string db, sql, format = "table"; };
+    struct A { std::string db, sql, format = "table"; store::SqlLimits limits; };
     auto a = std::make_shared<A>();
     CLI::App* cmd = app.add_subcommand("sql", "One read-only SELECT on the database");
     cmd->add_option("sql", a->sql, "The SELECT statement")->required();
     cmd->add_option("--db", a->db, "Database file");
     cmd->add_option("--format", a->format, "table, csv or json");
+    cmd->add_option("--timeout", a->limits.timeout_s, "Stop the statement after this many seconds (default 60)")
+        ->check(CLI::Range(0.001, 1e6));
+    cmd->add_option("--max-rows", a->limits.max_rows, "Refuse a result of more rows (default 1000000)")
+        ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
+    cmd->add_option("--max-bytes", a->limits.max_bytes,
+                    "Refuse a result (or a value) of more bytes (default 268435456)")
+        ->check(CLI::Range(int64_t{1024}, int64_t{1} << 40));
     cmd->callback([=] {
       *run = [=] {
         CheckFormat(a->format, {"table", "csv", "json"});
         const std::string path = DatabasePath(a->db);
         if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
         try {
-          PrintTable(store::Store::ReadOnlySql(path, a->sql), a->format);
+          PrintTable(store::Store::ReadOnlySql(path, a->sql, a->limits), a->format);
         } catch (const store::QueryError& e) {
           throw UsageError(e.what());
         }

@@ -92,6 +92,15 @@ struct Lease {
 bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
                 const std::string& identity);
 
+// What `jumpsweep sql` may use. A statement that reaches a limit is
+// stopped and refused (QueryError), its result not shown.
+struct SqlLimits {
+  double timeout_s = 60;                 // its wall time, s
+  int64_t max_rows = 1000000;            // rows of the result
+  int64_t max_bytes = int64_t{256} << 20;  // the result in memory, and any one value; SQLite's
+                                         // heap (sorting, temporary tables) gets 64 MiB more
+};
+
 struct MergeReport {
   int64_t sweeps_added = 0;
   int64_t memberships_added = 0;
@@ -229,8 +238,11 @@ class Store {
   // `jumpsweep sql`: one read-only statement on a read-only connection.
   // An authorizer allows only SELECT, reads, functions, recursive CTEs and
   // introspection pragmas (table_info, index_list, ..., user_version read).
-  // Throws QueryError for refused or malformed SQL, DbError for open errors.
-  static Table ReadOnlySql(const std::string& path, const std::string& sql);
+  // Within `limits`. Throws QueryError for refused or malformed SQL and for
+  // a limit reached, DbInputError for a newer schema or a file that is not
+  // a jumpsweep database, DbError for the database's own errors.
+  static Table ReadOnlySql(const std::string& path, const std::string& sql,
+                           const SqlLimits& limits = {});
 
   // `jumpsweep merge OUT IN...`: in one transaction on OUT (created if
   // missing), unions sweeps and membership and copies each input's finished

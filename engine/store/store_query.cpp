@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "engine/spec/run_spec.h"
 #include "engine/store/migrations.h"
@@ -259,7 +261,40 @@ Table Store::Select(const std::string& sql, const std::vector<Value>& params) co
   return RunToTable(st);
 }
 
-Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
+namespace {
+
+// The time limit, checked by SQLite every few thousand VM instructions.
+struct Deadline {
+  std::chrono::steady_clock::time_point at;
+  bool expired = false;
+  static int Check(void* self) {
+    auto* d = static_cast<Deadline*>(self);
+    if (std::chrono::steady_clock::now() >= d->at) d->expired = true;
+    return d->expired ? 1 : 0;  // non-zero interrupts the statement
+  }
+};
+
+// SQLite's heap limit (process-wide) for the scope, then the previous one.
+class HeapLimit {
+ public:
+  explicit HeapLimit(int64_t bytes) : previous_(sqlite3_hard_heap_limit64(bytes)) {}
+  ~HeapLimit() { sqlite3_hard_heap_limit64(previous_); }
+  HeapLimit(const HeapLimit&) = delete;
+  HeapLimit& operator=(const HeapLimit&) = delete;
+
+ private:
+  sqlite3_int64 previous_;
+};
+
+constexpr int64_t kHeapMarginBytes = int64_t{64} << 20;  // SQLite's heap beyond max_bytes
+
+}  // namespace
+
+Table Store::ReadOnlySql(const std::string& path, const std::string& sql, const SqlLimits& limits) {
+  Deadline deadline{std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(limits.timeout_s))};
+  const HeapLimit heap(limits.max_bytes + kHeapMarginBytes);
   Database db(path, /*read_only=*/true);
   // Like every command: a newer schema is refused (its tables may mean
   // something else), and so is a file that is not a jumpsweep database. An
@@ -268,17 +303,41 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
   CheckNotNewer(version);
   if (version == 0) throw DbInputError(path + " is not a jumpsweep database (schema version 0)");
   db.Exec("PRAGMA query_only = ON");
+  // Resource limits: the time (a progress handler), any one value's size,
+  // SQLite's heap (which holds the sorter and temporary tables too, instead
+  // of temporary files), and below, the result's rows and bytes.
+  db.Exec("PRAGMA temp_store = MEMORY");
+  sqlite3_limit(db.handle(), SQLITE_LIMIT_LENGTH,
+                static_cast<int>(std::clamp<int64_t>(limits.max_bytes, 1024, 1000000000)));
+  sqlite3_progress_handler(db.handle(), 4000, Deadline::Check, &deadline);
   AuthState auth;
   sqlite3_set_authorizer(db.handle(), Authorize, &auth);
-  // The statement's own errors (syntax, unknown names, refused actions) are
-  // bad input; the database's (corruption, I/O, locks, memory) are DbError.
+  const auto mib = [](int64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; };
+  auto too_long = [&] {
+    std::ostringstream s;
+    s << "the statement ran past the time limit of " << limits.timeout_s
+      << " s (--timeout); narrow it (WHERE, LIMIT) or raise the limit";
+    return QueryError(s.str());
+  };
+  // The statement's own errors (syntax, unknown names, refused actions,
+  // limits) are bad input; the database's (corruption, I/O, locks) are
+  // DbError.
   auto fail = [&](int rc) {
     if (!auth.denied.empty()) {
       throw QueryError("jumpsweep sql is read-only: " + auth.denied + " is not allowed");
     }
     const std::string why = sqlite3_errmsg(db.handle());
-    if (rc == SQLITE_ERROR || rc == SQLITE_AUTH || rc == SQLITE_RANGE || rc == SQLITE_MISMATCH ||
-        rc == SQLITE_TOOBIG) {
+    if (rc == SQLITE_INTERRUPT && deadline.expired) throw too_long();
+    if (rc == SQLITE_NOMEM) {
+      throw QueryError("the statement needs more memory than jumpsweep sql allows SQLite (" +
+                       mib(limits.max_bytes + kHeapMarginBytes) +
+                       ": --max-bytes plus 64 MiB); narrow it or raise --max-bytes");
+    }
+    if (rc == SQLITE_TOOBIG) {
+      throw QueryError(why + ": a value may be at most " + std::to_string(limits.max_bytes) +
+                       " bytes (--max-bytes)");
+    }
+    if (rc == SQLITE_ERROR || rc == SQLITE_AUTH || rc == SQLITE_RANGE || rc == SQLITE_MISMATCH) {
       throw QueryError(why);
     }
     throw DbError(why, rc);
@@ -305,10 +364,17 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
   Table t;
   const int n = sqlite3_column_count(stmt.get());
   for (int i = 0; i < n; ++i) t.header.push_back(sqlite3_column_name(stmt.get(), i));
+  int64_t bytes = 0;  // the result in memory, about
   for (;;) {
     const int step = sqlite3_step(stmt.get());
     if (step == SQLITE_DONE) break;
     if (step != SQLITE_ROW) fail(step);
+    if (static_cast<int64_t>(t.rows.size()) >= limits.max_rows) {
+      throw QueryError("the result has more than " + std::to_string(limits.max_rows) +
+                       " rows (--max-rows); narrow it (WHERE, LIMIT) or raise the limit");
+    }
+    if (Deadline::Check(&deadline)) throw too_long();
+    bytes += static_cast<int64_t>(sizeof(std::vector<Value>) + n * sizeof(Value));
     std::vector<Value> row;
     for (int i = 0; i < n; ++i) {
       switch (sqlite3_column_type(stmt.get(), i)) {
@@ -323,9 +389,16 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql) {
           break;
         default: {
           const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt.get(), i));
-          row.emplace_back(std::string(p ? p : "", sqlite3_column_bytes(stmt.get(), i)));
+          const int size = sqlite3_column_bytes(stmt.get(), i);
+          bytes += size;
+          if (bytes > limits.max_bytes) break;
+          row.emplace_back(std::string(p ? p : "", size));
         }
       }
+    }
+    if (bytes > limits.max_bytes) {
+      throw QueryError("the result is larger than " + std::to_string(limits.max_bytes) +
+                       " bytes (--max-bytes); narrow it (columns, WHERE, LIMIT) or raise the limit");
     }
     t.rows.push_back(std::move(row));
   }

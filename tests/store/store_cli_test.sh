@@ -101,4 +101,25 @@ check "sql on a corrupt table exits 4 (not 2: the statement is fine)" "[ $rc -eq
 run_js export2 export "$key" --db "$tmp/corrupt2.db"
 check "export of a corrupt table exits 4" "[ $rc -eq 4 ] && grep -q 'database error: .*malformed' '$tmp/export2.err'"
 
+# sql's resource limits: a statement that never ends, or whose result would
+# not fit in memory, is stopped with exit 2 and a message naming the limit.
+forever="WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c)"
+limit_hit() {  # limit_hit NAME PATTERN MAX_SECONDS SQL [OPTIONS]: exit 2 naming it, in time
+  local name=$1 pattern=$2 max=$3 sql=$4; shift 4
+  local t0=$SECONDS
+  timeout 60 "$JS" sql "$sql" --db "$tmp/good.db" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"; rc=$?
+  local took=$((SECONDS - t0))
+  echo "  $name: exit $rc after ${took} s: $(head -c 160 "$tmp/$name.err")"
+  [ $rc -eq 2 ] && grep -q -- "$pattern" "$tmp/$name.err" && [ ! -s "$tmp/$name.out" ] && [ $took -le $max ]
+}
+check "sql: a recursive CTE that never ends is stopped at --timeout" "limit_hit never 'ran past the time limit of 1 s (--timeout)' 10 \"$forever SELECT count(*) FROM c\" --timeout 1"
+check "sql: endless rows stop at the default --max-rows (1000000)" "limit_hit rows 'more than 1000000 rows (--max-rows)' 30 \"$forever SELECT x FROM c\""
+check "sql: a huge result stops at the default --max-bytes (256 MiB)" "limit_hit bytes 'larger than 268435456 bytes (--max-bytes)' 30 \"$forever SELECT randomblob(1000000) FROM c\""
+check "sql: one huge value is refused (SQLITE_LIMIT_LENGTH)" "limit_hit value 'a value may be at most 268435456 bytes' 10 'SELECT zeroblob(1000000000)'"
+check "sql: a statement needing too much memory is stopped" "limit_hit heap 'more memory than jumpsweep sql allows SQLite (65 MiB' 30 \"WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c LIMIT 250000) SELECT count(DISTINCT randomblob(400)) FROM c\" --max-bytes 1048576"
+run_js sqlok sql "$forever SELECT x FROM c LIMIT 3" --db "$tmp/good.db" --format csv --max-rows 3
+check "sql: within the limits, as usual" "[ $rc -eq 0 ] && [ \"\$(tr '\n' ' ' <'$tmp/sqlok.out')\" = 'x 1 2 3 ' ]"
+run_js sqlbad sql "select 1" --db "$tmp/good.db" --timeout 0
+check "sql: --timeout 0 is bad input" "[ $rc -eq 2 ]"
+
 exit $fail

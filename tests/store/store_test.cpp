@@ -505,6 +505,48 @@ TEST_CASE("ReadOnlySql allows one SELECT and refuses everything else") {
   CHECK(SchemaVersion(Store::Open(path, true).db()) == LatestSchemaVersion());
 }
 
+TEST_CASE("ReadOnlySql stops a statement at its limits: time, rows, bytes, a value, SQLite's heap") {
+  TempDir dir;
+  const std::string path = dir.File("l.db");
+  Store::Open(path).RegisterSweep("s", "", "", Runs({1000}));
+  const std::string forever = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c) ";
+  SqlLimits small;
+  small.timeout_s = 0.3;
+  small.max_rows = 1000;
+  small.max_bytes = 1 << 20;
+  const sqlite3_int64 heap_before = sqlite3_hard_heap_limit64(-1);
+  auto error = [&](const std::string& sql) {
+    try {
+      Store::ReadOnlySql(path, sql, small);
+    } catch (const QueryError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no QueryError)");
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK(error(forever + "SELECT count(*) FROM c").find("time limit of 0.3 s (--timeout)") !=
+        std::string::npos);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(waited >= 0.3);
+  CHECK(waited < 3);
+  CHECK(error(forever + "SELECT x FROM c").find("more than 1000 rows (--max-rows)") != std::string::npos);
+  CHECK(error(forever + "SELECT randomblob(100000) FROM c").find("larger than 1048576 bytes (--max-bytes)") !=
+        std::string::npos);
+  CHECK(error("SELECT zeroblob(2000000)").find("a value may be at most 1048576 bytes") != std::string::npos);
+  const std::string many = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c LIMIT 250000) ";
+  small.timeout_s = 60;
+  CHECK(error(many + "SELECT group_concat(x) FROM c").find("a value may be at most 1048576 bytes") !=
+        std::string::npos);
+  // 100 MB of distinct values need more than SQLite's 65 MiB here (its
+  // temporary tables stay in that heap: no temporary files).
+  CHECK(error(many + "SELECT count(DISTINCT randomblob(400)) FROM c")
+            .find("more memory than jumpsweep sql allows SQLite (65 MiB") != std::string::npos);
+  CHECK(sqlite3_hard_heap_limit64(-1) == heap_before);  // restored
+  // Within the limits, as usual.
+  CHECK(Store::ReadOnlySql(path, many + "SELECT count(*) FROM c", small).rows[0][0] ==
+        Value(int64_t{250000}));
+}
+
 TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   TempDir dir;
   const std::string a = dir.File("a.db"), b = dir.File("b.db"), out = dir.File("out.db");
