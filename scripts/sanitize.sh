@@ -2,8 +2,9 @@
 # Builds jumpsweep and the store and scheduler tests with AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan/ (BUILD_DIR to change it), then
 # runs the tests that exercise the database's failure paths: a commit that
-# fails mid-sweep (scheduler_test, disk_full_test), the store, and the
-# database commands on hostile files. Any sanitizer report fails the script.
+# fails mid-sweep (scheduler_test, disk_full_test), the store, the database
+# commands on hostile files and read-only storage, and dead lease holders.
+# Any sanitizer report fails the script.
 # A full build takes ~2x a Release build (about 12 minutes on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +22,8 @@ for t in scheduler_test store_test; do
   echo "== $t"
   "$BUILD_DIR/tests/$t" || status=1
 done
-for t in tests/store/store_cli_test.sh tests/integration/disk_full_test.sh; do
+for t in tests/store/store_cli_test.sh tests/store/readonly_storage_test.sh \
+         tests/integration/dead_worker_test.sh tests/integration/disk_full_test.sh; do
   echo "== $t"
   rc=0
   bash "$t" "$BUILD_DIR/jumpsweep" || rc=$?

@@ -95,8 +95,9 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
           if (st.stale_running) std::cout << ", " << st.stale_running << " running with an expired lease (will be reclaimed)";
           std::cout << "\n";
           if (st.dead_local_running) {
-            std::cout << "  warning: " << st.dead_local_running
-                      << " run(s) 'running' under the lease of a process on this host that is gone (pid";
+            std::cout
+                << "  warning: " << st.dead_local_running
+                << " run(s) 'running' under the lease of a process on this host that is gone (pid";
             for (int64_t pid : st.dead_local_pids) std::cout << " " << pid;
             std::cout << "): killed? The next `jumpsweep run` here reclaims them at once\n";
           }
@@ -176,15 +177,20 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     });
   }
   {  // sql
-    struct A { std::string db, sql, format = "table"; store::SqlLimits limits; };
+    struct A {
+      std::string db, sql, format = "table";
+      store::SqlLimits limits;
+    };
     auto a = std::make_shared<A>();
     CLI::App* cmd = app.add_subcommand("sql", "One read-only SELECT on the database");
     cmd->add_option("sql", a->sql, "The SELECT statement")->required();
     cmd->add_option("--db", a->db, "Database file");
     cmd->add_option("--format", a->format, "table, csv or json");
-    cmd->add_option("--timeout", a->limits.timeout_s, "Stop the statement after this many seconds (default 60)")
+    cmd->add_option("--timeout", a->limits.timeout_s,
+                    "Stop the statement after this many seconds (default 60)")
         ->check(CLI::Range(0.001, 1e6));
-    cmd->add_option("--max-rows", a->limits.max_rows, "Refuse a result of more rows (default 1000000)")
+    cmd->add_option("--max-rows", a->limits.max_rows,
+                    "Refuse a result of more rows (default 1000000)")
         ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
     cmd->add_option("--max-bytes", a->limits.max_bytes,
                     "Refuse a result (or a value) of more bytes (default 268435456)")

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "jumpsweep: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const jumpsweep::store::DbInputError& e) {  // the file given is unusable: nothing written
+  } catch (const jumpsweep::store::DbInputError& e) {  // the file given: nothing written
     std::cerr << "jumpsweep: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const jumpsweep::store::DbError& e) {

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
-#include <map>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -164,8 +164,10 @@ int RunRun(const RunArgs& args) {
       }
       ++by_holder[h.str()];
     }
-    std::cerr << left.size() << " run(s) of this sweep are not finished, held by other processes:\n";
-    for (const auto& [holder, n] : by_holder) std::cerr << "  " << n << " run(s): " << holder << "\n";
+    std::cerr << left.size()
+              << " run(s) of this sweep are not finished, held by other processes:\n";
+    for (const auto& [holder, n] : by_holder)
+      std::cerr << "  " << n << " run(s): " << holder << "\n";
     std::cerr << "run `jumpsweep run` again when they are done or their leases expire "
                  "(`jumpsweep status` shows them)\n";
     return kExitUnfinished;

@@ -203,7 +203,9 @@ void Database::Close() {
 Database::~Database() { Close(); }
 
 Database::Database(Database&& other) noexcept
-    : db_(other.db_), janitor_(other.janitor_), path_(std::move(other.path_)),
+    : db_(other.db_),
+      janitor_(other.janitor_),
+      path_(std::move(other.path_)),
       read_only_(other.read_only_) {
   other.db_ = other.janitor_ = nullptr;
 }

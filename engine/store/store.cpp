@@ -39,8 +39,9 @@ Store Store::Open(const std::string& path, bool read_only) {
       Statement tables(db, "SELECT count(*) FROM sqlite_master");
       tables.Step();
       if (tables.ColumnInt64(0) > 0) {
-        throw DbInputError(path + " is not a jumpsweep database (it holds tables, and schema "
-                                  "version 0); nothing was written");
+        throw DbInputError(path +
+                           " is not a jumpsweep database (it holds tables, and schema "
+                           "version 0); nothing was written");
       }
     }
     db.EnableWal();
@@ -157,11 +158,13 @@ std::vector<std::string> Store::ClaimRuns(const std::vector<std::string>& candid
   const std::string identity = ProcessIdentity(pid);
   Transaction tx(db_);
   const double now = NowUnix();  // after the lock: leases are judged at claim time
-  Statement sel(db_, "SELECT status, lease_expires_at, host, pid, pid_start FROM runs WHERE key = ?");
-  Statement upd(db_,
-                "UPDATE runs SET status = 'running', host = ?, pid = ?, pid_start = ?, "
-                "lease_expires_at = ?, attempts = attempts + 1, started_at = ?, finished_at = NULL, "
-                "wall_time_s = NULL, error = NULL WHERE key = ?");
+  Statement sel(db_,
+                "SELECT status, lease_expires_at, host, pid, pid_start FROM runs WHERE key = ?");
+  Statement upd(
+      db_,
+      "UPDATE runs SET status = 'running', host = ?, pid = ?, pid_start = ?, "
+      "lease_expires_at = ?, attempts = attempts + 1, started_at = ?, finished_at = NULL, "
+      "wall_time_s = NULL, error = NULL WHERE key = ?");
   for (const std::string& key : candidates) {
     sel.Reset();
     sel.Bind(1, key);
@@ -171,7 +174,8 @@ std::vector<std::string> Store::ClaimRuns(const std::vector<std::string>& candid
     const bool claimable =
         status == RunStatus::kPending ||
         (status == RunStatus::kRunning &&
-         (!(lease > now) || HolderGone(host, sel.ColumnText(2), sel.ColumnInt64(3), sel.ColumnText(4)))) ||
+         (!(lease > now) ||
+          HolderGone(host, sel.ColumnText(2), sel.ColumnInt64(3), sel.ColumnText(4)))) ||
         (status == RunStatus::kFailed && retry_failed);
     if (!claimable) continue;
     upd.Reset();
@@ -216,7 +220,7 @@ void Store::ReleaseRuns(const std::vector<std::string>& keys) {
 }
 
 std::vector<Lease> Store::UnfinishedRuns(const std::vector<std::string>& keys,
-                                       const std::string& local_host) const {
+                                         const std::string& local_host) const {
   std::vector<Lease> out;
   Statement st(db_,
                "SELECT host, pid, pid_start, lease_expires_at FROM runs "
@@ -303,7 +307,8 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep,
         const int64_t pid = holders.ColumnInt64(0);
         if (!LocalProcessGone(pid, holders.ColumnText(1))) continue;
         ++s.dead_local_running;
-        if (s.dead_local_pids.empty() || s.dead_local_pids.back() != pid) s.dead_local_pids.push_back(pid);
+        if (s.dead_local_pids.empty() || s.dead_local_pids.back() != pid)
+          s.dead_local_pids.push_back(pid);
       }
     }
     workers.Reset();

@@ -80,9 +80,9 @@ struct SweepStatus {
 // A run not finished (running or pending): who holds or last held it. For
 // `run` to say why it ends with runs left.
 struct Lease {
-  std::string key, host;   // host "" when never claimed
+  std::string key, host;  // host "" when never claimed
   int64_t pid = 0;
-  double expires_at = 0;   // unix s; NaN when none
+  double expires_at = 0;     // unix s; NaN when none
   bool holder_gone = false;  // on local_host, and that process is gone
 };
 
@@ -95,10 +95,10 @@ bool HolderGone(const std::string& local_host, const std::string& host, int64_t 
 // What `jumpsweep sql` may use. A statement that reaches a limit is
 // stopped and refused (QueryError), its result not shown.
 struct SqlLimits {
-  double timeout_s = 60;                 // its wall time, s
-  int64_t max_rows = 1000000;            // rows of the result
+  double timeout_s = 60;                   // its wall time, s
+  int64_t max_rows = 1000000;              // rows of the result
   int64_t max_bytes = int64_t{256} << 20;  // the result in memory, and any one value; SQLite's
-                                         // heap (sorting, temporary tables) gets 64 MiB more
+                                           // heap (sorting, temporary tables) gets 64 MiB more
 };
 
 struct MergeReport {
@@ -176,7 +176,7 @@ class Store {
   // The keys' runs that are running or pending, with their (last) holders,
   // in the keys' order; holder_gone judged for local_host.
   std::vector<Lease> UnfinishedRuns(const std::vector<std::string>& keys,
-                                   const std::string& local_host) const;
+                                    const std::string& local_host) const;
 
   // ---- results ----
   // One transaction: the runs row (status, error, finished_at, wall time,

@@ -90,7 +90,12 @@ bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, in
   Statement up(db_,
                "INSERT OR REPLACE INTO cross_seed_claims "
                "(sweep_name, host, pid, pid_start, lease_expires_at) VALUES (?, ?, ?, ?, ?)");
-  up.Bind(1, sweep).Bind(2, host).Bind(3, pid).BindTextOrNull(4, identity).Bind(5, now + lease_s).Run();
+  up.Bind(1, sweep)
+      .Bind(2, host)
+      .Bind(3, pid)
+      .BindTextOrNull(4, identity)
+      .Bind(5, now + lease_s)
+      .Run();
   tx.Commit();
   return true;
 }

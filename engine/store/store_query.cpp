@@ -344,7 +344,8 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql, const 
   };
   sqlite3_stmt* raw = nullptr;
   const char* tail = nullptr;
-  if (const int rc = sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &raw, &tail); rc != SQLITE_OK) {
+  if (const int rc = sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &raw, &tail);
+      rc != SQLITE_OK) {
     fail(rc);
   }
   std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
@@ -397,8 +398,9 @@ Table Store::ReadOnlySql(const std::string& path, const std::string& sql, const 
       }
     }
     if (bytes > limits.max_bytes) {
-      throw QueryError("the result is larger than " + std::to_string(limits.max_bytes) +
-                       " bytes (--max-bytes); narrow it (columns, WHERE, LIMIT) or raise the limit");
+      throw QueryError(
+          "the result is larger than " + std::to_string(limits.max_bytes) +
+          " bytes (--max-bytes); narrow it (columns, WHERE, LIMIT) or raise the limit");
     }
     t.rows.push_back(std::move(row));
   }

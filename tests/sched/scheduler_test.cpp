@@ -3,12 +3,13 @@
 // workers, keeps what was committed, gives back what was not, and a rerun
 // finishes the sweep. Build with scripts/sanitize.sh to check, under
 // AddressSanitizer, that no worker outlives the sweep it reads.
+#include "engine/sched/scheduler.h"
+
 #include <doctest/doctest.h>
 
 #include <chrono>
 #include <thread>
 
-#include "engine/sched/scheduler.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
@@ -21,8 +22,11 @@ std::vector<SweepRun> CheapRuns(int n) {
   std::vector<SweepRun> runs;
   for (int i = 0; i < n; ++i) {
     SweepRun r;
-    r.spec = ResolveRunSpec({{"search.evaluations", 240}, {"search.polish", 1}, {"starts", 1},
-                             {"solver.max_iterations", 20}, {"spring.stiffness", 1000.0 * (i + 1)}});
+    r.spec = ResolveRunSpec({{"search.evaluations", 240},
+                             {"search.polish", 1},
+                             {"starts", 1},
+                             {"solver.max_iterations", 20},
+                             {"spring.stiffness", 1000.0 * (i + 1)}});
     r.canonical = CanonicalJson(r.spec);
     r.key = RunKey(r.spec);
     runs.push_back(r);
@@ -73,10 +77,12 @@ TEST_CASE("a commit that fails mid-sweep stops the workers and keeps every commi
   CHECK(message.find("returned to pending") != std::string::npos);
   {
     store::Store s = store::Store::Open(path);
-    const int64_t finished = Count(s, "SELECT count(*) FROM runs WHERE status IN ('ok', 'infeasible', 'failed')");
+    const int64_t finished =
+        Count(s, "SELECT count(*) FROM runs WHERE status IN ('ok', 'infeasible', 'failed')");
     CHECK(finished >= 1);
     CHECK(finished < n);
-    CHECK(Count(s, "SELECT count(*) FROM runs WHERE status = 'running'") == 0);  // claims given back
+    CHECK(Count(s, "SELECT count(*) FROM runs WHERE status = 'running'") ==
+          0);  // claims given back
     CHECK(Count(s, "SELECT count(*) FROM runs WHERE status = 'pending'") == n - finished);
     // Every committed run is complete: its results row and its time series.
     CHECK(Count(s, "SELECT count(*) FROM results") == finished);

@@ -1,6 +1,5 @@
 // The SQLite results store, on real database files in a temporary directory.
 #include "engine/store/store.h"
-#include "tests/temp_dir.h"
 
 #include <doctest/doctest.h>
 #include <signal.h>
@@ -17,10 +16,11 @@
 #include <set>
 #include <thread>
 
-#include "engine/spec/run_spec.h"
 #include "engine/sim/timeseries.h"
+#include "engine/spec/run_spec.h"
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
+#include "tests/temp_dir.h"
 
 using namespace jumpsweep;
 using namespace jumpsweep::store;
@@ -272,14 +272,15 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
   CHECK(s.ClaimRun(keys, true, "h", 1, 60) == keys[0]);
 }
 
-TEST_CASE("a lease of this host whose process is gone is reclaimed at once; a reused pid holds none") {
+TEST_CASE(
+    "a lease of this host whose process is gone is reclaimed at once; a reused pid holds none") {
   const int64_t me = getpid();
   const std::string mine = ProcessIdentity(me);
   REQUIRE(!mine.empty());
   CHECK(!LocalProcessGone(me, mine));
   CHECK(!LocalProcessGone(me, ""));  // unknown identity: judged by the pid
   CHECK(LocalProcessGone(me, "1@" + mine.substr(mine.find('@') + 1)));  // the pid, another process
-  CHECK(!LocalProcessGone(0, ""));  // not a pid
+  CHECK(!LocalProcessGone(0, ""));                                      // not a pid
   // A real child: alive, then killed (a zombie until reaped), then reaped.
   const pid_t child = fork();
   REQUIRE(child >= 0);
@@ -505,7 +506,8 @@ TEST_CASE("ReadOnlySql allows one SELECT and refuses everything else") {
   CHECK(SchemaVersion(Store::Open(path, true).db()) == LatestSchemaVersion());
 }
 
-TEST_CASE("ReadOnlySql stops a statement at its limits: time, rows, bytes, a value, SQLite's heap") {
+TEST_CASE(
+    "ReadOnlySql stops a statement at its limits: time, rows, bytes, a value, SQLite's heap") {
   TempDir dir;
   const std::string path = dir.File("l.db");
   Store::Open(path).RegisterSweep("s", "", "", Runs({1000}));
@@ -526,17 +528,22 @@ TEST_CASE("ReadOnlySql stops a statement at its limits: time, rows, bytes, a val
   const auto t0 = std::chrono::steady_clock::now();
   CHECK(error(forever + "SELECT count(*) FROM c").find("time limit of 0.3 s (--timeout)") !=
         std::string::npos);
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(waited >= 0.3);
   CHECK(waited < 3);
-  CHECK(error(forever + "SELECT x FROM c").find("more than 1000 rows (--max-rows)") != std::string::npos);
-  CHECK(error(forever + "SELECT randomblob(100000) FROM c").find("larger than 1048576 bytes (--max-bytes)") !=
+  CHECK(error(forever + "SELECT x FROM c").find("more than 1000 rows (--max-rows)") !=
         std::string::npos);
-  CHECK(error("SELECT zeroblob(2000000)").find("a value may be at most 1048576 bytes") != std::string::npos);
-  const std::string many = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c LIMIT 250000) ";
+  CHECK(error(forever + "SELECT randomblob(100000) FROM c")
+            .find("larger than 1048576 bytes (--max-bytes)") != std::string::npos);
+  CHECK(error("SELECT zeroblob(2000000)").find("a value may be at most 1048576 bytes") !=
+        std::string::npos);
+  const std::string many =
+      "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c LIMIT 250000) ";
   small.timeout_s = 60;
-  CHECK(error(many + "SELECT group_concat(x) FROM c").find("a value may be at most 1048576 bytes") !=
-        std::string::npos);
+  // A function's result (not only a literal blob) is held to the limit too.
+  CHECK(error("SELECT replace(hex(zeroblob(300000)), '0', 'ab')")
+            .find("a value may be at most 1048576 bytes") != std::string::npos);
   // 100 MB of distinct values need more than SQLite's 65 MiB here (its
   // temporary tables stay in that heap: no temporary files).
   CHECK(error(many + "SELECT count(DISTINCT randomblob(400)) FROM c")
