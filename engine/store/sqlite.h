@@ -25,6 +25,16 @@ class DbError : public std::runtime_error {
   int code_;
 };
 
+// The database file is unusable as given: missing (read-only), not an
+// SQLite file, not a jumpsweep database, or of a schema version this binary
+// does not read. Nothing was written. The CLI maps it to exit code 2 (bad
+// input); every other DbError (I/O, disk full, read-only storage for a
+// writing command, corruption, lock timeouts) to 4.
+class DbInputError : public DbError {
+ public:
+  using DbError::DbError;
+};
+
 // Bad user input to a query (unknown column, malformed filter, unknown
 // sweep or run). The CLI maps it to exit code 2.
 class QueryError : public std::invalid_argument {
@@ -54,8 +64,13 @@ double NowUnix();
 class Database {
  public:
   // Read-write opens create the file; read-only opens require it to exist.
-  // Either way: busy_timeout 30 s, foreign_keys ON; read-write also sets
-  // journal_mode WAL and synchronous NORMAL.
+  // Either way: busy_timeout 30 s, foreign_keys ON; nothing is written (a
+  // writer calls EnableWal once it knows the file is its own). Read-only
+  // opens work on
+  // read-only storage too (a WAL database without pending -wal changes is
+  // then read as immutable) and leave no -wal and -shm files behind where
+  // they could be removed. Throws DbInputError for a path that is not a
+  // database file, DbError otherwise (read-write on read-only storage, ...).
   Database(const std::string& path, bool read_only);
   ~Database();
   Database(Database&& other) noexcept;
@@ -67,13 +82,20 @@ class Database {
   const std::string& path() const { return path_; }
   bool read_only() const { return read_only_; }
 
+  // journal_mode WAL (persistent: it changes the file) and synchronous
+  // NORMAL, for a writer.
+  void EnableWal();
+
   // Runs one or more statements without results (sqlite3_exec).
   void Exec(const std::string& sql);
   // Rows changed by the last INSERT/UPDATE/DELETE.
   int Changes() const { return sqlite3_changes(db_); }
 
  private:
+  void Close();
+
   sqlite3* db_ = nullptr;
+  sqlite3* janitor_ = nullptr;  // read-only opens: see the constructor
   std::string path_;
   bool read_only_ = false;
 };

@@ -1,9 +1,10 @@
 // The SQLite results store, on real database files in a temporary directory.
 #include "engine/store/store.h"
-#include "tests/temp_dir.h"
 
 #include <doctest/doctest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,9 +16,11 @@
 #include <set>
 #include <thread>
 
-#include "engine/spec/run_spec.h"
 #include "engine/sim/timeseries.h"
+#include "engine/spec/run_spec.h"
 #include "engine/store/migrations.h"
+#include "engine/store/process.h"
+#include "tests/temp_dir.h"
 
 using namespace jumpsweep;
 using namespace jumpsweep::store;
@@ -172,6 +175,21 @@ TEST_CASE("a database newer than the binary is refused") {
                              std::to_string(LatestSchemaVersion()) + "); upgrade jumpsweep";
   CHECK(ErrorOf([&] { Store::Open(path); }) == expect);
   CHECK(ErrorOf([&] { Store::Open(path, true); }) == expect);
+  CHECK(ErrorOf([&] { Store::ReadOnlySql(path, "SELECT 1"); }) == expect);
+  CHECK_THROWS_AS(Store::Open(path), DbInputError);
+  // In rollback-journal mode it stays so: refused before the switch to WAL.
+  {
+    Database db(path, false);
+    db.Exec("PRAGMA journal_mode = DELETE");
+  }
+  CHECK(ErrorOf([&] { Store::Open(path); }) == expect);
+  CHECK(!fs::exists(path + "-wal"));
+  {
+    Database db(path, true);
+    Statement mode(db, "PRAGMA journal_mode");
+    REQUIRE(mode.Step());
+    CHECK(mode.ColumnText(0) == "delete");
+  }
   CHECK_THROWS_AS(Store::Open(dir.File("missing.db"), true), DbError);
   CHECK(!fs::exists(dir.File("missing.db")));
 }
@@ -254,6 +272,64 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
   CHECK(s.ClaimRun(keys, false, "h", 1, 60) == keys[2]);
   CHECK(!s.ClaimRun(keys, false, "h", 1, 60));
   CHECK(s.ClaimRun(keys, true, "h", 1, 60) == keys[0]);
+}
+
+TEST_CASE(
+    "a lease of this host whose process is gone is reclaimed at once; a reused pid holds none") {
+  const int64_t me = getpid();
+  const std::string mine = ProcessIdentity(me);
+  REQUIRE(!mine.empty());
+  CHECK(!LocalProcessGone(me, mine));
+  CHECK(!LocalProcessGone(me, ""));  // unknown identity: judged by the pid
+  CHECK(LocalProcessGone(me, "1@" + mine.substr(mine.find('@') + 1)));  // the pid, another process
+  CHECK(!LocalProcessGone(0, ""));                                      // not a pid
+  // A real child: alive, then killed (a zombie until reaped), then reaped.
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    pause();
+    _exit(0);
+  }
+  const std::string child_id = ProcessIdentity(child);
+  CHECK(!child_id.empty());
+  CHECK(!LocalProcessGone(child, child_id));
+  TempDir dir;
+  Store s = Store::Open(dir.File("l.db"));
+  const RunList runs = Runs({1000, 2000});
+  s.RegisterSweep("l", "", "", runs);
+  const std::string a = runs[0].first, b = runs[1].first;
+  REQUIRE(s.ClaimRun({a}, false, "here", child, 600) == a);
+  REQUIRE(s.ClaimRun({b}, false, "there", child, 600) == b);
+  CHECK(Count(s, "SELECT count(*) FROM runs WHERE pid_start = ?", {child_id}) == 2);
+  CHECK(!s.ClaimRun({a, b}, false, "here", me, 60));  // its holder is alive
+  CHECK(s.Summary("l", "here")[0].dead_local_running == 0);
+  kill(child, SIGKILL);
+  for (int i = 0; i < 200 && ProcessIdentity(child) == child_id; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  CHECK(ProcessIdentity(child).empty());  // a zombie has no identity
+  CHECK(LocalProcessGone(child, child_id));
+  const SweepStatus st = s.Summary("l", "here")[0];
+  CHECK(st.dead_local_running == 1);
+  CHECK(st.dead_local_pids == std::vector<int64_t>{child});
+  CHECK(s.Summary("l")[0].dead_local_running == 0);  // no local host given: not judged
+  waitpid(child, nullptr, 0);
+  CHECK(LocalProcessGone(child, child_id));
+  // Reclaimed at once by a claimer of the same host; the other host's lease
+  // is not judged here and waits for its expiry.
+  CHECK(s.ClaimRuns({a, b}, 2, false, "here", me, 60) == std::vector<std::string>{a});
+  CHECK(Count(s, "SELECT attempts FROM runs WHERE key = ?", {a}) == 2);
+  CHECK(Count(s, "SELECT count(*) FROM runs WHERE key = ? AND pid_start = ?", {a, mine}) == 1);
+  const std::vector<Lease> left = s.UnfinishedRuns({a, b}, "here");
+  REQUIRE(left.size() == 2);
+  CHECK(left[1].host == "there");
+  CHECK(!left[1].holder_gone);
+  // The cross-seeding claim likewise.
+  CHECK(s.ClaimCrossSeed("l", "there", child, 600));
+  CHECK(!s.ClaimCrossSeed("l", "here", me, 600));  // another host's lease: waits
+  s.ReleaseCrossSeed("l", "there", child);
+  CHECK(s.ClaimCrossSeed("l", "here", child, 600));  // held by a process of this host...
+  CHECK(s.ClaimCrossSeed("l", "here", me, 600));     // ... that is gone: reclaimed at once
 }
 
 TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
@@ -430,6 +506,54 @@ TEST_CASE("ReadOnlySql allows one SELECT and refuses everything else") {
   CHECK(!fs::exists(dir.File("other.db")));
   CHECK(Dump(path) == before);
   CHECK(SchemaVersion(Store::Open(path, true).db()) == LatestSchemaVersion());
+}
+
+TEST_CASE(
+    "ReadOnlySql stops a statement at its limits: time, rows, bytes, a value, SQLite's heap") {
+  TempDir dir;
+  const std::string path = dir.File("l.db");
+  Store::Open(path).RegisterSweep("s", "", "", Runs({1000}));
+  const std::string forever = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c) ";
+  SqlLimits small;
+  small.timeout_s = 0.3;
+  small.max_rows = 1000;
+  small.max_bytes = 1 << 20;
+  const sqlite3_int64 heap_before = sqlite3_hard_heap_limit64(-1);
+  auto error = [&](const std::string& sql) {
+    try {
+      Store::ReadOnlySql(path, sql, small);
+    } catch (const QueryError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no QueryError)");
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK(error(forever + "SELECT count(*) FROM c").find("time limit of 0.3 s (--timeout)") !=
+        std::string::npos);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(waited >= 0.3);
+  CHECK(waited < 3);
+  CHECK(error(forever + "SELECT x FROM c").find("more than 1000 rows (--max-rows)") !=
+        std::string::npos);
+  CHECK(error(forever + "SELECT randomblob(100000) FROM c")
+            .find("larger than 1048576 bytes (--max-bytes)") != std::string::npos);
+  CHECK(error("SELECT zeroblob(2000000)").find("a value may be at most 1048576 bytes") !=
+        std::string::npos);
+  const std::string many =
+      "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c LIMIT 250000) ";
+  small.timeout_s = 60;
+  // A function's result (not only a literal blob) is held to the limit too.
+  CHECK(error("SELECT replace(hex(zeroblob(300000)), '0', 'ab')")
+            .find("a value may be at most 1048576 bytes") != std::string::npos);
+  // 100 MB of distinct values need more than SQLite's 65 MiB here (its
+  // temporary tables stay in that heap: no temporary files).
+  CHECK(error(many + "SELECT count(DISTINCT randomblob(400)) FROM c")
+            .find("more memory than jumpsweep sql allows SQLite (65 MiB") != std::string::npos);
+  CHECK(sqlite3_hard_heap_limit64(-1) == heap_before);  // restored
+  // Within the limits, as usual.
+  CHECK(Store::ReadOnlySql(path, many + "SELECT count(*) FROM c", small).rows[0][0] ==
+        Value(int64_t{250000}));
 }
 
 TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
