@@ -46,7 +46,7 @@ target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model
 
 # A run: its keys (one definition each), the resolved RunSpec and its key.
 add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp
-            engine/spec/design.cpp)
+            engine/spec/design.cpp engine/spec/robust.cpp)
 target_link_libraries(js_spec PUBLIC js_sim nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 
 # A run's outcome as plain data (what the store writes and the report reads).

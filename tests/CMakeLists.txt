@@ -66,6 +66,7 @@ add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sl
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 jumpsweep_test(search_test search/search_test.cpp js_search)
 jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sched)
+jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_validate)
 
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)

@@ -49,6 +49,10 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
     } else {
       std::cout << "jump distance (COM travel in x):         " << s.jump_distance_m << " m\n";
     }
+    if (!r.worst_scenario.empty()) {
+      std::cout << "robust value (worst case over the nominal model and " << spec.robust.size()
+                << " scenario(s)): " << r.robust_performance << " m, at " << r.worst_scenario << "\n";
+    }
     if (!r.design.empty()) {
       std::cout << "design (optimized with the motion):";
       for (const auto& [name, value] : r.design) std::cout << " " << name << " = " << value;

@@ -95,14 +95,8 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     RunResult& r = rec.result;
     r.status = RunStatus::kOk;
     r.best_start = best;
-    r.free_points = rows[best].free_points;
-    r.design = rows[best].design;
-    r.objective = rows[best].final_cost;
-    const RunSpec winner = RowSpec(spec, rows[best]);
-    const Trajectory<double> tr = SimulateMotion(winner, r.free_points);
-    r.summary = Summarize(winner, winner.Model(), tr);
-    r.samples = TimeSeriesRows(tr);
     r.starts = std::move(rows);
+    FillWinner(spec, &r);
   }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rec;
@@ -117,7 +111,7 @@ std::string GroupKey(const nlohmann::json& canonical) {
     const bool search_only = k == "robot" || k == "starts" || k == "seed" || k == "spline.free_points" ||
                              k.rfind("spring.", 0) == 0 || k.rfind("weights.", 0) == 0 ||
                              k.rfind("solver.", 0) == 0 || k.rfind("search.", 0) == 0 ||
-                             k == "design";
+                             k == "design" || k == "robust";
     if (search_only) j.erase(k);
   }
   return j.dump();

@@ -50,8 +50,10 @@ struct CrossSeedReport {
 };
 
 // The group of a run: its canonical keys without those that do not change
-// the motion's performance or what a replay means (robot, spring.*, and the
-// search's own keys). Runs with equal group keys can replay each other.
+// the motion's performance or what a replay means (robot, spring.*, the
+// search's own keys, `design`, and `robust`: a replay is judged by the
+// target run's own rules, its worst case for a robust run). Runs with equal
+// group keys can replay each other.
 std::string GroupKey(const nlohmann::json& canonical);
 
 CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std::vector<SweepRun>& runs,

@@ -15,6 +15,7 @@
 
 #include "engine/opt/jump_cost.h"
 #include "engine/spec/design.h"
+#include "engine/spec/robust.h"
 #include "engine/spec/run_motion.h"
 #include "engine/search/global_search.h"
 #include "engine/search/initial_guess.h"
@@ -108,10 +109,31 @@ void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSp
   if (!tr.ok) {
     s->status = RunStatus::kFailed;
     s->error = tr.error;
-  } else {
-    s->status = s->feasible ? RunStatus::kOk : RunStatus::kInfeasible;
-    s->error = JoinViolations(ms.feasibility.violations);
+    return;
   }
+  std::vector<std::string> violations = ms.feasibility.violations;
+  // Robust objective: the worst case over the nominal model and the
+  // scenarios, feasible only if feasible in each (a scenario whose
+  // simulation fails is a violation of it, as for any motion).
+  const auto scenarios = RobustSpecs(spec);
+  if (!scenarios.empty()) {
+    s->nominal_performance = ms.performance;
+    s->worst_scenario = "nominal";
+  }
+  for (const auto& [name, rs] : scenarios) {
+    const RobotModel m = rs.Model();
+    const Trajectory<double> t = SimulateMotion(m, rs.sim, splines, s->free_points);
+    const MotionSummary r = Summarize(rs, m, t);
+    if (r.performance < s->performance) {
+      s->performance = r.performance;
+      s->worst_scenario = name;
+    }
+    s->feasible = s->feasible && r.feasibility.feasible;
+    s->violation += r.feasibility.violation;
+    for (const std::string& v : r.feasibility.violations) violations.push_back(name + ": " + v);
+  }
+  s->status = s->feasible ? RunStatus::kOk : RunStatus::kInfeasible;
+  s->error = JoinViolations(violations);
 }
 
 }  // namespace
@@ -270,16 +292,23 @@ RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts) {
     r.error = r.starts.empty() ? "no starts" : "every start failed; start 0: " + r.starts[0].error;
     return r;
   }
-  const StartResult& best = r.starts[r.best_start];
-  r.free_points = best.free_points;
-  r.design = best.design;
-  r.objective = best.final_cost;
+  FillWinner(spec, &r);
+  return r;
+}
+
+void FillWinner(const RunSpec& spec, RunResult* r) {
+  const StartResult& best = r->starts.at(r->best_start);
+  r->free_points = best.free_points;
+  r->design = best.design;
+  r->objective = best.final_cost;
+  r->worst_scenario = best.worst_scenario;
+  r->robust_performance = best.worst_scenario.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                      : best.performance;
   const RunSpec winner = RowSpec(spec, best);
   const RobotModel model = winner.Model();
   const Trajectory<double> tr = SimulateMotion(winner, best.free_points);
-  r.summary = Summarize(winner, model, tr);
-  r.samples = TimeSeriesRows(tr);
-  return r;
+  r->summary = Summarize(winner, model, tr);  // the nominal model's
+  r->samples = TimeSeriesRows(tr);
 }
 
 RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {

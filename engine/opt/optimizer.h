@@ -7,7 +7,10 @@
 //      penalty problem from the initial guesses (MODEL.md §5);
 //   3. polish: LM from the search.polish best distinct global candidates.
 // Every row's final point is re-simulated in double precision and judged by
-// the §7 rules (not by the penalty). The run's value is the best J_perf
+// the §7 rules (not by the penalty); for a run with a robust objective, under
+// the nominal model and each of its scenarios, by the worst case. LM solves
+// the nominal model's penalty problem only: the robust judge then keeps or
+// rejects what it finds. The run's value is the best J_perf
 // among feasible rows (ties: lowest index); with no feasible row the run is
 // `infeasible` and reports the least violating row; with none that
 // simulates, `failed`. Deterministic: the same for any thread count.
@@ -59,6 +62,10 @@ RunSpec RowSpec(const RunSpec& spec, const StartResult& row);
 
 // Picks the winner among `starts` and fills the run's summary and samples.
 RunResult CombineStarts(const RunSpec& spec, std::vector<StartResult> starts);
+
+// Fills r's winner fields (points, design, worst case, the nominal summary
+// and samples) from its row r->starts[r->best_start].
+void FillWinner(const RunSpec& spec, RunResult* r);
 
 // All starts. `for_each_start(n, fn)` runs fn(0..n-1), e.g. in parallel; by
 // default sequentially. The result does not depend on how they are run.

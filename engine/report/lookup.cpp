@@ -48,7 +48,7 @@ const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
         !TextMatches(r.spec, "masses", w.masses) ||
         !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
         !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
-        r.spec.contains("design")) {  // a co-design run is no fixed cell
+        r.spec.contains("design") || r.spec.contains("robust")) {  // co-design, robust: no fixed cell
       continue;
     }
     if (!best || StatusRank(r.status) < StatusRank(best->status) ||

@@ -12,7 +12,10 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r) {
   return {
       {"jump_height_m", s.jump_height_m},
       {"jump_distance_m", s.jump_distance_m},
-      {"performance_m", s.performance},
+      // The run's value: the worst case for a robust run (then
+      // nominal_performance_m is the nominal model's J_perf).
+      {"performance_m", std::isnan(r.robust_performance) ? s.performance : r.robust_performance},
+      {"nominal_performance_m", std::isnan(r.robust_performance) ? nan : s.performance},
       {"takeoff_time_s", opt(s.takeoff_time_s >= 0, s.takeoff_time_s)},
       {"peak_torque_hip_Nm", s.peak_torque_Nm[0]},
       {"peak_torque_knee_Nm", s.peak_torque_Nm[1]},
@@ -88,6 +91,7 @@ nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
   for (const auto& s : r.starts) j["starts"].push_back(StartToJson(s));
   j["free_points"] = r.free_points;
   j["design"] = DesignJson(r.design);
+  if (!r.worst_scenario.empty()) j["worst_scenario"] = r.worst_scenario;
   j["wall_time_s"] = r.wall_time_s;
   return j;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -44,6 +45,12 @@ struct StartResult {
   // keys' units; masses.* realized, kg). Empty when the run has no design.
   std::vector<std::pair<std::string, double>> design;
   int lcp_fallbacks = 0;
+  // Robust objective: `performance` is the worst case over the nominal model
+  // and the run's scenarios, `feasible` holds in each; this is the nominal
+  // J_perf and the scenario of the worst case ("nominal" when it is the
+  // nominal model). NaN and empty for a plain run.
+  double nominal_performance = std::numeric_limits<double>::quiet_NaN();
+  std::string worst_scenario;
 };
 
 struct RunResult {
@@ -54,6 +61,10 @@ struct RunResult {
   double objective = 0;         // best start's final cost
   std::vector<double> free_points;
   std::vector<std::pair<std::string, double>> design;  // the winner's design values (co-design)
+  // Robust objective: the run's value (worst case, m) and where it is
+  // reached. `summary` is the nominal model's. NaN and empty for a plain run.
+  double robust_performance = std::numeric_limits<double>::quiet_NaN();
+  std::string worst_scenario;
   std::vector<StartResult> starts;
   std::vector<std::vector<double>> samples;  // TimeSeriesRows of the best start
   double wall_time_s = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/search/initial_guess.h"
+#include "engine/spec/robust.h"
 #include "engine/sim/simulate.h"
 #include "engine/sim/simulate_double.h"
 
@@ -23,6 +24,7 @@ ScoreContext::ScoreContext(const RunSpec& spec)
     lower.push_back(kJointLower[i / F]);
     upper.push_back(kJointUpper[i / F]);
   }
+  for (const auto& [name, s] : RobustSpecs(spec)) robust.push_back({s.Model(), s.sim});
   for (size_t d = 0; d < design.size(); ++d) {
     lower.push_back(0.0);
     upper.push_back(kDesignSpan);
@@ -72,6 +74,13 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
   m.feasible = s.feasibility.feasible;
   m.performance = s.performance;
   m.violation = s.feasibility.violation;
+  for (const ScoreContext::Scenario& sc : c.robust) {  // the worst case (robust objective)
+    Simulate<double>(sc.model, sc.sim, c.splines, clamped.data(), &tr);
+    const MotionSummary r = Summarize(c.limits, sc.model, tr, /*describe=*/false);
+    m.feasible = m.feasible && r.feasibility.feasible;
+    m.performance = std::min(m.performance, r.performance);
+    m.violation += r.feasibility.violation;
+  }
   if (m.feasible) {
     m.fitness = -m.performance + box;
   } else if (c.penalty > 0 && m.violation < kInfeasibleOffset) {

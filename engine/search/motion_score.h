@@ -11,6 +11,9 @@
 // point outside the joint limits (the motion simulated is always that of
 // the clamped point). Lower is better.
 //
+// Robust objective: J_perf is the minimum over the nominal model and the
+// scenarios, `violation` their sum (0 iff feasible in each).
+//
 // Co-design (engine/spec/design.h): x = [3 x num_free control points (rad),
 // then one coordinate per design value in normalized units [0, kDesignSpan]];
 // each evaluation simulates the model of the spec at those values. With search.penalty = 0 (strict
@@ -50,6 +53,13 @@ struct ScoreContext {
   // Per coordinate: the joint limits on the free points (rad), then
   // [0, kDesignSpan] for each design coordinate.
   std::vector<double> lower, upper;
+  // Robust objective (engine/spec/robust.h): each evaluation also simulates
+  // the motion under these models and settings; the score is the worst case.
+  struct Scenario {
+    RobotModel model;
+    SimSettings sim;
+  };
+  std::vector<Scenario> robust;
   RunSpec spec;                           // co-design: the spec each evaluation designs
   std::vector<DesignCoordinate> design;   // empty: the model above is the only one
   int num_motion = 0;                     // 3 x num_free

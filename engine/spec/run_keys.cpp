@@ -6,6 +6,7 @@
 
 #include "engine/common/check.h"
 #include "engine/spec/design.h"
+#include "engine/spec/robust.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
@@ -252,6 +253,29 @@ std::vector<RunKeyDef> MakeTable() {
   };
   t.push_back(design);
 
+  RunKeyDef robust;
+  robust.name = "robust", robust.type = KeyType::kScenarios;
+  robust.doc = "robust objective: scenario names (or [\"all\"]); the value is the worst case over "
+               "them and the nominal model, feasible only if feasible in each; see `validate`";
+  robust.omit_when_default = true;
+  robust.get = [](const RunSpec& s) { return json(s.robust); };
+  robust.set = [](const json& v, RunSpec* s) {
+    s->robust.clear();
+    for (const auto& n : v) {
+      const std::string name = n.get<std::string>();
+      if (name != "all") {
+        s->robust.push_back(name);
+        continue;
+      }
+      for (const auto& all : RobustScenarioNames()) {  // the robot's own scenarios
+        if (s->robot != Variant::kConventional || !IsSpringScenario(all)) s->robust.push_back(all);
+      }
+    }
+    std::sort(s->robust.begin(), s->robust.end());  // one order, one run key
+    s->robust.erase(std::unique(s->robust.begin(), s->robust.end()), s->robust.end());
+  };
+  t.push_back(robust);
+
   // Defaults: the struct's own, read back through the getters.
   const RunSpec defaults;
   for (RunKeyDef& d : t) d.default_value = d.default_doc.empty() ? d.get(defaults) : json(nullptr);
@@ -392,6 +416,23 @@ void CheckDesign(const json& v, const std::string& key, std::vector<SpecIssue>* 
   }
 }
 
+// A list of distinct scenario names of RobustScenarioNames(), or "all".
+void CheckScenarios(const json& v, const std::string& key, std::vector<SpecIssue>* issues) {
+  std::string list = "all";
+  for (const auto& n : RobustScenarioNames()) list += ", " + n;
+  if (!v.is_array()) {
+    issues->push_back({key, "must be a list of scenario names (" + list + ")"});
+    return;
+  }
+  const auto& names = RobustScenarioNames();
+  for (const auto& n : v) {
+    if (!n.is_string() || (n.get<std::string>() != "all" &&
+                           std::find(names.begin(), names.end(), n.get<std::string>()) == names.end())) {
+      issues->push_back({key, "not a scenario: " + Describe(n) + " (scenarios: " + list + ")"});
+    }
+  }
+}
+
 void CheckValue(const RunKeyDef& k, const json& v, const std::string& key,
                 std::vector<SpecIssue>* issues) {
   if (v.is_null() && k.default_value.is_null()) return;  // "use the default"
@@ -428,6 +469,9 @@ void CheckValue(const RunKeyDef& k, const json& v, const std::string& key,
     case KeyType::kDesign:
       CheckDesign(v, key, issues);
       break;
+    case KeyType::kScenarios:
+      CheckScenarios(v, key, issues);
+      break;
   }
 }
 
@@ -440,6 +484,7 @@ const char* TypeName(KeyType t) {
     case KeyType::kFreePoints: return "control points";
     case KeyType::kMasses: return "masses";
     case KeyType::kDesign: return "design";
+    case KeyType::kScenarios: return "scenarios";
   }
   return "";
 }

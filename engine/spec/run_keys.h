@@ -30,6 +30,7 @@ enum class KeyType {
   kFreePoints,  // null, or 3 x spline.free numbers within the joint limits, rad
   kMasses,      // a mass-set name or {trunk, thigh, calf, foot} in kg
   kDesign,      // {design key: [lo, hi]} (engine/spec/design.h)
+  kScenarios,   // a list of robustness scenario names (engine/spec/robust.h)
 };
 
 struct RunKeyDef {

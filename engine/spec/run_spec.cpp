@@ -1,4 +1,5 @@
 #include "engine/spec/run_spec.h"
+#include "engine/spec/robust.h"
 
 #include <openssl/evp.h>
 
@@ -80,6 +81,15 @@ RunSpec ResolveRunSpec(const json& given) {
   }
   if (!s.design.empty() && s.search.evaluations == 0) {
     issues.push_back({"design", "design keys are searched by the global stage: search.evaluations must be > 0"});
+  }
+  for (const std::string& name : s.robust) {
+    if (s.robot == Variant::kConventional && IsSpringScenario(name)) {
+      issues.push_back({"robust", "'" + name + "' perturbs the spring, and robot = conventional has no spring"});
+    }
+  }
+  if (!s.robust.empty() && !s.design.empty()) {
+    issues.push_back({"robust", "a robust objective with design keys is not supported (each design "
+                                "would need its own scenarios); use one or the other"});
   }
   if (s.starts == 0 && s.search.evaluations == 0 && !s.free_points) {
     issues.push_back({"starts", "with search.evaluations = 0 at least one start is needed"});

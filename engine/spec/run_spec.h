@@ -60,6 +60,9 @@ struct RunSpec {
   SolverSettings solver;
   SearchSettings search;
   std::vector<DesignBound> design;    // co-design: keys optimized with the motion (empty: none)
+  // Robust objective (engine/spec/robust.h): scenario names, sorted; the
+  // run's value is its worst case over them and the nominal model. Empty: none.
+  std::vector<std::string> robust;
 
   RobotModel Model() const { return MakeRobotModel(masses, robot, spring); }
 };

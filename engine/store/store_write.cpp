@@ -30,6 +30,7 @@ std::vector<std::string> ResultColumnNames() {
   names.push_back("flights_json");
   names.push_back("best_origin");
   names.push_back("design_json");
+  names.push_back("worst_scenario");
   return names;
 }
 
@@ -130,6 +131,7 @@ class ResultWriter {
     }
     insert_result_.BindTextOrNull(i++, origin);
     insert_result_.BindTextOrNull(i++, r.design.empty() ? "" : DesignJson(r.design).dump());
+    insert_result_.BindTextOrNull(i++, r.worst_scenario);
     insert_result_.Run();
   }
 

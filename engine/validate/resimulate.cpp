@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "engine/sim/simulate_double.h"
 #include "engine/spec/run_motion.h"
@@ -38,52 +37,6 @@ double ObservedOrder(double j_h, double j_h2, double j_h4) {
   const double ratio = (j_h - j_h2) / (j_h2 - j_h4);
   if (!(ratio > 0) || !std::isfinite(ratio)) return std::numeric_limits<double>::quiet_NaN();
   return std::log2(ratio);
-}
-
-std::vector<std::pair<std::string, RunSpec>> RobustnessScenarios(const RunSpec& spec,
-                                                                 const RobustnessSettings& rs) {
-  std::vector<std::pair<std::string, RunSpec>> out;
-  const auto percent = [](double f) {
-    std::ostringstream o;
-    o << (f > 0 ? "+" : "") << f * 100 << "%";
-    return o.str();
-  };
-  for (double mu : rs.frictions) {
-    RunSpec s = spec;
-    s.sim.friction = mu;
-    std::ostringstream name;
-    name << "friction=" << mu;
-    out.emplace_back(name.str(), s);
-  }
-  // Each link's mass on its own (MakeRobotModel scales its inertia with it).
-  const std::pair<const char*, double MassSet::*> links[] = {{"trunk", &MassSet::trunk_kg},
-                                                             {"thigh", &MassSet::thigh_kg},
-                                                             {"calf", &MassSet::calf_kg},
-                                                             {"foot", &MassSet::foot_kg}};
-  for (const auto& [name, member] : links) {
-    for (double sign : {+1.0, -1.0}) {
-      RunSpec s = spec;
-      s.masses_name.clear();
-      s.masses.*member *= 1 + sign * rs.mass_fraction;
-      out.emplace_back(std::string("mass.") + name + percent(sign * rs.mass_fraction), s);
-    }
-  }
-  if (spec.robot != Variant::kConventional) {
-    for (double sign : {+1.0, -1.0}) {
-      RunSpec s = spec;
-      s.spring.stiffness_N_per_m *= 1 + sign * rs.stiffness_fraction;
-      out.emplace_back("stiffness" + percent(sign * rs.stiffness_fraction), s);
-    }
-    for (double sign : {+1.0, -1.0}) {
-      RunSpec s = spec;
-      s.activation_angle_deg += sign * rs.activation_angle_deg;
-      s.spring.activation_angle_rad = s.activation_angle_deg * M_PI / 180.0;
-      std::ostringstream name;
-      name << "activation" << (sign > 0 ? "+" : "-") << rs.activation_angle_deg << "deg";
-      out.emplace_back(name.str(), s);
-    }
-  }
-  return out;
 }
 
 WorstCase WorstOf(const std::vector<Resimulation>& robust) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/spec/robust.h"
 #include "engine/spec/run_spec.h"
 #include "engine/sim/summary.h"
 
@@ -43,18 +44,8 @@ double ObservedOrder(double j_h, double j_h2, double j_h4);
 // Richardson's estimate of J* from J(h) and J(h/2) for order p = 1: 2 J(h/2) - J(h).
 inline double RichardsonLimit(double j_h, double j_h2) { return 2 * j_h2 - j_h; }
 
-// The model's uncertain parameters (issue #12): friction 0.4 and 0.8; each
-// link's mass +-5 % (inertia scaled with it, COM fixed, as a mass set);
-// spring stiffness +-10 % and activation angle +-2 deg (spring robots only).
-struct RobustnessSettings {
-  std::vector<double> frictions{0.4, 0.8};
-  double mass_fraction = 0.05;
-  double stiffness_fraction = 0.10;
-  double activation_angle_deg = 2.0;
-};
-// The perturbed specs, each named (kind "robust").
-std::vector<std::pair<std::string, RunSpec>> RobustnessScenarios(
-    const RunSpec& spec, const RobustnessSettings& settings = {});
+// The scenarios (friction, link masses, spring) are those of
+// engine/spec/robust.h, shared with the robust objective.
 
 // The worst case over robustness re-simulations.
 struct WorstCase {

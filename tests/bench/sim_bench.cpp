@@ -89,6 +89,31 @@ static void BM_Optimize8Starts(benchmark::State& state) {
 }
 BENCHMARK(BM_Optimize8Starts)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// One run at the default search budget (40000 global evaluations, 3 LM
+// starts, 4 polishes), one core: a plain run, a co-design run freeing k and
+// theta0 (each evaluation builds its design's model), and a robust run over
+// all 14 scenarios (each evaluation simulates 15 models). The time per run
+// of a sweep on J cores is about this over J.
+static void BM_RunPlain(benchmark::State& state) {
+  const RunSpec spec = BenchSpec();
+  for (auto _ : state) benchmark::DoNotOptimize(Optimize(spec).objective);
+}
+BENCHMARK(BM_RunPlain)->Unit(benchmark::kSecond)->Iterations(1);
+
+static void BM_RunCodesign(benchmark::State& state) {
+  const RunSpec spec = ResolveRunSpec(
+      {{"robot", "biarticular"},
+       {"design", {{"spring.stiffness", {0, 50000}}, {"spring.activation_angle_deg", {-130, -10}}}}});
+  for (auto _ : state) benchmark::DoNotOptimize(Optimize(spec).objective);
+}
+BENCHMARK(BM_RunCodesign)->Unit(benchmark::kSecond)->Iterations(1);
+
+static void BM_RunRobust(benchmark::State& state) {
+  const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"robust", {"all"}}});
+  for (auto _ : state) benchmark::DoNotOptimize(Optimize(spec).objective);
+}
+BENCHMARK(BM_RunRobust)->Unit(benchmark::kSecond)->Iterations(1);
+
 // The engine's own cost per run (claiming, scheduling, one transaction per
 // finished run with its starts and 101 samples): 1000 runs with
 // solver.max_iterations = 0, minus the time of those runs' Optimize calls.

@@ -3,6 +3,9 @@
 // from, values only improve, and a rerun does nothing.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
 #include "engine/search/motion_score.h"
@@ -145,12 +148,19 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   TempDir dir;
   const nlohmann::json base = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
                                {"solver.max_iterations", 20}};
-  std::vector<nlohmann::json> cases = {
-      {{"robot", "biarticular"}, {"spring.stiffness", 5000}, {"spring.activation_angle_deg", -100}},
-      {{"robot", "biarticular"}, {"spring.stiffness", 15000}, {"spring.activation_angle_deg", -80}},
-      {{"robot", "conventional"}, {"search.evaluations", 2400}},
-      {{"robot", "biarticular"},
-       {"design", {{"spring.stiffness", {1000, 20000}}, {"spring.activation_angle_deg", {-120, -60}}}}}};
+  // A 3 x 3 grid of fixed designs inside the bounds, a conventional cell
+  // outside them, and the co-design run, all with the same search budget.
+  std::vector<nlohmann::json> cases;
+  for (double k : {5000, 10000, 15000}) {
+    for (double theta : {-100, -90, -80}) {
+      cases.push_back({{"robot", "biarticular"}, {"spring.stiffness", k},
+                       {"spring.activation_angle_deg", theta}});
+    }
+  }
+  cases.push_back({{"robot", "conventional"}});
+  cases.push_back({{"robot", "biarticular"},
+                   {"design", {{"spring.stiffness", {1000, 20000}}, {"spring.activation_angle_deg", {-120, -60}}}}});
+  const int conventional = 9, codesign = 10;
   std::vector<SweepRun> runs;
   for (auto keys : cases) {
     for (auto& [k, v] : base.items()) {
@@ -163,7 +173,7 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
     runs.push_back(r);
   }
   // One group: the design does not split it.
-  CHECK(crossseed::GroupKey(runs[3].canonical) == crossseed::GroupKey(runs[0].canonical));
+  CHECK(crossseed::GroupKey(runs[codesign].canonical) == crossseed::GroupKey(runs[0].canonical));
   store::Store db = store::Store::Open(dir.File("d.db"));
   store::RunList list;
   for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
@@ -176,28 +186,31 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "codesign", runs, opt, nullptr);
   REQUIRE(rep.converged);
   const std::vector<store::Winner> w = db.FrozenWinners("codesign", rep.passes);
-  REQUIRE(w[3].performance);
-  for (int fixed : {0, 1, 2}) {  // k = 0 lies outside [1000, 20000]: the conventional cell is
-    if (fixed == 2) continue;    // not a design of the run (checked on its own below)
+  REQUIRE(w[codesign].performance);
+  double best_cell = -INFINITY;
+  for (int fixed = 0; fixed < 9; ++fixed) {  // k = 0 (conventional) lies outside [1000, 20000]
     REQUIRE(w[fixed].performance);
-    CHECK(*w[3].performance >= *w[fixed].performance - 1e-3);
+    best_cell = std::max(best_cell, *w[fixed].performance);
   }
+  CHECK(*w[codesign].performance >= best_cell - 1e-3);
+  MESSAGE("co-design " << *w[codesign].performance << " m, best of the 3 x 3 grid " << best_cell
+                       << " m, conventional " << w[conventional].performance.value_or(NAN) << " m");
   // The stored design values lie in the bounds, and the stored motion at
   // those values gives the stored value.
   const auto row = db.Select("SELECT design_json, performance_m FROM results WHERE run_key = ?",
-                             {runs[3].key});
+                             {runs[codesign].key});
   const nlohmann::json design = nlohmann::json::parse(std::get<std::string>(row.rows.at(0).at(0)));
   const double k = design.at("spring.stiffness"), theta = design.at("spring.activation_angle_deg");
   CHECK(k >= 1000);
   CHECK(k <= 20000);
   CHECK(theta >= -120);
   CHECK(theta <= -60);
-  nlohmann::json fixed = runs[3].canonical;
+  nlohmann::json fixed = runs[codesign].canonical;
   fixed.erase("design");
   fixed["spring.stiffness"] = k, fixed["spring.activation_angle_deg"] = theta;
-  fixed["spline.free_points"] = w[3].free_points;
+  fixed["spline.free_points"] = w[codesign].free_points;
   const RunSpec replay = ResolveRunSpec(fixed);
-  const search::MotionScore s = search::ScoreMotion(search::ScoreContext(replay), w[3].free_points);
+  const search::MotionScore s = search::ScoreMotion(search::ScoreContext(replay), w[codesign].free_points);
   CHECK(s.feasible);
   CHECK(s.performance == doctest::Approx(std::get<double>(row.rows[0][1])).epsilon(1e-12));
 }

@@ -134,6 +134,8 @@ json OtherValue(const RunKeyDef& k, const json& v) {
       return json(std::vector<double>(15, -0.5));  // 3 x spline.free (default 5)
     case KeyType::kDesign:
       return json{{"spring.stiffness", {1000.0, 30000.0}}};
+    case KeyType::kScenarios:
+      return json::array({"friction=0.4"});
   }
   return nullptr;
 }

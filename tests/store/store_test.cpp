@@ -146,7 +146,8 @@ TEST_CASE("migrations create the schema and track user_version") {
     for (const auto& [name, v] : ResultScalars(RunResult{})) expect.push_back(name);
     expect.push_back("free_points_json");
     expect.push_back("violations_json");
-    for (const char* c : {"min_clearance_point", "flights_json", "best_origin", "design_json"}) {
+    for (const char* c : {"min_clearance_point", "flights_json", "best_origin", "design_json",
+                          "worst_scenario"}) {
       expect.push_back(c);
     }
     // Later migrations append columns: compare as sets.
