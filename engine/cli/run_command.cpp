@@ -86,7 +86,12 @@ int RunRun(const RunArgs& args) {
                 << std::left << s << std::right << "  " << r.canonical["robot"].get<std::string>()
                 << " " << r.canonical["task"].get<std::string>() << " k="
                 << r.canonical["spring.stiffness"] << " theta0=" << r.canonical["spring.activation_angle_deg"]
-                << " masses=" << r.canonical["masses"].dump() << "\n";
+                << " masses=" << r.canonical["masses"].dump()
+                << (r.canonical.contains("design") ? " design=" + r.canonical["design"].dump() : "")
+                << (r.canonical.contains("robust")
+                        ? " robust=" + std::to_string(r.canonical["robust"].size()) + " scenarios"
+                        : "")
+                << "\n";
     }
     std::cout << "sweep " << sweep.name << ": " << sweep.runs.size() << " unique runs ("
               << sweep.expanded_count << " expanded" << (shard_label.empty() ? "" : ", shard " + shard_label)
