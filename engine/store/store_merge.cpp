@@ -57,9 +57,18 @@ class RowCopier {
   RowCopier(const Database& in, Database& out, const std::string& table)
       : cols_(ColumnsOf(out, table)),
         select_(in, "SELECT " + Join(cols_) + " FROM " + table + " WHERE run_key = ?"),
+        count_(out, "SELECT count(*) FROM " + table + " WHERE run_key = ?"),
         delete_(out, "DELETE FROM " + table + " WHERE run_key = ?"),
         insert_(out, "INSERT INTO " + table + " (" + Join(cols_) + ") VALUES (" +
                          Placeholders(cols_.size()) + ")") {}
+
+  // Copies only when OUT holds no row of the run.
+  void CopyIfAbsent(const std::string& key) {
+    count_.Reset();
+    count_.Bind(1, key);
+    count_.Step();
+    if (count_.ColumnInt64(0) == 0) Copy(key);
+  }
 
   void Copy(const std::string& key) {
     delete_.Reset();
@@ -77,7 +86,7 @@ class RowCopier {
 
  private:
   std::vector<std::string> cols_;
-  Statement select_, delete_, insert_;
+  Statement select_, count_, delete_, insert_;
 };
 
 // Merges one input into OUT (inside the caller's transaction).
@@ -99,7 +108,8 @@ class InputMerger {
         results_(in, out, "results"),
         starts_(in, out, "starts"),
         samples_(in, out, "samples"),
-        cross_seed_(in, out, "cross_seed") {}
+        cross_seed_(in, out, "cross_seed"),
+        validation_(in, out, "validation") {}
 
   void Merge(MergeReport* report, std::vector<std::string>* conflicts) {
     MergeSweeps(report);
@@ -174,6 +184,7 @@ class InputMerger {
           return;
         }
         if (out_status == status && SameResults(key)) {
+          validation_.CopyIfAbsent(key);  // the same result: its validation holds for OUT's too
           ++report->runs_unchanged;
           return;
         }
@@ -194,6 +205,7 @@ class InputMerger {
     starts_.Copy(key);
     samples_.Copy(key);
     cross_seed_.Copy(key);
+    validation_.Copy(key);  // a validation belongs to the result it re-simulated
     ++report->runs_copied;
   }
 
@@ -263,7 +275,7 @@ class InputMerger {
 
   std::vector<std::string> run_cols_, result_cols_, own_cols_;
   Statement out_status_, upsert_run_, insert_pending_, in_result_, out_result_;
-  RowCopier results_, starts_, samples_, cross_seed_;
+  RowCopier results_, starts_, samples_, cross_seed_, validation_;
 };
 
 }  // namespace

@@ -568,6 +568,9 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     s.ClaimRuns({runs[0].first, runs[1].first}, 2, false, "n1", 1, 60);
     s.WriteResult(runs[0].first, MakeResult("ok", 0.1), "v", "c", "1/2");
     s.WriteResult(runs[1].first, MakeResult("failed", 0), "v", "c", "1/2");
+    // A validation of run 0's result (as `validate` writes it): it goes with the result.
+    s.db().Exec("INSERT INTO validation (run_key, scenario, kind, dt_s, status, created_at) "
+                "VALUES ('" + runs[0].first + "', 'dt/2', 'step', 0.0025, 'ok', 0)");
   }
   {
     Store s = Store::Open(b);  // shard 2: runs 2, 3; run 1 retried ok; run 0 identical
@@ -575,6 +578,8 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     s.WriteResult(runs[0].first, MakeResult("ok", 0.1), "v", "c", "2/2");
     s.WriteResult(runs[1].first, MakeResult("ok", 0.2), "v", "c", "2/2");
     s.WriteResult(runs[2].first, MakeResult("infeasible", 0.3), "v", "c", "2/2");
+    s.db().Exec("INSERT INTO validation (run_key, scenario, kind, dt_s, status, created_at) "
+                "VALUES ('" + runs[2].first + "', 'dt/4', 'step', 0.00125, 'ok', 0)");
     s.ClaimRun({runs[3].first}, false, "n2", 2, 60);  // killed while running
   }
   {
@@ -595,6 +600,9 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     CHECK(s.Status(runs[3].first) == RunStatus::kPending);
     CHECK(s.Samples(runs[2].first).size() == 3);
     CHECK(Count(s, "SELECT count(*) FROM starts") == 6);
+    // Validation rows travel with their results (run 0 from a, run 2 from b).
+    CHECK(Count(s, "SELECT count(*) FROM validation") == 2);
+    CHECK(Count(s, "SELECT count(*) FROM validation WHERE run_key = ? AND scenario = 'dt/2'", {runs[0].first}) == 1);
     CHECK(s.Select("PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
     CHECK(s.Select("PRAGMA foreign_key_check").rows.empty());
   }
