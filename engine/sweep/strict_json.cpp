@@ -23,7 +23,7 @@ std::string PathOf(const std::vector<Frame>& frames, size_t count) {
   for (size_t i = 0; i < count; ++i) {
     const Frame& f = frames[i];
     if (f.is_object) {
-      path += (path.empty() ? "" : ".") + f.key;
+      path += (path.empty() ? "" : ".") + EchoKey(f.key);
     } else {
       path += "[" + std::to_string(f.index) + "]";
     }
@@ -32,6 +32,11 @@ std::string PathOf(const std::vector<Frame>& frames, size_t count) {
 }
 
 }  // namespace
+
+std::string EchoKey(const std::string& key) {
+  if (key.size() <= kMaxKeyEcho) return key;
+  return key.substr(0, kMaxKeyEcho) + "... (" + std::to_string(key.size()) + " characters)";
+}
 
 std::string JoinLocation(const std::string& where, const std::string& location) {
   if (location.empty()) return where;
@@ -72,7 +77,7 @@ std::optional<OJson> ParseStrictJson(const std::string& text, const std::string&
         top.key = parsed.get<std::string>();
         if (!top.keys.insert(top.key).second) {
           issues->push_back({JoinLocation(where, PathOf(frames, frames.size() - 1)),
-                             "duplicate key '" + top.key + "'"});
+                             "duplicate key '" + EchoKey(top.key) + "'"});
         }
         break;
       }

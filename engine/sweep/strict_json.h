@@ -23,6 +23,11 @@ std::optional<nlohmann::ordered_json> ParseStrictJson(const std::string& text,
                                                       const std::string& where,
                                                       std::vector<SpecIssue>* issues);
 
+// A key as messages echo it: whole up to 64 characters, else its first 64
+// and its length (a 10 MB key is neither printed nor compared whole).
+std::string EchoKey(const std::string& key);
+constexpr size_t kMaxKeyEcho = 64;
+
 // "where: location", or just "where" at the top level.
 std::string JoinLocation(const std::string& where, const std::string& location);
 

@@ -30,6 +30,8 @@ std::string Describe(const OJson& v) {
 // Bounds on what a sweep file may make the loader do.
 constexpr size_t kMaxIncludeDepth = 64;                 // files on the include stack
 constexpr uintmax_t kMaxSweepFileBytes = 16u << 20;     // one file's size
+constexpr size_t kMaxSweepFiles = 1000;                 // distinct files in one sweep
+constexpr size_t kMaxRunsAllowLarge = 100000;           // runs expanded, even with --allow-large
 
 std::string ClosestTopKey(const std::string& key) {
   return *std::min_element(kTopKeys.begin(), kTopKeys.end(), [&](const auto& a, const auto& b) {
@@ -74,7 +76,20 @@ struct Context {
   std::vector<SweepRun> runs;            // unique so far
   std::unordered_set<std::string> seen;  // their keys
   int expanded = 0;
+  size_t resolved = 0;  // runs actually expanded (the work done; a file read again adds none)
   bool size_reported = false;
+  // Every file read so far (canonical path), with the runs its whole include
+  // tree expanded to: a file included again is not read again (a tree where
+  // each file includes the next one twice would be read 2^n times).
+  std::map<fs::path, int> loaded;
+  bool file_limit_reported = false;
+
+  // Adds to `expanded`, saturating (a file included twice by each of 64
+  // nested files expands to 2^64 runs, all but a few equal).
+  void CountExpanded(int n) {
+    expanded = n > std::numeric_limits<int>::max() - expanded ? std::numeric_limits<int>::max()
+                                                              : expanded + n;
+  }
 
   void Add(const std::string& where, const std::string& message) {
     issues.push_back({where, message});
@@ -85,7 +100,11 @@ struct Context {
 bool CheckName(const std::string& name, const std::string& where, Context* ctx) {
   const auto& names = RunKeyNames();
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
-  ctx->Add(where, "unknown key '" + name + "' (did you mean '" + ClosestRunKey(name) + "'?)");
+  if (name.size() > kMaxKeyEcho) {  // edit distance is quadratic: no suggestion
+    ctx->Add(where, "unknown key '" + EchoKey(name) + "'");
+  } else {
+    ctx->Add(where, "unknown key '" + name + "' (did you mean '" + ClosestRunKey(name) + "'?)");
+  }
   return false;
 }
 
@@ -264,7 +283,7 @@ void Expand(const std::string& file, const Element& base, const std::vector<Axis
       run.spec = ResolveRunSpec(keys);
       run.canonical = CanonicalJson(run.spec);
       run.key = RunKey(run.spec);
-      ++ctx->expanded;
+      ctx->CountExpanded(1);
       if (ctx->seen.insert(run.key).second) ctx->runs.push_back(std::move(run));
     } catch (const SpecError& e) {
       for (const SpecIssue& issue : e.issues()) {
@@ -286,7 +305,7 @@ void Expand(const std::string& file, const Element& base, const std::vector<Axis
 }
 
 void LoadFile(const std::string& path, const std::string& origin, Context* ctx, std::string* name,
-              std::string* title);
+              std::string* title, const std::string* given_text = nullptr);
 
 // include: paths relative to `file`'s folder, loaded recursively.
 void ReadIncludes(const OJson& include, const std::string& file, Context* ctx) {
@@ -308,9 +327,10 @@ void ReadIncludes(const OJson& include, const std::string& file, Context* ctx) {
 }
 
 // Loads one sweep file and its includes into ctx. `origin` is blamed when the
-// file cannot be read or closes an include cycle.
+// file cannot be read or closes an include cycle. With `given_text`, that is
+// the file's text and nothing is read from `path`.
 void LoadFile(const std::string& path, const std::string& origin, Context* ctx, std::string* name,
-              std::string* title) {
+              std::string* title, const std::string* given_text) {
   // Cycle detection on the canonical path.
   std::error_code ec;
   fs::path id = fs::weakly_canonical(path, ec);
@@ -324,30 +344,60 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
     ctx->Add(origin, "include cycle: " + chain + path);
     return;
   }
+  // Read already (or refused already): count its runs again, report nothing twice.
+  if (const auto cached = ctx->loaded.find(id); cached != ctx->loaded.end()) {
+    ctx->CountExpanded(cached->second);
+    return;
+  }
+  if (ctx->loaded.size() >= kMaxSweepFiles) {
+    if (!ctx->file_limit_reported) {
+      ctx->Add(origin, "more than " + std::to_string(kMaxSweepFiles) +
+                           " sweep files (the limit of distinct files one sweep may read) at '" +
+                           path + "'");
+      ctx->file_limit_reported = true;
+    }
+    return;
+  }
   if (ctx->stack.size() >= kMaxIncludeDepth) {
     ctx->Add(origin, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files at '" +
                          path + "'");
     return;
   }
-  // Regular files only: a FIFO would block forever, a device never end.
-  if (!fs::is_regular_file(path, ec)) {
-    ctx->Add(origin, fs::exists(path, ec) ? "sweep file '" + path + "' is not a regular file"
-                                          : "cannot read sweep file '" + path + "'");
-    return;
+  // From here on the file counts as read, whatever its fate; its entry gets
+  // the runs its include tree expands to once that is done.
+  ctx->loaded.emplace(id, 0);
+  const int expanded_before = ctx->expanded;
+  struct RecordRuns {
+    Context* ctx;
+    const fs::path& id;
+    int before;
+    ~RecordRuns() { ctx->loaded[id] = ctx->expanded - before; }
+  } record_runs{ctx, id, expanded_before};
+  std::string text;
+  if (given_text) {
+    text = *given_text;
+  } else {
+    // Regular files only: a FIFO would block forever, a device never end.
+    if (!fs::is_regular_file(path, ec)) {
+      ctx->Add(origin, fs::exists(path, ec) ? "sweep file '" + path + "' is not a regular file"
+                                            : "cannot read sweep file '" + path + "'");
+      return;
+    }
+    if (fs::file_size(path, ec) > kMaxSweepFileBytes) {
+      ctx->Add(origin, "sweep file '" + path + "' is larger than " +
+                           std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
+      return;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      ctx->Add(origin, "cannot read sweep file '" + path + "'");
+      return;
+    }
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
   }
-  if (fs::file_size(path, ec) > kMaxSweepFileBytes) {
-    ctx->Add(origin, "sweep file '" + path + "' is larger than " +
-                         std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
-    return;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ctx->Add(origin, "cannot read sweep file '" + path + "'");
-    return;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::optional<OJson> parsed = ParseStrictJson(text.str(), path, &ctx->issues);
+  const std::optional<OJson> parsed = ParseStrictJson(text, path, &ctx->issues);
   if (!parsed) return;
   const OJson& doc = *parsed;
   if (!doc.is_object()) {
@@ -358,8 +408,10 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
   // Top-level keys, name and title.
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (std::find(kTopKeys.begin(), kTopKeys.end(), it.key()) == kTopKeys.end()) {
-      ctx->Add(path,
-               "unknown key '" + it.key() + "' (did you mean '" + ClosestTopKey(it.key()) + "'?)");
+      ctx->Add(path, it.key().size() > kMaxKeyEcho
+                         ? "unknown key '" + EchoKey(it.key()) + "'"
+                         : "unknown key '" + it.key() + "' (did you mean '" +
+                               ClosestTopKey(it.key()) + "'?)");
     }
   }
   if (!doc.contains("name")) {
@@ -428,13 +480,21 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
   if (has_own && usable) {
     size_t count = 1;
     for (const Axis& a : axes) count = SaturatingProduct(count, a.elements.size());
-    if (count == std::numeric_limits<size_t>::max() ||
-        (count > ctx->opts.max_runs && !ctx->opts.allow_large)) {
+    const size_t left = kMaxRunsAllowLarge - std::min(ctx->resolved, kMaxRunsAllowLarge);
+    if (count > left) {
+      ctx->Add(path, "expands to " + (count == std::numeric_limits<size_t>::max()
+                                          ? std::string("more than 2^64")
+                                          : std::to_string(count)) +
+                         " runs, more than the limit of " + std::to_string(kMaxRunsAllowLarge) +
+                         " runs in one sweep (with its includes), even with --allow-large");
+      ctx->size_reported = true;
+    } else if (count > ctx->opts.max_runs && !ctx->opts.allow_large) {
       ctx->Add(path, "expands to " + std::to_string(count) + " runs, more than the limit of " +
                          std::to_string(ctx->opts.max_runs) +
                          " (pass --allow-large to run it anyway)");
       ctx->size_reported = true;
     } else {
+      ctx->resolved += count;
       Expand(path, base, axes, count, ctx);
     }
   }
@@ -451,14 +511,12 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
   }
 }
 
-}  // namespace
-
-Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
+Sweep LoadSweepFrom(const std::string& path, const std::string* text, const SweepOptions& opts) {
   Context ctx;
   ctx.opts = opts;
   Sweep sweep;
   sweep.path = path;
-  LoadFile(path, path, &ctx, &sweep.name, &sweep.title);
+  LoadFile(path, path, &ctx, &sweep.name, &sweep.title, text);
   // The limit also holds for the union of the included files.
   if (!ctx.size_reported && !opts.allow_large && ctx.runs.size() > opts.max_runs) {
     ctx.Add(path, "has " + std::to_string(ctx.runs.size()) +
@@ -469,6 +527,16 @@ Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
   sweep.runs = std::move(ctx.runs);
   sweep.expanded_count = ctx.expanded;
   return sweep;
+}
+
+}  // namespace
+
+Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
+  return LoadSweepFrom(path, nullptr, opts);
+}
+
+Sweep LoadSweepText(const std::string& text, const std::string& path, const SweepOptions& opts) {
+  return LoadSweepFrom(path, &text, opts);
 }
 
 }  // namespace jumpsweep

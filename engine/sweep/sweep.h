@@ -45,12 +45,19 @@ struct Sweep {
   std::string name, title;     // of the top-level file
   std::string path;            // as given to LoadSweep
   std::vector<SweepRun> runs;  // unique, in deterministic expansion order
-  int expanded_count = 0;      // runs before equal run keys are merged
+  int expanded_count = 0;      // runs before equal run keys are merged (saturates)
 };
 
 // Reads, validates and expands the sweep file at `path`. Throws SpecError
 // listing every problem found, each keyed by its location in its file, e.g.
 // "sweeps/table4.json: grid.spring.stiffness[2]: out of range: -5 (...)".
+// Each file is read once per call (by canonical path), at most 1000 distinct
+// files, includes at most 64 deep.
 Sweep LoadSweep(const std::string& path, const SweepOptions& opts = {});
+
+// The same for a sweep whose text is `text` (e.g. built into the binary);
+// `path` names it in messages, and its includes are relative to its folder.
+Sweep LoadSweepText(const std::string& text, const std::string& path,
+                    const SweepOptions& opts = {});
 
 }  // namespace jumpsweep

@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 
@@ -400,4 +402,81 @@ TEST_CASE("a sweep file nested 100000 levels deep is bad input, not a stack over
   const std::string path = dir.Write("deep.json", R"({"name": "d", "grid": {"seed": [)" + deep + "]}}");
   CHECK(Has(ErrorOf(path), "nested deeper than 64 levels"));
   CHECK(Has(ErrorOf(dir.Write("ok.json", R"({"name": "d", "base": {"q_start": [[[1]]]}})")), "q_start"));
+}
+
+TEST_CASE("an include bomb is read once per file; more than 1000 files are refused") {
+  TempDir dir;
+  // b0 includes b1 twice, b1 includes b2 twice, ...: 2^40 loads without the
+  // cache of files read, 40 reads with it.
+  const int n = 40;
+  for (int i = 0; i < n; ++i) {
+    const std::string next = "b" + std::to_string(i + 1) + ".json";
+    const std::string include =
+        i + 1 < n ? ", \"include\": [\"" + next + "\", \"./" + next + "\"]" : "";
+    dir.Write("b" + std::to_string(i) + ".json", "{\"name\": \"b" + std::to_string(i) +
+                                                     "\", \"base\": {\"seed\": " +
+                                                     std::to_string(i + 1) + "}" + include + "}");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const Sweep bomb = LoadSweep(dir.Write("b0.json", "{\"name\": \"b0\", \"base\": {\"seed\": 1}, "
+                                                    "\"include\": [\"b1.json\", \"b1.json\"]}"));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(seconds < 5);
+  CHECK(bomb.runs.size() == n);
+  CHECK(bomb.expanded_count == std::numeric_limits<int>::max());  // 2^40 - 1, saturated
+  // Twice included, counted twice (as before the cache).
+  dir.Write("leaf.json", R"({"name": "leaf", "grid": {"seed": [1, 2, 3]}})");
+  const Sweep twice = LoadSweep(dir.Write("twice.json", R"({"name": "t", "include": ["leaf.json", "leaf.json"]})"));
+  CHECK(twice.expanded_count == 6);
+  CHECK(twice.runs.size() == 3);
+  // An error in a file included twice is reported once.
+  dir.Write("bad.json", R"({"name": "bad", "base": {"dt": 0}})");
+  const SpecError bad = LoadError(dir.Write("bad2.json", R"({"name": "b2", "include": ["bad.json", "bad.json"]})"));
+  CHECK(bad.issues().size() == 1);
+
+  // 1100 distinct files, one level deep: the 1001st file is refused.
+  std::string list;
+  for (int i = 0; i < 1100; ++i) {
+    const std::string name = "w/" + std::to_string(i) + ".json";
+    dir.Write(name, "{\"name\": \"w\", \"base\": {\"seed\": " + std::to_string(i + 1) + "}}");
+    list += (i ? ", \"" : "\"") + name + "\"";
+  }
+  const std::string wide = dir.Write("wide.json", "{\"name\": \"wide\", \"include\": [" + list + "]}");
+  SweepOptions large;
+  large.allow_large = true;
+  const SpecError e = LoadError(wide, large);
+  CHECK(e.issues().size() == 1);
+  CHECK(Has(e.what(), "more than 1000 sweep files"));
+  CHECK(Has(e.what(), wide + ": include[999]"));
+  // 1000 files (the top one and 999 includes) load.
+  std::string list999;
+  for (int i = 0; i < 999; ++i) list999 += (i ? ", \"w/" : "\"w/") + std::to_string(i) + ".json\"";
+  CHECK(LoadSweep(dir.Write("w999.json", "{\"name\": \"w\", \"include\": [" + list999 + "]}"), large)
+            .runs.size() == 999);
+}
+
+// "1,2,...,n"
+std::string Seeds(int n) {
+  std::string s;
+  for (int i = 1; i <= n; ++i) s += (i > 1 ? "," : "") + std::to_string(i);
+  return s;
+}
+
+TEST_CASE("--allow-large stops at 100000 runs, included files counted together") {
+  TempDir dir;
+  SweepOptions large;
+  large.allow_large = true;
+  // (Before the limit, a grid of 4096000000 runs was expanded for hours.)
+  const std::string big =
+      dir.Write("big.json", R"({"name": "b", "grid": {"seed": [)" + Seeds(64000) +
+                                R"(], "starts": [1, 2, 3, 4, 5, 6, 7, 8]}})");
+  CHECK(Has(ErrorOf(big, large), big + ": expands to 512000 runs, more than the limit of 100000 runs"));
+  // Two files of 60000 runs: the second is over the limit.
+  dir.Write("s1.json", R"({"name": "s1", "grid": {"seed": [)" + Seeds(60000) + "]}}");
+  dir.Write("s2.json", R"({"name": "s2", "base": {"starts": 2}, "grid": {"seed": [)" + Seeds(60000) + "]}}");
+  const std::string both = dir.Write("both.json", R"({"name": "both", "include": ["s1.json", "s2.json"]})");
+  const SpecError e = LoadError(both, large);
+  CHECK(e.issues().size() == 1);
+  CHECK(Has(e.what(), "s2.json: expands to 60000 runs, more than the limit of 100000 runs"));
 }
