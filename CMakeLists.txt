@@ -71,10 +71,11 @@ target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
 add_library(js_crossseed engine/crossseed/cross_seed.cpp)
 target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 
+include(engine/report/embedded.cmake)  # JS_REPORT_EMBEDDED_CPP: paper values, tables' sweeps
 add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
             engine/report/paper_tables.cpp engine/report/paper_values.cpp engine/report/format.cpp
             engine/report/html_text.cpp engine/report/svg_plot.cpp engine/report/html_run_page.cpp
-            engine/report/html_page.cpp engine/report/html_heat_map.cpp)
+            engine/report/html_page.cpp engine/report/html_heat_map.cpp ${JS_REPORT_EMBEDDED_CPP})
 target_link_libraries(js_report PUBLIC js_store js_sweep)
 
 # The git commit recorded with every run, read at build time into a
@@ -94,8 +95,6 @@ add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.c
 add_dependencies(js_cli js_git_commit)
 target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(js_cli PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports"
-                           JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
 target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
                       js_validation_report TBB::tbb)
 

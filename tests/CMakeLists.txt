@@ -74,3 +74,6 @@ jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 add_test(NAME readme_keys_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_keys_test.sh $<TARGET_FILE:jumpsweep>)
+add_test(NAME moved_binary_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/moved_binary_test.sh $<TARGET_FILE:jumpsweep>
+                 ${CMAKE_SOURCE_DIR})

@@ -8,17 +8,12 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/report/embedded.h"
 #include "engine/report/html_page.h"
 #include "engine/report/report.h"
 #include "engine/report/validation_report.h"
 #include "engine/store/store.h"
 
-#ifndef JUMPSWEEP_REPORTS_DIR
-#define JUMPSWEEP_REPORTS_DIR "reports"
-#endif
-#ifndef JUMPSWEEP_SWEEPS_DIR
-#define JUMPSWEEP_SWEEPS_DIR "sweeps"
-#endif
 
 namespace jumpsweep::cli {
 namespace {
@@ -28,8 +23,9 @@ struct ReportArgs {
   std::string db;
   std::string format = "md";
   std::string out_dir;
-  std::string paper_values = JUMPSWEEP_REPORTS_DIR "/paper_values.json";
-  std::string sweeps_dir = JUMPSWEEP_SWEEPS_DIR;  // table3.json ... table8.json: the tables' cells
+  // Empty: the copies built into the binary (engine/report/embedded.cmake).
+  std::string paper_values;
+  std::string sweeps_dir;  // table3.json ... table8.json: the tables' cells
   double drift_threshold = 0.02;  // validation tables: flag relative changes above this
 };
 
@@ -38,6 +34,15 @@ bool Contains(const std::vector<std::string>& names, const std::string& name) {
 }
 
 nlohmann::json ReadPaperValues(const std::string& path) {
+  if (path.empty()) {
+    nlohmann::json j = nlohmann::json::parse(report::BuiltInPaperValues());
+    if (!j.is_object()) throw std::runtime_error("the built-in paper values are not a JSON object");
+    return j;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw UsageError("cannot read paper values '" + path + "' (not a regular file)");
+  }
   std::ifstream in(path);
   if (!in) throw UsageError("cannot read paper values '" + path + "'");
   nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
@@ -147,12 +152,11 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--drift-threshold", args->drift_threshold,
                   "Validation tables: flag a cell whose value moves by more than this (relative)")
       ->capture_default_str();
-  cmd->add_option("--paper-values", args->paper_values, "The paper's values (JSON)")
-      ->capture_default_str();
+  cmd->add_option("--paper-values", args->paper_values,
+                  "The paper's values (JSON; default: reports/paper_values.json as built in)");
   cmd->add_option("--sweeps", args->sweeps_dir,
                   "Folder of the tables' sweep files (table3.json ... table8.json), which give "
-                  "each table its cells")
-      ->capture_default_str();
+                  "each table its cells (default: sweeps/ as built in)");
   cmd->callback([args, run] { *run = [args] { return RunReport(*args); }; });
 }
 

@@ -116,7 +116,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   const std::vector<RunRow> runs = LoadRuns(store);
   std::ostringstream tables, heat, toc;
   for (const auto& t : TableNames()) {
-    const Sweep sweep = LoadSweep(sweeps_dir + "/" + TableSweepFile(t));
+    const Sweep sweep = LoadTableSweep(sweeps_dir, t);
     const std::vector<RunRow> none;
     Lookup lk(TableUsesRuns(t) ? runs : none);
     const Grid g = BuildPaperTable(t, sweep, lk, paper, engine_version);

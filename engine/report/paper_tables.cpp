@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "engine/model/robot_model.h"
+#include "engine/report/embedded.h"
 #include "engine/spec/spec_error.h"
 
 namespace jumpsweep::report {
@@ -300,6 +301,14 @@ std::string TableSweepFile(const std::string& table) {
     throw std::invalid_argument("unknown report table '" + table + "' (table3 ... table8)");
   }
   return table + ".json";
+}
+
+Sweep LoadTableSweep(const std::string& sweeps_dir, const std::string& table) {
+  const std::string file = TableSweepFile(table);
+  if (!sweeps_dir.empty()) return LoadSweep(sweeps_dir + "/" + file);
+  const std::string* text = BuiltInSweepFile(file);
+  if (!text) throw std::invalid_argument("no built-in sweep file '" + file + "'");
+  return LoadSweepText(*text, "sweeps/" + file);
 }
 
 bool TableUsesRuns(const std::string& table) { return table != "table6"; }

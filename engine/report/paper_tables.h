@@ -26,6 +26,10 @@ const std::vector<std::string>& TableNames();  // table3 ... table8
 // sets they are. Throws std::invalid_argument for an unknown table.
 std::string TableSweepFile(const std::string& table);
 
+// The table's sweep: TableSweepFile in `sweeps_dir`, or with an empty
+// `sweeps_dir` the copy built into the binary (named "sweeps/tableN.json").
+Sweep LoadTableSweep(const std::string& sweeps_dir, const std::string& table);
+
 // Whether the table shows runs (Table VI shows only the engine's mass sets).
 bool TableUsesRuns(const std::string& table);
 

@@ -18,7 +18,7 @@ std::string RenderReport(store::Store& store, const std::string& table, const st
   if (std::find(formats.begin(), formats.end(), format) == formats.end()) {
     throw std::invalid_argument("unknown report format '" + format + "' (md, csv or tex)");
   }
-  const Sweep sweep = LoadSweep(sweeps_dir + "/" + TableSweepFile(table));
+  const Sweep sweep = LoadTableSweep(sweeps_dir, table);
   const std::vector<RunRow> runs = TableUsesRuns(table) ? LoadRuns(store) : std::vector<RunRow>{};
   Lookup lk(runs);
   return Render(BuildPaperTable(table, sweep, lk, PaperValues(paper_values), engine_version), format);

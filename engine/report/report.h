@@ -25,7 +25,7 @@ namespace jumpsweep::report {
 // One table (`table3` ... `table8`) in `format` (`md`, `csv`, `tex`).
 // `paper_values` is reports/paper_values.json; `sweeps_dir` holds the
 // tables' sweep files (sweeps/table3.json ... table8.json), which give each
-// table its cells. `engine_version` is the version of the binary rendering
+// table its cells (empty: the copies built into the binary). `engine_version` is the version of the binary rendering
 // the report (runs carry their own). Throws std::invalid_argument for an
 // unknown table or format, SpecError for a sweep file that cannot be loaded
 // or does not have its table's shape.
