@@ -39,18 +39,34 @@ check "results identical to the uninterrupted run" "[ \"\$(rows '$tmp/k.db')\" =
 check "no duplicated samples" "[ \$(sqlite3 '$tmp/k.db' 'select count(*) from (select run_key, k, count(*) c from samples group by run_key, k having c > 1)') -eq 0 ]"
 
 # Ctrl-C: exit 130, finished runs kept, in-flight runs back to pending.
-# (a slower sweep, so that runs are in flight when the signal comes)
+# (a slower sweep, so that runs are in flight when the signal comes; the
+# signal comes once one run is finished and another is running)
 printf '{"name": "slow", "base": {"starts": 4, "solver.max_iterations": 150, "search.evaluations": 0}, "grid": {"spring.stiffness": [3000, 6000, 9000, 12000, 15000, 18000]}}' > "$tmp/slow.json"
 "$JS" run "$tmp/slow.json" --db "$tmp/ref_slow.db" --jobs 2 >/dev/null 2>&1
-"$JS" run "$tmp/slow.json" --db "$tmp/int.db" --jobs 2 >/dev/null 2>&1 &
+"$JS" run "$tmp/slow.json" --db "$tmp/int.db" --jobs 2 >/dev/null 2>"$tmp/int.err" &
 pid=$!
-sleep 1.5
+finished_sql="select key || ' ' || attempts || ' ' || finished_at from runs where status in ('ok','infeasible','failed') order by key"
+for _ in $(seq 600); do  # up to 60 s
+  n_done=$(sqlite3 "$tmp/int.db" "select count(*) from runs where status in ('ok','infeasible','failed')" 2>/dev/null)
+  n_running=$(sqlite3 "$tmp/int.db" "select count(*) from runs where status = 'running'" 2>/dev/null)
+  [ "${n_done:-0}" -ge 1 ] && [ "${n_running:-0}" -ge 1 ] && break
+  sleep 0.1
+done
 kill -INT "$pid"
 wait "$pid"; rc=$?
 check "SIGINT exits 130" "[ $rc -eq 130 ]"
+check "SIGINT says what it kept" "grep -q 'interrupted: finished runs are kept, in-flight runs returned to pending' '$tmp/int.err'"
+check "SIGINT came with a run finished and a run in flight (done ${n_done:-0}, running ${n_running:-0})" \
+      "[ ${n_done:-0} -ge 1 ] && [ ${n_running:-0} -ge 1 ]"
 check "SIGINT leaves nothing running" "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status = 'running'\") -eq 0 ]"
+check "SIGINT returned the in-flight runs to pending" "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status = 'pending'\") -ge 1 ]"
+check "SIGINT kept every finished run with its result" \
+      "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs r join results s on s.run_key = r.key where r.status in ('ok','infeasible')\") -eq \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status in ('ok','infeasible')\") ] && [ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status in ('ok','infeasible','failed')\") -ge ${n_done:-1} ]"
+kept=$(sqlite3 "$tmp/int.db" "$finished_sql")
 "$JS" run "$tmp/slow.json" --db "$tmp/int.db" --jobs 2 >/dev/null 2>&1
 check "after SIGINT, a rerun completes with the same results" "[ \"\$(rows '$tmp/int.db')\" = \"\$(rows '$tmp/ref_slow.db')\" ] && [ \$(sqlite3 '$tmp/int.db' 'select count(*) from results') -eq 6 ]"
+check "the rerun did not redo the runs finished before SIGINT" \
+      "[ -z \"\$(comm -23 <(echo \"\$kept\") <(sqlite3 '$tmp/int.db' \"\$finished_sql\"))\" ]"
 
 # Two processes on one database share the work.
 "$JS" run "$SWEEP" --db "$tmp/two.db" --jobs 1 >"$tmp/a.out" 2>"$tmp/a.err" &
