@@ -77,6 +77,9 @@ add_test(NAME readme_keys_test
 add_test(NAME moved_binary_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/moved_binary_test.sh $<TARGET_FILE:jumpsweep>
                  ${CMAKE_SOURCE_DIR})
+add_test(NAME hostile_input_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input_test.sh $<TARGET_FILE:jumpsweep>)
+set_tests_properties(hostile_input_test PROPERTIES TIMEOUT 600)
 add_test(NAME kill_soak_test
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill_soak.sh $<TARGET_FILE:jumpsweep> --runs 30 --kills 5 --cross-seed)
 set_tests_properties(kill_soak_test PROPERTIES TIMEOUT 300)
