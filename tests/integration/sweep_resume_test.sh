@@ -52,6 +52,7 @@ for _ in $(seq 600); do  # up to 60 s
   [ "${n_done:-0}" -ge 1 ] && [ "${n_running:-0}" -ge 1 ] && break
   sleep 0.1
 done
+in_flight=$(sqlite3 "$tmp/int.db" "select group_concat(quote(key)) from runs where status = 'running'" 2>/dev/null)
 kill -INT "$pid"
 wait "$pid"; rc=$?
 check "SIGINT exits 130" "[ $rc -eq 130 ]"
@@ -59,7 +60,8 @@ check "SIGINT says what it kept" "grep -q 'interrupted: finished runs are kept, 
 check "SIGINT came with a run finished and a run in flight (done ${n_done:-0}, running ${n_running:-0})" \
       "[ ${n_done:-0} -ge 1 ] && [ ${n_running:-0} -ge 1 ]"
 check "SIGINT leaves nothing running" "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status = 'running'\") -eq 0 ]"
-check "SIGINT returned the in-flight runs to pending" "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status = 'pending'\") -ge 1 ]"
+check "SIGINT returned the runs in flight to pending (or they finished)" \
+      "[ -n \"$in_flight\" ] && [ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where key in (${in_flight:-''}) and status = 'pending'\") -ge 1 ] && [ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where key in (${in_flight:-''}) and status not in ('pending','ok','infeasible','failed')\") -eq 0 ]"
 check "SIGINT kept every finished run with its result" \
       "[ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs r join results s on s.run_key = r.key where r.status in ('ok','infeasible')\") -eq \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status in ('ok','infeasible')\") ] && [ \$(sqlite3 '$tmp/int.db' \"select count(*) from runs where status in ('ok','infeasible','failed')\") -ge ${n_done:-1} ]"
 kept=$(sqlite3 "$tmp/int.db" "$finished_sql")
