@@ -75,3 +75,12 @@ jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 add_test(NAME readme_keys_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_keys_test.sh $<TARGET_FILE:jumpsweep>)
+add_test(NAME moved_binary_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/moved_binary_test.sh $<TARGET_FILE:jumpsweep>
+                 ${CMAKE_SOURCE_DIR})
+add_test(NAME hostile_input_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input_test.sh $<TARGET_FILE:jumpsweep>)
+set_tests_properties(hostile_input_test PROPERTIES TIMEOUT 600)
+add_test(NAME kill_soak_test
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill_soak.sh $<TARGET_FILE:jumpsweep> --runs 30 --kills 5 --cross-seed)
+set_tests_properties(kill_soak_test PROPERTIES TIMEOUT 300)
