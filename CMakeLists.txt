@@ -20,6 +20,20 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
+# libFuzzer harnesses (tests/fuzz/, scripts/fuzz.sh): clang only, in a build
+# directory of their own, every target instrumented for coverage and built
+# with AddressSanitizer and UndefinedBehaviorSanitizer. Build the fuzz_*
+# targets there (they need only js_sweep and js_store), not `all`.
+option(JUMPSWEEP_FUZZ "Build the libFuzzer harnesses (clang; see scripts/fuzz.sh)" OFF)
+if(JUMPSWEEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "JUMPSWEEP_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # One target per concept folder under engine/.
 add_library(js_common engine/common/host.cpp)
 target_include_directories(js_common PUBLIC ${CMAKE_SOURCE_DIR})
@@ -106,4 +120,7 @@ option(JUMPSWEEP_BUILD_TESTS "Build the doctest suites" ON)
 if(JUMPSWEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(JUMPSWEEP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -286,7 +286,7 @@ void Expand(const std::string& file, const Element& base, const std::vector<Axis
 }
 
 void LoadFile(const std::string& path, const std::string& origin, Context* ctx, std::string* name,
-              std::string* title);
+              std::string* title, const std::string* text = nullptr);
 
 // include: paths relative to `file`'s folder, loaded recursively.
 void ReadIncludes(const OJson& include, const std::string& file, Context* ctx) {
@@ -308,9 +308,10 @@ void ReadIncludes(const OJson& include, const std::string& file, Context* ctx) {
 }
 
 // Loads one sweep file and its includes into ctx. `origin` is blamed when the
-// file cannot be read or closes an include cycle.
+// file cannot be read or closes an include cycle. `text`, when given, is the
+// file's content (nothing is read from `path` itself).
 void LoadFile(const std::string& path, const std::string& origin, Context* ctx, std::string* name,
-              std::string* title) {
+              std::string* title, const std::string* text) {
   // Cycle detection on the canonical path.
   std::error_code ec;
   fs::path id = fs::weakly_canonical(path, ec);
@@ -329,25 +330,34 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
                          path + "'");
     return;
   }
-  // Regular files only: a FIFO would block forever, a device never end.
-  if (!fs::is_regular_file(path, ec)) {
-    ctx->Add(origin, fs::exists(path, ec) ? "sweep file '" + path + "' is not a regular file"
-                                          : "cannot read sweep file '" + path + "'");
-    return;
-  }
-  if (fs::file_size(path, ec) > kMaxSweepFileBytes) {
+  std::string read;
+  if (!text) {
+    // Regular files only: a FIFO would block forever, a device never end.
+    if (!fs::is_regular_file(path, ec)) {
+      ctx->Add(origin, fs::exists(path, ec) ? "sweep file '" + path + "' is not a regular file"
+                                            : "cannot read sweep file '" + path + "'");
+      return;
+    }
+    if (fs::file_size(path, ec) > kMaxSweepFileBytes) {
+      ctx->Add(origin, "sweep file '" + path + "' is larger than " +
+                           std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
+      return;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      ctx->Add(origin, "cannot read sweep file '" + path + "'");
+      return;
+    }
+    std::stringstream content;
+    content << in.rdbuf();
+    read = content.str();
+    text = &read;
+  } else if (text->size() > kMaxSweepFileBytes) {
     ctx->Add(origin, "sweep file '" + path + "' is larger than " +
                          std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
     return;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ctx->Add(origin, "cannot read sweep file '" + path + "'");
-    return;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::optional<OJson> parsed = ParseStrictJson(text.str(), path, &ctx->issues);
+  const std::optional<OJson> parsed = ParseStrictJson(*text, path, &ctx->issues);
   if (!parsed) return;
   const OJson& doc = *parsed;
   if (!doc.is_object()) {
@@ -453,12 +463,14 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
 
 }  // namespace
 
-Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
+namespace {
+
+Sweep Load(const std::string& path, const std::string* text, const SweepOptions& opts) {
   Context ctx;
   ctx.opts = opts;
   Sweep sweep;
   sweep.path = path;
-  LoadFile(path, path, &ctx, &sweep.name, &sweep.title);
+  LoadFile(path, path, &ctx, &sweep.name, &sweep.title, text);
   // The limit also holds for the union of the included files.
   if (!ctx.size_reported && !opts.allow_large && ctx.runs.size() > opts.max_runs) {
     ctx.Add(path, "has " + std::to_string(ctx.runs.size()) +
@@ -469,6 +481,16 @@ Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
   sweep.runs = std::move(ctx.runs);
   sweep.expanded_count = ctx.expanded;
   return sweep;
+}
+
+}  // namespace
+
+Sweep LoadSweep(const std::string& path, const SweepOptions& opts) {
+  return Load(path, nullptr, opts);
+}
+
+Sweep ParseSweep(const std::string& text, const std::string& path, const SweepOptions& opts) {
+  return Load(path, &text, opts);
 }
 
 }  // namespace jumpsweep

@@ -53,4 +53,8 @@ struct Sweep {
 // "sweeps/table4.json: grid.spring.stiffness[2]: out of range: -5 (...)".
 Sweep LoadSweep(const std::string& path, const SweepOptions& opts = {});
 
+// The same for the text of the file at `path`, already in memory: `path`
+// names it in messages and anchors its includes (read from disk as usual).
+Sweep ParseSweep(const std::string& text, const std::string& path, const SweepOptions& opts = {});
+
 }  // namespace jumpsweep
