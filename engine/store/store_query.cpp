@@ -234,8 +234,17 @@ Table Store::Query(const std::string& sweep, const std::vector<std::string>& whe
     sql += " JOIN sweep_runs AS sr ON sr.run_key = q.key AND sr.sweep_name = ?";
     params.push_back(sweep);
   }
+  // SQLite fails a statement whose LIKE pattern is longer than this (an
+  // error of the database, exit 4): it is the user's filter (exit 2).
+  const int max_pattern = sqlite3_limit(db_.handle(), SQLITE_LIMIT_LIKE_PATTERN_LENGTH, -1);
   for (size_t i = 0; i < where.size(); ++i) {
     const Filter f = ParseFilter(where[i]);
+    const auto* text = std::get_if<std::string>(&f.value);
+    if (f.op == "LIKE" && text && text->size() > static_cast<size_t>(max_pattern)) {
+      throw QueryError("bad filter on '" + f.column + "': a ~ pattern of " +
+                       std::to_string(text->size()) + " bytes, more than SQLite's limit of " +
+                       std::to_string(max_pattern));
+    }
     sql += (i ? " AND " : " WHERE ") + cols.Expr(f.column) + " " + f.op + " ?";
     params.push_back(f.value);
   }

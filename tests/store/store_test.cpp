@@ -439,6 +439,12 @@ TEST_CASE("query: filters, columns, run keys, injection attempts") {
   CHECK_THROWS_AS(s.Query("q", {"=3"}), QueryError);
   CHECK_THROWS_AS(s.Query("q", {}, {"key"}, "1; DROP TABLE runs"), QueryError);
   CHECK_THROWS_AS(s.Query("nosweep", {}), QueryError);
+  // A LIKE pattern over SQLite's limit (50000 bytes) is bad input, not a
+  // database error (found by tests/fuzz/query_fuzz.cpp).
+  CHECK(s.Query("q", {"robot~" + std::string(50000, '%')}).rows.size() == 3);
+  CHECK_THROWS_AS(s.Query("q", {"robot~" + std::string(50001, 'a')}), QueryError);
+  CHECK(ErrorOf([&] { s.Query("q", {"robot~" + std::string(50001, 'a')}); })
+            .find("more than SQLite's limit of 50000") != std::string::npos);
   CHECK(Count(s, "SELECT count(*) FROM runs") == 4);
 
   // The allowlist is v_results' columns plus key.
