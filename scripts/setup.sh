@@ -12,6 +12,7 @@ PACKAGES=(
   libmujoco-dev                     # jumpsweep validate: the replay in MuJoCo
   /usr/bin/python3 python3-matplotlib python3-numpy   # figures
   chromium chromium-driver python3-selenium           # test-only: the HTML report in a headless browser
+  clang-14 libclang-rt-14-dev                         # test-only: the libFuzzer harnesses (scripts/fuzz.sh)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
