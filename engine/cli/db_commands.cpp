@@ -5,7 +5,7 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
-#include "engine/sched/scheduler.h"  // HostName
+#include "engine/common/host.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
 
@@ -87,7 +87,7 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     cmd->callback([=] {
       *run = [=] {
         store::Store s = OpenExisting(*db);
-        for (const auto& st : s.Summary(*sweep, sched::HostName())) {
+        for (const auto& st : s.Summary(*sweep, HostName())) {
           std::cout << "sweep " << (st.name.empty() ? "(none)" : st.name)
                     << (st.title.empty() ? "" : ": " + st.title) << "\n  " << st.total << " runs:";
           for (const auto& [k, n] : st.counts) std::cout << " " << k << " " << n;

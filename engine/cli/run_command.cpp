@@ -151,7 +151,7 @@ int RunRun(const RunArgs& args) {
             << rep.infeasible << ", failed " << rep.failed << " (this process)\n";
   // Runs this process could not claim: the sweep is not finished. Say who
   // holds them, and exit non-zero.
-  const std::vector<store::Lease> left = db.UnfinishedRuns(keys, sched::HostName());
+  const std::vector<store::Lease> left = db.UnfinishedRuns(keys, HostName());
   if (!left.empty()) {
     std::map<std::string, int> by_holder;
     const double now = store::NowUnix();
