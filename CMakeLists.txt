@@ -27,7 +27,8 @@ add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 option(JUMPSWEEP_FUZZ "Build the libFuzzer harnesses (clang; see scripts/fuzz.sh)" OFF)
 if(JUMPSWEEP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "JUMPSWEEP_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+    message(FATAL_ERROR
+            "JUMPSWEEP_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)

@@ -29,7 +29,8 @@ if [ -z "$CXX_FUZZ" ]; then
 fi
 echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }' \
   >"$probe/p.cpp"
-if ! "$CXX_FUZZ" -fsanitize=fuzzer,address,undefined "$probe/p.cpp" -o "$probe/p" 2>"$probe/err"; then
+if ! "$CXX_FUZZ" -fsanitize=fuzzer,address,undefined "$probe/p.cpp" -o "$probe/p" \
+  2>"$probe/err"; then
   echo "fuzz: skipped: $CXX_FUZZ cannot link libFuzzer (apt-get install libclang-rt-14-dev)"
   sed 's/^/  /' "$probe/err" | head -5
   exit 77
@@ -75,7 +76,10 @@ for h in $HARNESSES; do
   if [ "$PARALLEL" -gt 1 ]; then
     run_one "$h" &
     pids+=($!)
-    if [ ${#pids[@]} -ge "$PARALLEL" ]; then wait "${pids[0]}" || status=1; pids=("${pids[@]:1}"); fi
+    if [ ${#pids[@]} -ge "$PARALLEL" ]; then
+      wait "${pids[0]}" || status=1
+      pids=("${pids[@]:1}")
+    fi
   else
     run_one "$h" || status=1
   fi

@@ -139,8 +139,9 @@ void CheckSqlText(const Fixture& fx, const std::string& sql) {
                      part.find_first_not_of("0123456789", 1) == std::string::npos;
         FUZZ_CHECK(alias || fx.columns.count(part), "quoted identifier \"" + part + "\" in " + sql);
       } else {
-        bool key = part.size() > 4 && part.compare(0, 3, "$.\"") == 0 && part.back() == '"' &&
-                   std::find(keys.begin(), keys.end(), part.substr(3, part.size() - 4)) != keys.end();
+        bool key =
+            part.size() > 4 && part.compare(0, 3, "$.\"") == 0 && part.back() == '"' &&
+            std::find(keys.begin(), keys.end(), part.substr(3, part.size() - 4)) != keys.end();
         FUZZ_CHECK(key, "string literal '" + part + "' in " + sql);
       }
       i = end;
@@ -191,7 +192,8 @@ void Check(Fixture* fx, const std::string& text) {
   Table ignored;
   Traced again;
   FUZZ_CHECK(RunQuery(fx, marked, &ignored, &again), "refused once its values changed");
-  FUZZ_CHECK(again.sql == traced.sql, "the SQL depends on a value:\n" + traced.sql + "\n" + again.sql);
+  FUZZ_CHECK(again.sql == traced.sql,
+             "the SQL depends on a value:\n" + traced.sql + "\n" + again.sql);
 }
 
 }  // namespace

@@ -133,9 +133,10 @@ void Check(const Fixture& fx, const std::string& text) {
     FUZZ_CHECK(!HasNegativeZero(run.canonical), "-0 in " + run.canonical.dump());
     if (i < 4) {  // the fixed point, on a few runs (each costs a resolve)
       const jumpsweep::RunSpec again = jumpsweep::ResolveRunSpec(run.canonical);
-      FUZZ_CHECK(jumpsweep::RunKey(again) == run.key, "canonical JSON resolves to another run: " +
-                                                          run.canonical.dump());
-      FUZZ_CHECK(jumpsweep::CanonicalJson(again) == run.canonical, "canonical JSON not a fixed point");
+      FUZZ_CHECK(jumpsweep::RunKey(again) == run.key,
+                 "canonical JSON resolves to another run: " + run.canonical.dump());
+      FUZZ_CHECK(jumpsweep::CanonicalJson(again) == run.canonical,
+                 "canonical JSON not a fixed point");
     }
   }
 
