@@ -6,7 +6,6 @@
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/common/host.h"
-#include "engine/sched/scheduler.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
 

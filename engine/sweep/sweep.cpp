@@ -375,6 +375,11 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
   } record_runs{ctx, id, expanded_before};
   std::string text;
   if (given_text) {
+    if (given_text->size() > kMaxSweepFileBytes) {
+      ctx->Add(origin, "sweep file '" + path + "' is larger than " +
+                           std::to_string(kMaxSweepFileBytes >> 20) + " MiB");
+      return;
+    }
     text = *given_text;
   } else {
     // Regular files only: a FIFO would block forever, a device never end.
