@@ -43,10 +43,15 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     search::MotionScore score;
     std::vector<double> design;  // co-design: where the replay sits
   };
+  // Where a donor's winner sits: at the design it was judged with (a
+  // co-design donor's winner design, else its own fixed design), clamped
+  // into this run's bounds.
   const auto donor_design = [&](const store::Winner* d) {
     if (spec.design.empty()) return std::vector<double>{};
     const auto it = specs.find(d->key);
-    return it == specs.end() ? NominalDesign(spec) : DesignOfDonor(spec, *it->second);
+    if (it == specs.end()) return NominalDesign(spec);
+    const RunSpec& donor = *it->second;
+    return DesignOfDonor(spec, d->design.empty() ? donor : ApplyDesignValues(donor, d->design));
   };
   std::vector<Replay> feasible;
   for (const store::Winner* d : donors) {
@@ -91,6 +96,7 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     rec.donor_key = rows[best].donor_key;
     rec.after.performance = rows[best].performance;
     rec.after.free_points = rows[best].free_points;
+    rec.after.design = rows[best].design;
     rec.after.status = RunStatus::kOk;
     RunResult& r = rec.result;
     r.status = RunStatus::kOk;

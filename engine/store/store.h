@@ -41,6 +41,9 @@ struct Winner {
   RunStatus status = RunStatus::kPending;
   std::optional<double> performance;  // its value; nullopt: no feasible motion
   std::vector<double> free_points;    // empty: none
+  // Co-design: the design values the winner was judged with (empty: the
+  // run has no design keys).
+  std::vector<std::pair<std::string, double>> design;
 };
 
 // One run's outcome of one cross-seeding pass (a cross_seed row).

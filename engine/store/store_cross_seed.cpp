@@ -12,6 +12,14 @@ std::vector<double> PointsOf(const std::string& text) {
   return nlohmann::json::parse(text).get<std::vector<double>>();
 }
 
+std::vector<std::pair<std::string, double>> DesignOf(const std::string& text) {
+  std::vector<std::pair<std::string, double>> d;
+  if (text.empty()) return d;
+  const nlohmann::json j = nlohmann::json::parse(text);  // items() must not outlive it
+  for (const auto& [name, value] : j.items()) d.emplace_back(name, value.get<double>());
+  return d;
+}
+
 std::optional<double> PerformanceOf(const Statement& st, int col) {
   if (st.IsNull(col)) return std::nullopt;
   return st.ColumnDouble(col);
@@ -28,12 +36,14 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
             "  CASE WHEN c.run_key IS NOT NULL THEN c.before_performance_m "
             "       WHEN r.status = 'ok' THEN s.performance_m END, "
             "  CASE WHEN c.run_key IS NOT NULL THEN c.before_free_points_json "
-            "       ELSE s.free_points_json END "
+            "       ELSE s.free_points_json END, "
+            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_design_json ELSE s.design_json END "
             "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
             "LEFT JOIN results AS s ON s.run_key = r.key "
             "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = 1 "
             "WHERE m.sweep_name = ? ORDER BY m.position"
-          : "SELECT r.key, r.status, c.after_performance_m, c.after_free_points_json "
+          : "SELECT r.key, r.status, c.after_performance_m, c.after_free_points_json, "
+            "  c.after_design_json "
             "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
             "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = ? "
             "WHERE m.sweep_name = ? ORDER BY m.position";
@@ -50,6 +60,7 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
     w.status = StatusOf(st.ColumnText(1));
     w.performance = PerformanceOf(st, 2);
     w.free_points = PointsOf(st.ColumnText(3));
+    w.design = DesignOf(st.IsNull(4) ? "" : st.ColumnText(4));
     out.push_back(std::move(w));
   }
   return out;

@@ -181,8 +181,9 @@ void Store::WriteCrossSeed(const CrossSeedRecord& c) {
   Statement st(db_,
                "INSERT OR REPLACE INTO cross_seed (sweep_name, run_key, pass, before_performance_m, "
                "before_free_points_json, after_performance_m, after_free_points_json, improved, "
-               "donor_key, replays, feasible_replays, polished, wall_time_s, finished_at) "
-               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+               "donor_key, replays, feasible_replays, polished, wall_time_s, finished_at, "
+               "before_design_json, after_design_json) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   st.Bind(1, c.sweep).Bind(2, c.run_key).Bind(3, c.pass);
   auto perf = [&](int i, const std::optional<double>& v) {
     if (v) st.Bind(i, *v); else st.BindNull(i);
@@ -193,7 +194,9 @@ void Store::WriteCrossSeed(const CrossSeedRecord& c) {
   st.Bind(7, nlohmann::json(c.after.free_points).dump());
   st.Bind(8, c.improved ? 1 : 0).BindTextOrNull(9, c.donor_key);
   st.Bind(10, c.replays).Bind(11, c.feasible_replays).Bind(12, c.polished);
-  st.Bind(13, c.wall_time_s).Bind(14, now).Run();
+  st.Bind(13, c.wall_time_s).Bind(14, now);
+  st.BindTextOrNull(15, c.before.design.empty() ? "" : DesignJson(c.before.design).dump());
+  st.BindTextOrNull(16, c.after.design.empty() ? "" : DesignJson(c.after.design).dump()).Run();
   tx.Commit();
 }
 

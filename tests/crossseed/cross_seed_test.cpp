@@ -161,6 +161,7 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   cases.push_back({{"robot", "biarticular"},
                    {"design", {{"spring.stiffness", {1000, 20000}}, {"spring.activation_angle_deg", {-120, -60}}}}});
   const int conventional = 9, codesign = 10;
+
   std::vector<SweepRun> runs;
   for (auto keys : cases) {
     for (auto& [k, v] : base.items()) {
@@ -213,4 +214,49 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   const search::MotionScore s = search::ScoreMotion(search::ScoreContext(replay), w[codesign].free_points);
   CHECK(s.feasible);
   CHECK(s.performance == doctest::Approx(std::get<double>(row.rows[0][1])).epsilon(1e-12));
+}
+
+// A co-design run's winner is a motion at a design: another co-design run
+// replays it at that design (the cross_seed rows carry it from pass to
+// pass), not at the donor's nominal design. Two mass co-design runs that
+// differ only in their seed end with the same value and the same masses.
+TEST_CASE("co-design donors are replayed at their winning design") {
+  TempDir dir;
+  std::vector<SweepRun> runs;
+  for (int seed : {0, 1}) {
+    SweepRun r;
+    r.spec = ResolveRunSpec({{"robot", "conventional"}, {"seed", seed}, {"search.evaluations", 600},
+                             {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20},
+                             {"design", {{"masses", {0.2, 3.0}}}}});
+    r.canonical = CanonicalJson(r.spec);
+    r.key = RunKey(r.spec);
+    runs.push_back(r);
+  }
+  store::Store db = store::Store::Open(dir.File("m.db"));
+  store::RunList list;
+  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
+  db.RegisterSweep("masses", "", "", list);
+  sched::SchedulerOptions sopt;
+  sopt.jobs = 2;
+  sched::RunAll(db, runs, sopt, nullptr);
+  const std::vector<store::Winner> w0 = db.FrozenWinners("masses", 0);
+  REQUIRE(w0[0].performance);
+  REQUIRE(w0[1].performance);
+  REQUIRE(w0[0].design.size() == 4);
+  // The seeds' own searches differ (else this test shows nothing).
+  REQUIRE(std::abs(*w0[0].performance - *w0[1].performance) > 1e-3);
+  crossseed::CrossSeedOptions opt;
+  opt.jobs = 2, opt.host = "test", opt.pid = 1;
+  const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "masses", runs, opt, nullptr);
+  REQUIRE(rep.converged);
+  const std::vector<store::Winner> w = db.FrozenWinners("masses", rep.passes);
+  MESSAGE("seeds " << *w0[0].performance << ", " << *w0[1].performance << " m; cross-seeded "
+                   << *w[0].performance << ", " << *w[1].performance << " m");
+  CHECK(*w[0].performance == doctest::Approx(*w[1].performance).epsilon(1e-6));
+  REQUIRE(w[0].design.size() == 4);
+  REQUIRE(w[1].design.size() == 4);
+  for (int i = 0; i < 4; ++i) {
+    CAPTURE(w[0].design[i].first);
+    CHECK(w[0].design[i].second == doctest::Approx(w[1].design[i].second).epsilon(1e-9));
+  }
 }
