@@ -1,6 +1,7 @@
 #include "engine/spec/design.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/common/check.h"
 
@@ -30,10 +31,31 @@ double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
 }
 
 std::vector<double> DesignOfDonor(const RunSpec& spec, const RunSpec& donor) {
+  const std::vector<DesignCoordinate> coords = DesignCoordinates(spec);
   std::vector<double> v;
-  for (const DesignCoordinate& c : DesignCoordinates(spec)) {
-    v.push_back(std::clamp(DesignCoordinateValue(donor, c.name), c.lo, c.hi));
+  for (const DesignCoordinate& c : coords) v.push_back(DesignCoordinateValue(donor, c.name));
+  // The mass weights w_i give m_i = M w_i / sum(w), so any c m_i (c > 0)
+  // realizes the donor's masses m_i exactly (same total). Pick c in
+  // [lo / min m, hi / max m], nearest 1, when that range is not empty: a
+  // realized mass may lie outside [lo, hi] (a trunk of 3.69 kg from weights
+  // in [0.2, 3]) and clamping it would replay the motion at other masses.
+  std::vector<size_t> mass;
+  for (size_t i = 0; i < coords.size(); ++i) {
+    if (coords[i].name.rfind("masses.", 0) == 0) mass.push_back(i);
   }
+  if (!mass.empty()) {
+    double c_lo = 0, c_hi = INFINITY;
+    for (size_t i : mass) {
+      if (!(v[i] > 0)) c_hi = -1;  // no scale realizes a zero mass
+      else c_lo = std::max(c_lo, coords[i].lo / v[i]), c_hi = std::min(c_hi, coords[i].hi / v[i]);
+    }
+    // A winner on the bounds' edge gives c_lo = c_hi up to round-off.
+    if (c_lo <= c_hi * (1 + 1e-12)) {
+      const double c = std::clamp(1.0, std::min(c_lo, c_hi), c_hi);
+      for (size_t i : mass) v[i] *= c;
+    }
+  }
+  for (size_t i = 0; i < coords.size(); ++i) v[i] = std::clamp(v[i], coords[i].lo, coords[i].hi);
   return v;
 }
 

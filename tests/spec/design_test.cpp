@@ -96,6 +96,23 @@ TEST_CASE("a donor's design, clamped into the run's bounds, is where its winner 
   CHECK(RunKey(d) == RunKey(inside));  // exactly the donor's own run
 }
 
+TEST_CASE("a donor's masses outside the weight bounds are still replayed exactly") {
+  const RunSpec s = ResolveRunSpec({{"design", {{"masses", {0.2, 3.0}}}}});
+  // A co-design winner's realized masses (trunk 3.69 kg > 3.0, from weights
+  // in [0.2, 3.0]): the replay weights are a scale of them, not a clamp.
+  const RunSpec winner = DesignedSpec(s, {3.0, 0.2, 0.2, 0.2});
+  REQUIRE(winner.masses.trunk_kg > 3.0);
+  const RunSpec replay = DesignedSpec(s, DesignOfDonor(s, winner));
+  CHECK(replay.masses.trunk_kg == doctest::Approx(winner.masses.trunk_kg).epsilon(1e-12));
+  CHECK(replay.masses.thigh_kg == doctest::Approx(winner.masses.thigh_kg).epsilon(1e-12));
+  CHECK(replay.masses.calf_kg == doctest::Approx(winner.masses.calf_kg).epsilon(1e-12));
+  CHECK(replay.masses.foot_kg == doctest::Approx(winner.masses.foot_kg).epsilon(1e-12));
+  for (double w : DesignOfDonor(s, winner)) {
+    CHECK(w >= 0.2);
+    CHECK(w <= 3.0);
+  }
+}
+
 TEST_CASE("stored (realized) design values reproduce the designed run exactly") {
   const RunSpec s = ResolveRunSpec({{"design", {{"masses", {0.2, 3.0}}, {"spring.stiffness", {0, 50000}}}}});
   // Weights whose normalized trunk mass leaves [0.2, 3.0]: the realized
