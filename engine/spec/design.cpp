@@ -15,6 +15,24 @@ double* LinkMass(MassSet* m, int link) {
   return links[link];
 }
 
+// Sets spring design coordinate `name` to v (its unit; the activation angle
+// in deg and, derived, rad). False when `name` is not a spring coordinate.
+bool SetSpringCoordinate(RunSpec* s, const std::string& name, double v) {
+  if (name == "spring.stiffness") {
+    s->spring.stiffness_N_per_m = v;
+  } else if (name == "spring.activation_angle_deg") {
+    s->activation_angle_deg = v;
+    s->spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
+  } else if (name == "spring.r_knee") {
+    s->spring.r_knee_m = v;
+  } else if (name == "spring.r_ankle") {
+    s->spring.r_ankle_m = v;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
@@ -96,16 +114,7 @@ RunSpec DesignedSpec(const RunSpec& spec, const std::vector<double>& values) {
   for (size_t i = 0; i < coords.size(); ++i) {
     const double v = std::clamp(values[i], coords[i].lo, coords[i].hi);
     const std::string& n = coords[i].name;
-    if (n == "spring.stiffness") {
-      s.spring.stiffness_N_per_m = v;
-    } else if (n == "spring.activation_angle_deg") {
-      s.activation_angle_deg = v;
-      s.spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
-    } else if (n == "spring.r_knee") {
-      s.spring.r_knee_m = v;
-    } else if (n == "spring.r_ankle") {
-      s.spring.r_ankle_m = v;
-    } else {
+    if (!SetSpringCoordinate(&s, n, v)) {
       for (int l = 0; l < 4; ++l) {
         if (n == std::string("masses.") + kLinks[l]) *LinkMass(&w, l) = v, masses = true;
       }
@@ -127,16 +136,7 @@ RunSpec ApplyDesignValues(const RunSpec& spec,
   RunSpec s = spec;
   s.design.clear();
   for (const auto& [n, v] : values) {
-    if (n == "spring.stiffness") {
-      s.spring.stiffness_N_per_m = v;
-    } else if (n == "spring.activation_angle_deg") {
-      s.activation_angle_deg = v;
-      s.spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
-    } else if (n == "spring.r_knee") {
-      s.spring.r_knee_m = v;
-    } else if (n == "spring.r_ankle") {
-      s.spring.r_ankle_m = v;
-    } else {
+    if (!SetSpringCoordinate(&s, n, v)) {
       bool known = false;
       for (int l = 0; l < 4; ++l) {
         if (n == std::string("masses.") + kLinks[l]) *LinkMass(&s.masses, l) = v, known = true;

@@ -1,5 +1,7 @@
 #include "engine/spec/robust.h"
 
+#include "engine/spec/design.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -27,32 +29,31 @@ std::vector<std::pair<std::string, RunSpec>> RobustnessScenarios(const RunSpec& 
     name << "friction=" << mu;
     out.emplace_back(name.str(), s);
   }
-  // Each link's mass on its own (MakeRobotModel scales its inertia with it).
-  const std::pair<const char*, double MassSet::*> links[] = {{"trunk", &MassSet::trunk_kg},
-                                                             {"thigh", &MassSet::thigh_kg},
-                                                             {"calf", &MassSet::calf_kg},
-                                                             {"foot", &MassSet::foot_kg}};
-  for (const auto& [name, member] : links) {
+  // One coordinate changed, through the design keys' own setter (a link's
+  // mass: MakeRobotModel scales its inertia with it; the activation angle:
+  // deg and rad together).
+  const auto set = [&](const std::string& coordinate, double value) {
+    return ApplyDesignValues(base, {{coordinate, value}});
+  };
+  const auto value = [&](const std::string& coordinate) { return DesignCoordinateValue(base, coordinate); };
+  for (const char* link : {"trunk", "thigh", "calf", "foot"}) {
     for (double sign : {+1.0, -1.0}) {
-      RunSpec s = base;
-      s.masses_name.clear();
-      s.masses.*member *= 1 + sign * rs.mass_fraction;
-      out.emplace_back(std::string("mass.") + name + Percent(sign * rs.mass_fraction), s);
+      out.emplace_back(std::string("mass.") + link + Percent(sign * rs.mass_fraction),
+                       set(std::string("masses.") + link,
+                           value(std::string("masses.") + link) * (1 + sign * rs.mass_fraction)));
     }
   }
   if (spec.robot != Variant::kConventional) {
     for (double sign : {+1.0, -1.0}) {
-      RunSpec s = base;
-      s.spring.stiffness_N_per_m *= 1 + sign * rs.stiffness_fraction;
-      out.emplace_back("stiffness" + Percent(sign * rs.stiffness_fraction), s);
+      out.emplace_back("stiffness" + Percent(sign * rs.stiffness_fraction),
+                       set("spring.stiffness",
+                           value("spring.stiffness") * (1 + sign * rs.stiffness_fraction)));
     }
     for (double sign : {+1.0, -1.0}) {
-      RunSpec s = base;
-      s.activation_angle_deg += sign * rs.activation_angle_deg;
-      s.spring.activation_angle_rad = s.activation_angle_deg * M_PI / 180.0;
       std::ostringstream name;
       name << "activation" << (sign > 0 ? "+" : "-") << rs.activation_angle_deg << "deg";
-      out.emplace_back(name.str(), s);
+      out.emplace_back(name.str(), set("spring.activation_angle_deg",
+                                       value("spring.activation_angle_deg") + sign * rs.activation_angle_deg));
     }
   }
   return out;
