@@ -9,10 +9,14 @@
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
 #include "engine/search/motion_score.h"
+#include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
+using jumpsweep::testing::MakeRun;
+using jumpsweep::testing::RegisterAndRun;
 using jumpsweep::testing::TempDir;
+using jumpsweep::testing::TestCrossSeedOptions;
 
 namespace {
 
@@ -30,11 +34,7 @@ std::vector<SweepRun> SmallSweep() {
   std::vector<SweepRun> runs;
   for (auto keys : cases) {
     for (auto& [k, v] : base.items()) keys[k] = v;
-    SweepRun r;
-    r.spec = ResolveRunSpec(keys);
-    r.canonical = CanonicalJson(r.spec);
-    r.key = RunKey(r.spec);
-    runs.push_back(r);
+    runs.push_back(MakeRun(keys));
   }
   return runs;
 }
@@ -80,12 +80,7 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   TempDir dir;
   const auto runs = SmallSweep();
   store::Store db = store::Store::Open(dir.File("x.db"));
-  store::RunList list;
-  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep("small", "", "", list);
-  sched::SchedulerOptions sopt;
-  sopt.jobs = 2;
-  sched::RunAll(db, runs, sopt, nullptr);
+  RegisterAndRun(db, "small", runs);
 
   const auto before = db.FrozenWinners("small", 0);
   int beaten_before = 0;
@@ -93,10 +88,7 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   MESSAGE("before cross-seeding: " << beaten_before << " of " << runs.size()
                                    << " runs beaten by a replay, worst by " << gap_before << " m");
 
-  crossseed::CrossSeedOptions opt;
-  opt.jobs = 2;
-  opt.host = "test";
-  opt.pid = 1;
+  const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "small", runs, opt, nullptr);
   CHECK(rep.skipped.empty());
   CHECK(rep.converged);
@@ -167,23 +159,13 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
     for (auto& [k, v] : base.items()) {
       if (!keys.contains(k)) keys[k] = v;
     }
-    SweepRun r;
-    r.spec = ResolveRunSpec(keys);
-    r.canonical = CanonicalJson(r.spec);
-    r.key = RunKey(r.spec);
-    runs.push_back(r);
+    runs.push_back(MakeRun(keys));
   }
   // One group: the design does not split it.
   CHECK(crossseed::GroupKey(runs[codesign].canonical) == crossseed::GroupKey(runs[0].canonical));
   store::Store db = store::Store::Open(dir.File("d.db"));
-  store::RunList list;
-  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep("codesign", "", "", list);
-  sched::SchedulerOptions sopt;
-  sopt.jobs = 2;
-  sched::RunAll(db, runs, sopt, nullptr);
-  crossseed::CrossSeedOptions opt;
-  opt.jobs = 2, opt.host = "test", opt.pid = 1;
+  RegisterAndRun(db, "codesign", runs);
+  const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "codesign", runs, opt, nullptr);
   REQUIRE(rep.converged);
   const std::vector<store::Winner> w = db.FrozenWinners("codesign", rep.passes);
@@ -224,29 +206,19 @@ TEST_CASE("co-design donors are replayed at their winning design") {
   TempDir dir;
   std::vector<SweepRun> runs;
   for (int seed : {0, 1}) {
-    SweepRun r;
-    r.spec = ResolveRunSpec({{"robot", "conventional"}, {"seed", seed}, {"search.evaluations", 600},
+    runs.push_back(MakeRun({{"robot", "conventional"}, {"seed", seed}, {"search.evaluations", 600},
                              {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20},
-                             {"design", {{"masses", {0.2, 3.0}}}}});
-    r.canonical = CanonicalJson(r.spec);
-    r.key = RunKey(r.spec);
-    runs.push_back(r);
+                             {"design", {{"masses", {0.2, 3.0}}}}}));
   }
   store::Store db = store::Store::Open(dir.File("m.db"));
-  store::RunList list;
-  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep("masses", "", "", list);
-  sched::SchedulerOptions sopt;
-  sopt.jobs = 2;
-  sched::RunAll(db, runs, sopt, nullptr);
+  RegisterAndRun(db, "masses", runs);
   const std::vector<store::Winner> w0 = db.FrozenWinners("masses", 0);
   REQUIRE(w0[0].performance);
   REQUIRE(w0[1].performance);
   REQUIRE(w0[0].design.size() == 4);
   // The seeds' own searches differ (else this test shows nothing).
   REQUIRE(std::abs(*w0[0].performance - *w0[1].performance) > 1e-3);
-  crossseed::CrossSeedOptions opt;
-  opt.jobs = 2, opt.host = "test", opt.pid = 1;
+  const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "masses", runs, opt, nullptr);
   REQUIRE(rep.converged);
   const std::vector<store::Winner> w = db.FrozenWinners("masses", rep.passes);

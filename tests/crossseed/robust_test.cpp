@@ -19,10 +19,14 @@
 #include "engine/search/motion_score.h"
 #include "engine/spec/robust.h"
 #include "engine/validate/resimulate.h"
+#include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
+using jumpsweep::testing::MakeRun;
+using jumpsweep::testing::RegisterAndRun;
 using jumpsweep::testing::TempDir;
+using jumpsweep::testing::TestCrossSeedOptions;
 
 namespace {
 
@@ -111,24 +115,12 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   std::vector<nlohmann::json> cases = {base, base};
   cases[1]["robust"] = names;
   std::vector<SweepRun> runs;
-  for (const auto& keys : cases) {
-    SweepRun r;
-    r.spec = ResolveRunSpec(keys);
-    r.canonical = CanonicalJson(r.spec);
-    r.key = RunKey(r.spec);
-    runs.push_back(r);
-  }
+  for (const auto& keys : cases) runs.push_back(MakeRun(keys));
   CHECK(crossseed::GroupKey(runs[0].canonical) == crossseed::GroupKey(runs[1].canonical));
   store::Store db = store::Store::Open(dir.File("r.db"));
-  store::RunList list;
-  for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep("robust", "", "", list);
-  sched::SchedulerOptions sopt;
-  sopt.jobs = 2;
-  sched::RunAll(db, runs, sopt, nullptr);
-  crossseed::CrossSeedOptions opt;
-  opt.jobs = 2, opt.host = "test", opt.pid = 1;
-  const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "robust", runs, opt, nullptr);
+  RegisterAndRun(db, "robust", runs);
+  const crossseed::CrossSeedReport rep =
+      crossseed::CrossSeed(db, "robust", runs, TestCrossSeedOptions(), nullptr);
   REQUIRE(rep.converged);
   const std::vector<store::Winner> w = db.FrozenWinners("robust", rep.passes);
   REQUIRE(w[0].performance);
@@ -138,7 +130,10 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   MESSAGE("nominal optimum " << *w[0].performance << " m, its worst case " << nominal_worst << " m ("
                              << std::string(nominal_robust ? "feasible" : "infeasible")
                              << " in every scenario); robust run " << *w[1].performance << " m");
-  if (nominal_robust) CHECK(*w[1].performance >= nominal_worst - 1e-4);
+  // The comparison means something only if the nominal optimum has a
+  // feasible worst case here (it does for these two scenarios).
+  REQUIRE(nominal_robust);
+  CHECK(*w[1].performance >= nominal_worst - 1e-4);
   // The stored value is the robust run's own motion's worst case, and its
   // nominal value is not below it.
   const auto [own_worst, own_feasible] = IndependentWorstCase(runs[0].spec, w[1].free_points, names);
@@ -160,5 +155,6 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   // (cross-seeding goes both ways).
   const auto [robust_nominal, robust_nominal_feasible] =
       IndependentWorstCase(runs[0].spec, w[1].free_points, {});
-  if (robust_nominal_feasible) CHECK(*w[0].performance >= robust_nominal - 1e-4);
+  CHECK(robust_nominal_feasible);  // feasible in every scenario, so in the nominal model too
+  CHECK(*w[0].performance >= robust_nominal - 1e-4);
 }
