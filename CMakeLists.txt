@@ -45,7 +45,8 @@ target_include_directories(js_common SYSTEM PUBLIC ${CERES_INCLUDE_DIRS})
 add_library(js_contact INTERFACE)
 target_link_libraries(js_contact INTERFACE js_common)
 
-add_library(js_spline engine/spline/bspline.cpp engine/spline/joint_splines.cpp)
+add_library(js_spline engine/spline/bspline.cpp engine/spline/joint_splines.cpp
+            engine/spline/speed_peaks.cpp)
 target_link_libraries(js_spline PUBLIC js_common)
 
 add_library(js_model engine/model/robot_model.cpp)
@@ -55,12 +56,14 @@ add_library(js_dynamics INTERFACE)  # header-only, templated on the scalar
 target_link_libraries(js_dynamics INTERFACE js_model)
 
 add_library(js_sim engine/sim/engagement.cpp engine/sim/simulate_double.cpp
-            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/simulate_jet.cpp)
+            engine/sim/summary.cpp engine/sim/timeseries.cpp engine/sim/simulate_jet.cpp
+            engine/sim/step_ladder.cpp)
 target_link_libraries(js_sim PUBLIC js_dynamics js_contact js_spline js_model
                       nlohmann_json::nlohmann_json)
 
 # A run: its keys (one definition each), the resolved RunSpec and its key.
 add_library(js_spec engine/spec/run_keys.cpp engine/spec/run_spec.cpp engine/spec/run_motion.cpp
+            engine/spec/motion_judge.cpp
             engine/spec/design.cpp engine/spec/robust.cpp)
 target_link_libraries(js_spec PUBLIC js_sim nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 

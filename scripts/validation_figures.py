@@ -5,9 +5,8 @@ Usage:
     /usr/bin/python3 scripts/validation_figures.py --db results.db --out figures/
 
 Writes validation_dt_table3.png (and .svg): each Table III cell's jump height
-re-simulated at h, h/2 and h/4 (rows of `jumpsweep validate`) against h, the
-first-order extrapolation to h = 0 (Richardson, 2 J(h/4) - J(h/2), dashed)
-and the MuJoCo replay (dotted, drawn at MuJoCo's own step). Cells without
+re-simulated on the step ladder h, h/2, h/4, h/8 (rows of `jumpsweep
+validate`) against h, marked where infeasible, and the MuJoCo replay (dotted, drawn at MuJoCo's own step). Cells without
 validation rows are skipped with a note. Needs Debian's python3-matplotlib.
 """
 
@@ -63,7 +62,7 @@ def main():
         rows = con.execute(
             "SELECT scenario, dt_s, status, performance_m, feasible, details_json FROM validation "
             "WHERE run_key = ? AND kind IN ('step', 'mujoco') ORDER BY dt_s DESC", (key,)).fetchall() if key else []
-        step = [(dt * 1000, p, f) for sc, dt, st, p, f, _ in rows if sc != "mujoco" and st == "ok"]
+        step = [(dt * 1000, p, f) for sc, dt, st, p, f, _ in rows if sc not in ("mujoco", "ladder") and st == "ok"]
         if len(step) < 3:
             print(f"validation_figures: {name}: no validation rows, skipped")
             continue
@@ -73,8 +72,6 @@ def main():
         for dt, h, feasible in step:
             if not feasible:
                 ax.annotate("infeasible", (dt, h), textcoords="offset points", xytext=(4, -10), fontsize=7)
-        limit = 2 * hs[2] - hs[1]  # first-order extrapolation from h/2, h/4
-        ax.plot([0, dts[2]], [limit, hs[2]], "--", color=line.get_color(), linewidth=1)
         for sc, dt, st, p, f, details in rows:
             if sc == "mujoco" and st == "ok":
                 ts = json.loads(details).get("timestep_s", 0) * 1000
@@ -86,7 +83,7 @@ def main():
         return
     ax.set_xlabel("time step h (ms)")
     ax.set_ylabel("jump height z_com(t_f) - z_stand (m)")
-    ax.set_title("Table III optima: height against time step\n(dashed: first-order limit; star, dotted: MuJoCo)")
+    ax.set_title("Table III optima: height against time step\n(h, h/2, h/4, h/8; star, dotted: MuJoCo)")
     ax.set_xlim(left=-0.2)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)

@@ -14,6 +14,11 @@ void PrintMotionSummary(std::ostream& os, const RunSpec& spec, const MotionSumma
        << f.takeoff_time_s << " s for " << f.duration_s * 1000 << " ms, vz " << f.takeoff_vz_mps
        << " m/s";
   }
+  os << "\ntouchdowns and near misses: " << s.touchdowns.size();
+  for (const Touchdown& t : s.touchdowns) {
+    os << "; " << (t.point == 0 ? "heel" : "toe") << (t.contact ? " touches down" : " near miss")
+       << " at " << t.time_s << " s, " << t.approach_speed_mps << " m/s";
+  }
   os << "\nlowest body point: " << s.min_clearance_point << " at " << s.min_clearance_m * 1000
      << " mm above the ground (t = " << s.min_clearance_time_s << " s)\n";
   const char* names[3] = {"hip", "knee", "ankle"};
@@ -30,6 +35,20 @@ void PrintMotionSummary(std::ostream& os, const RunSpec& spec, const MotionSumma
   } else {
     os << "spring: never engaged (the knee never reaches theta0)\n";
   }
+}
+
+void PrintLadder(std::ostream& os, const LadderJudgement& l) {
+  os << std::fixed << std::setprecision(4);
+  os << "step ladder (value at h; feasible only if feasible at every step, drift <= limit):\n";
+  for (size_t i = 0; i < l.steps.size(); ++i) {
+    const MotionSummary& m = l.steps[i];
+    os << "  " << std::setw(4) << StepName(l.divisors[i]) << " (" << std::setprecision(6) << l.dt_s[i]
+       << std::setprecision(4) << " s): J " << m.performance << " m, torques " << std::setprecision(1)
+       << m.peak_torque_Nm[0] << "/" << m.peak_torque_Nm[1] << "/" << m.peak_torque_Nm[2]
+       << " N m, fastest touchdown " << std::setprecision(3) << m.max_touchdown_speed_mps << " m/s, "
+       << (m.feasibility.feasible ? "feasible" : "infeasible") << std::setprecision(4) << "\n";
+  }
+  os << "  drift of J_perf: " << l.drift * 100 << " % (at " << StepName(l.drift_divisor) << ")\n";
 }
 
 }  // namespace jumpsweep::cli

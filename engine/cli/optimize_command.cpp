@@ -59,6 +59,7 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
       std::cout << "\n";
     }
     PrintMotionSummary(std::cout, RowSpec(spec, r.starts[r.best_start]), s);
+    if (!r.ladder.steps.empty()) PrintLadder(std::cout, r.ladder);
   }
   std::cout << "starts:\n  #  origin  guess                                status      perf_m    cost        iters "
                "termination      time_s\n";

@@ -7,6 +7,8 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
 #include "engine/search/initial_guess.h"
+#include "engine/result/run_result.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/run_motion.h"
 #include "engine/sim/summary.h"
 #include "engine/sim/timeseries.h"
@@ -20,11 +22,16 @@ struct SimulateArgs {
   bool json = false;
 };
 
-nlohmann::json SummaryJson(const MotionSummary& s, const std::string& init) {
+// The motion at the run's step h, and the judge's verdict on the step ladder
+// (MODEL.md §7: `feasible` and `violations` are the ladder's, the rest is at h).
+nlohmann::json SummaryJson(const MotionSummary& s, const MotionVerdict& v, const std::string& init) {
   nlohmann::json j;
   j["initial_guess"] = init;
-  j["feasible"] = s.feasibility.feasible;
-  j["violations"] = s.feasibility.violations;
+  j["feasible"] = v.feasible;
+  j["violations"] = v.violations;
+  j["feasible_at_h"] = s.feasibility.feasible;
+  j["step_drift"] = v.nominal.drift;
+  j["ladder"] = LadderJson(v.nominal);
   j["jump_height_m"] = s.jump_height_m;
   j["jump_distance_m"] = s.jump_distance_m;
   j["standing_com_height_m"] = s.standing_com_height_m;
@@ -38,6 +45,8 @@ nlohmann::json SummaryJson(const MotionSummary& s, const std::string& init) {
   j["jumps"] = s.jumps;
   j["unweightings"] = s.unweightings;
   j["flights"] = FlightsJson(s);
+  j["touchdowns"] = TouchdownsJson(s);
+  j["max_touchdown_speed_mps"] = s.max_touchdown_speed_mps;
   j["min_clearance_m"] = s.min_clearance_m;
   j["min_clearance_point"] = s.min_clearance_point;
   j["violation"] = s.feasibility.violation;
@@ -64,16 +73,16 @@ int RunSimulate(const SimulateArgs& args) {
                        : MakeInitialGuess(InitialGuessByName(init), spec.sim.layout,
                                           spec.sim.q_start, spec.sim.q_final);
   if (spec.free_points) init = "free_points";
-  const RobotModel model = spec.Model();
   const Trajectory<double> tr = SimulateMotion(spec, free);
-  const MotionSummary s = Summarize(spec, model, tr);
+  const MotionVerdict verdict = MotionJudge(spec).Judge(free);
+  const MotionSummary& s = verdict.nominal.steps.front();
   if (!args.csv.empty()) {
     std::ofstream os(args.csv);
     if (!os) throw UsageError("cannot write --csv file '" + args.csv + "'");
     WriteTimeSeriesCsv(os, TimeSeriesRows(tr));
   }
   if (args.json) {
-    std::cout << SummaryJson(s, init).dump(2) << "\n";
+    std::cout << SummaryJson(s, verdict, init).dump(2) << "\n";
     return kExitOk;
   }
   std::cout << std::fixed << std::setprecision(4);
@@ -83,8 +92,9 @@ int RunSimulate(const SimulateArgs& args) {
   std::cout << "COM height at t_f above standing: " << s.jump_height_m << " m\n";
   std::cout << "COM travel in x:                  " << s.jump_distance_m << " m\n";
   PrintMotionSummary(std::cout, spec, s);
-  std::cout << "feasible (MODEL.md 7):            " << (s.feasibility.feasible ? "yes" : "no") << "\n";
-  for (const auto& v : s.feasibility.violations) std::cout << "  - " << v << "\n";
+  PrintLadder(std::cout, verdict.nominal);
+  std::cout << "feasible (MODEL.md 7):            " << (verdict.feasible ? "yes" : "no") << "\n";
+  for (const auto& v : verdict.violations) std::cout << "  - " << v << "\n";
   if (!args.csv.empty()) std::cout << "time series written to " << args.csv << "\n";
   return kExitOk;
 }

@@ -76,8 +76,10 @@ void PrintValidation(const validate::StoredRun& run, const validate::RunValidati
             << run.performance_m << " m (" << run.status << ")\n";
   std::vector<const ValidationRow*> step, robust;
   const ValidationRow* mujoco = nullptr;
+  const ValidationRow* ladder = nullptr;
   for (const ValidationRow& r : v.rows) {
-    if (r.kind == "step") step.push_back(&r);
+    if (r.kind == "step" && r.scenario == "ladder") ladder = &r;
+    else if (r.kind == "step") step.push_back(&r);
     else if (r.kind == "robust") robust.push_back(&r);
     else mujoco = &r;
   }
@@ -96,11 +98,17 @@ void PrintValidation(const validate::StoredRun& run, const validate::RunValidati
     if (step.size() >= 3 && step[0]->ok && step[1]->ok && step[2]->ok) {
       const double p = validate::ObservedOrder(step[0]->performance_m, step[1]->performance_m,
                                                step[2]->performance_m);
-      std::cout << "  observed order " << std::setprecision(2) << p << ", first-order limit "
-                << std::setprecision(4)
-                << validate::RichardsonLimit(step[1]->performance_m, step[2]->performance_m) << " m";
+      if (std::isfinite(p)) std::cout << "  observed order " << std::setprecision(2) << p;
+      else std::cout << "  observed order n/a (the differences are not monotone)";
     }
     std::cout << "\n";
+    if (ladder && ladder->ok) {
+      std::cout << "  ladder: " << (*ladder->feasible ? "converged" : "NOT converged") << ", drift "
+                << std::setprecision(2) << 100 * ladder->details.value("drift", 0.0) << " % (limit "
+                << 100 * LimitsOf(run.spec).step_drift << " %)\n";
+      for (const auto& why : ladder->violations) std::cout << "    ladder: " << why << "\n";
+      std::cout << std::setprecision(4);
+    }
     for (const ValidationRow* r : step) {
       for (const auto& why : r->violations) std::cout << "    " << r->scenario << ": " << why << "\n";
     }

@@ -37,7 +37,8 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   rec.before = self;
   rec.after = self;
   const RunSpec& spec = run.spec;
-  const search::ScoreContext ctx(spec);
+  // Replays are judged as the run's own rows are: on the full step ladder.
+  const search::ScoreContext ctx(spec, FullLadder());
   struct Replay {
     const store::Winner* donor;
     search::MotionScore score;

@@ -6,10 +6,12 @@
 
 namespace jumpsweep {
 
-// What the velocity-limit residuals bound (MODEL.md §6): the sampled joint
-// velocities qdot_j(t_k), which is what §7 judges (default), or the control
-// points of the derivative spline, the paper's conservative form.
-enum class VelocityOn { kSamples, kControlPoints };
+// What the velocity-limit residuals bound (MODEL.md §6): qdot_j at the times
+// where |qdot_j| can peak on the continuous spline (its knots and the roots
+// of qddot_j, engine/spline/speed_peaks.h), which is what §7 judges
+// (default), or the control points of the derivative spline, the paper's
+// conservative form.
+enum class VelocityOn { kSpline, kControlPoints };
 
 struct Weights {
   double performance = 1.0;  // on (J_target - J_perf), 1/m
@@ -19,6 +21,7 @@ struct Weights {
   double rate = 1.0;         // on alphadot_trunk(t_f), s/rad
   double drift = 1.0;        // vertical: on x_com(t_f) - x_com(0), 1/m
   double height = 10.0;      // broad: on max(0, 0.85 z_stand - z_com(t_f)), 1/m
+  double touchdown = 1000.0; // on each approaching point's downward speed over limits.touchdown_speed, s/m
 };
 
 struct SolverSettings {

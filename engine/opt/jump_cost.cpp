@@ -8,6 +8,7 @@
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
+#include "engine/spline/speed_peaks.h"
 
 namespace jumpsweep {
 
@@ -16,10 +17,13 @@ JumpCostLayout MakeJumpCostLayout(const JumpCostParams& spec) {
   l.num_params = 3 * spec.sim.layout.num_free;
   l.torque_offset = 4;
   l.velocity_offset = l.torque_offset + 6 * spec.sim.NumSteps();
-  const int velocity_rows = spec.velocity_on == VelocityOn::kSamples
-                                ? spec.sim.NumSteps()               // states 1..N
+  const BSplineBasis basis(JointSplines::kDegree, spec.sim.layout.NumCtrl(), spec.sim.t_final_s);
+  l.speed_slots = MaxSpeedCriticalTimes(basis);
+  const int velocity_rows = spec.velocity_on == VelocityOn::kSpline
+                                ? l.speed_slots                     // where |qdot| can peak
                                 : spec.sim.layout.NumCtrl() - 1;    // derivative control points
-  l.bound_offset = l.velocity_offset + 3 * 2 * velocity_rows;
+  l.touchdown_offset = l.velocity_offset + 3 * 2 * velocity_rows;
+  l.bound_offset = l.touchdown_offset + 2 * spec.sim.NumSteps();
   l.num_residuals = l.bound_offset + l.num_params;
   return l;
 }
@@ -71,13 +75,22 @@ bool JumpCost::operator()(T const* const* params, T* r) const {
   }
   const double v_max = spec_.velocity_limit_radps;
   T* rv = r + layout_.velocity_offset;
-  if (spec_.velocity_on == VelocityOn::kSamples) {
-    // The sampled joint rates qdot_j(t_k), k = 1..N (v_a(t_0) = 0): what §7 judges.
-    for (int k = 1; k <= N; ++k) {
-      for (int j = 0; j < 3; ++j) {
-        const T& qd = tr.v[k](3 + j);
-        *rv++ = excess(qd - T(v_max)) * w.velocity;
-        *rv++ = excess(T(-v_max) - qd) * w.velocity;
+  if (spec_.velocity_on == VelocityOn::kSpline) {
+    // qdot_j where |qdot_j| can peak on the continuous spline: what §7 judges.
+    for (int j = 0; j < 3; ++j) {
+      const std::vector<T> ctrl = splines_.ControlPoints(j, spec_.sim.q_start, free, spec_.sim.q_final);
+      std::vector<double> ctrl_d(ctrl.size());
+      for (size_t i = 0; i < ctrl.size(); ++i) ctrl_d[i] = ScalarValue(ctrl[i]);
+      const std::vector<double> times = SpeedCriticalTimes(splines_.basis(), ctrl_d.data());
+      for (int slot = 0; slot < layout_.speed_slots; ++slot) {
+        if (slot < static_cast<int>(times.size())) {
+          const T qd = splines_.basis().Value(ctrl, times[slot], 1);
+          *rv++ = excess(qd - T(v_max)) * w.velocity;
+          *rv++ = excess(T(-v_max) - qd) * w.velocity;
+        } else {
+          *rv++ = T(0.0);
+          *rv++ = T(0.0);
+        }
       }
     }
   } else {
@@ -87,6 +100,19 @@ bool JumpCost::operator()(T const* const* params, T* r) const {
         *rv++ = excess(q - T(v_max)) * w.velocity;
         *rv++ = excess(T(-v_max) - q) * w.velocity;
       }
+    }
+  }
+  // Approaches (§7): at step k a point is approaching when it has no impulse
+  // and is within the touchdown zone, or when its impulse starts (a
+  // touchdown); its downward speed is bounded by v_td (heel n at 0, toe n at 2).
+  T* rd = r + layout_.touchdown_offset;
+  const double v_td = spec_.touchdown_speed_mps;
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < 2; ++i) {
+      const bool free = ScalarValue(tr.impulse[k](2 * i)) == 0.0;
+      const bool touchdown = k > 0 && !free && ScalarValue(tr.impulse[k - 1](2 * i)) == 0.0;
+      const bool near = k > 0 && free && ScalarValue(tr.gap[k](i)) < spec_.touchdown_zone_m;
+      *rd++ = touchdown || near ? excess(-tr.contact_vel[k](i) - T(v_td)) * w.touchdown : T(0.0);
     }
   }
   return true;

@@ -10,12 +10,23 @@
 //          max(0, 0.85 z_stand - z_com(t_f)) (keeps the §7 bound 0.8 z_stand)
 //   [4 .. 4 + 6N)   torque excess (Eq. 8, only where a limit is exceeded):
 //          w_tau max(0, tau_kj - tau_max), w_tau max(0, -tau_max - tau_kj)
-//   [.. + 6 N) velocity excess on the sampled joint rates qdot_j(t_k),
-//          k = 1..N (limits.velocity_on = samples, the default: what §7 judges),
-//          or [.. + 6 (n_ctrl - 1)) on the derivative control points
+//   [.. + 6 S) velocity excess w_v max(0, |qdot_j(t_s)| - qdot_max) (as two
+//          one-sided rows) at the S = MaxSpeedCriticalTimes slots of each
+//          joint: its knots and the roots of qddot_j, where |qdot_j| peaks on
+//          the continuous spline (limits.velocity_on = spline, the default:
+//          what §7 judges; unused slots are 0; t_s is found in double, and
+//          at an interior extremum dt_s/dP does not enter, so the Jet is
+//          exact), or [.. + 6 (n_ctrl - 1)) on the derivative control points
 //          Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) of each joint
 //          (control_points: the paper's form, conservative by the convex hull).
+//   [.. + 2 N) touchdown excess w_td max(0, -v_n(t_k) - v_td), v_td = a_td h, for the heel
+//          and the toe at each step k whose normal impulse starts there
+//          (MODEL.md §7: a landing at speed v is an impact).
 //   [.. + 3 num_free)  joint limits: w_bound (x - clamp(x, lower, upper)).
+// LM solves the problem at the run's step h only; the rules at the finer
+// steps of the ladder (MODEL.md §7) are left to the final judge, which
+// re-simulates every LM point at h, h/2, h/4 and h/8 (Jets at h/8 would
+// cost 8x per iteration).
 // Joint limits (Table II) are enforced by projection: the motion simulated is
 // always that of clamp(x) (so by the convex-hull property the path obeys the
 // limits exactly), and the last block pulls x back into the box. This is
@@ -41,7 +52,9 @@ struct JumpCostParams {
   Weights weights;
   double torque_limit_Nm = 20.0;       // tau_max
   double velocity_limit_radps = 20.0;  // qdot_max
-  VelocityOn velocity_on = VelocityOn::kSamples;
+  VelocityOn velocity_on = VelocityOn::kSpline;
+  double touchdown_speed_mps = 1e-4;  // v_td, m/s
+  double touchdown_zone_m = 1e-4;     // a free heel or toe this close approaches, m
 };
 
 struct JumpCostLayout {
@@ -49,6 +62,8 @@ struct JumpCostLayout {
   int num_residuals = 0;
   int torque_offset = 4;
   int velocity_offset = 0;
+  int speed_slots = 0;       // per joint (velocity_on = spline)
+  int touchdown_offset = 0;
   int bound_offset = 0;
 };
 

@@ -15,6 +15,7 @@
 
 #include "engine/opt/jump_cost.h"
 #include "engine/spec/design.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/robust.h"
 #include "engine/spec/run_motion.h"
 #include "engine/search/global_search.h"
@@ -62,7 +63,9 @@ std::optional<double> CostAt(const JumpCost& cost, const std::vector<double>& x)
 
 // The penalty weights (all but performance) times `scale`.
 Weights ScalePenalties(Weights w, double scale) {
-  for (double* x : {&w.torque, &w.velocity, &w.posture, &w.rate, &w.drift, &w.height}) *x *= scale;
+  for (double* x : {&w.torque, &w.velocity, &w.posture, &w.rate, &w.drift, &w.height, &w.touchdown}) {
+    *x *= scale;
+  }
   return w;
 }
 
@@ -95,45 +98,31 @@ uint64_t StartSeed(const RunSpec& spec) {
 
 namespace {
 
-// Judges x (already clamped) by a fresh double simulation (MODEL.md §7).
-void JudgeFinalPoint(const RunSpec& spec, const RobotModel& model, const JointSplines& splines,
-                     StartResult* s) {
-  const Trajectory<double> tr = SimulateMotion(model, spec.sim, splines, s->free_points);
-  const MotionSummary ms = Summarize(spec, model, tr);
-  s->lcp_fallbacks = tr.lcp_fallbacks;
-  s->performance = ms.performance;
-  s->jump_height_m = ms.jump_height_m;
-  s->jump_distance_m = ms.jump_distance_m;
-  s->feasible = ms.feasibility.feasible;
-  s->violation = ms.feasibility.violation;
-  if (!tr.ok) {
+// Judges s->free_points (already clamped) by the §7 judge on the full step
+// ladder (MODEL.md §7; for a robust run, under every scenario too). `model`
+// overrides the judge's nominal model (co-design: the row's designed model).
+// A row whose simulation at h fails is `failed`; one that fails only at a
+// finer step is infeasible by the rule "every LCP solved".
+void JudgeFinalPoint(const MotionJudge& judge, const RobotModel* model, StartResult* s) {
+  const MotionVerdict v = judge.Judge(s->free_points, /*describe=*/true, model);
+  const MotionSummary& at_h = v.nominal.steps.front();
+  s->lcp_fallbacks = v.nominal.lcp_fallbacks;
+  s->performance = v.performance;
+  s->jump_height_m = at_h.jump_height_m;
+  s->jump_distance_m = at_h.jump_distance_m;
+  s->feasible = v.feasible;
+  s->violation = v.violation;
+  if (!v.worst_scenario.empty()) {
+    s->nominal_performance = v.nominal_performance;
+    s->worst_scenario = v.worst_scenario;
+  }
+  if (!v.nominal.simulated_at_h) {
     s->status = RunStatus::kFailed;
-    s->error = tr.error;
+    s->error = v.nominal.error;
     return;
   }
-  std::vector<std::string> violations = ms.feasibility.violations;
-  // Robust objective: the worst case over the nominal model and the
-  // scenarios, feasible only if feasible in each (a scenario whose
-  // simulation fails is a violation of it, as for any motion).
-  const auto scenarios = RobustSpecs(spec);
-  if (!scenarios.empty()) {
-    s->nominal_performance = ms.performance;
-    s->worst_scenario = "nominal";
-  }
-  for (const auto& [name, rs] : scenarios) {
-    const RobotModel m = rs.Model();
-    const Trajectory<double> t = SimulateMotion(m, rs.sim, splines, s->free_points);
-    const MotionSummary r = Summarize(rs, m, t);
-    if (r.performance < s->performance) {
-      s->performance = r.performance;
-      s->worst_scenario = name;
-    }
-    s->feasible = s->feasible && r.feasibility.feasible;
-    s->violation += r.feasibility.violation;
-    for (const std::string& v : r.feasibility.violations) violations.push_back(name + ": " + v);
-  }
   s->status = s->feasible ? RunStatus::kOk : RunStatus::kInfeasible;
-  s->error = JoinViolations(violations);
+  s->error = JoinViolations(v.violations);
 }
 
 }  // namespace
@@ -143,9 +132,15 @@ JumpCostParams JumpCostParamsOf(const RunSpec& spec) {
   p.task = spec.task;
   p.sim = spec.sim;
   p.weights = spec.weights;
-  p.torque_limit_Nm = spec.torque_limit_Nm;
-  p.velocity_limit_radps = spec.velocity_limit_radps;
+  // The LM solves at h only: its limits carry the search margin, so that a
+  // point riding them at h is still within the judge's at h/2 .. h/8
+  // (MODEL.md §6, §8).
+  const double f = 1.0 - spec.search.margin;
+  p.torque_limit_Nm = f * spec.torque_limit_Nm;
+  p.velocity_limit_radps = f * spec.velocity_limit_radps;
   p.velocity_on = spec.velocity_on;
+  p.touchdown_speed_mps = f * spec.touchdown_speed_mps;
+  p.touchdown_zone_m = spec.touchdown_zone_m / f;
   return p;
 }
 
@@ -192,7 +187,7 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     const auto &lo = kJointLower, &hi = kJointUpper;
     for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
     s.free_points = x;
-    JudgeFinalPoint(spec, model, splines, &s);
+    JudgeFinalPoint(MotionJudge(spec), nullptr, &s);
     if (termination == ceres::FAILURE) {
       // The functor reports a failed simulation to Ceres only as `false`;
       // the re-simulation above gave the reason.
@@ -250,8 +245,7 @@ StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, i
         spec.design.empty() ? spec
                             : DesignedSpec(spec, design.empty() ? NominalDesign(spec) : design);
     if (!spec.design.empty()) s.design = DesignValues(spec, designed);
-    const RobotModel model = designed.Model();
-    JudgeFinalPoint(designed, model, MakeJointSplines(designed.sim), &s);
+    JudgeFinalPoint(MotionJudge(designed), nullptr, &s);
   } catch (const std::exception& e) {
     s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
@@ -305,10 +299,11 @@ void FillWinner(const RunSpec& spec, RunResult* r) {
   r->robust_performance = best.worst_scenario.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                       : best.performance;
   const RunSpec winner = RowSpec(spec, best);
-  const RobotModel model = winner.Model();
-  const Trajectory<double> tr = SimulateMotion(winner, best.free_points);
-  r->summary = Summarize(winner, model, tr);  // the nominal model's
-  r->samples = TimeSeriesRows(tr);
+  const MotionVerdict v = MotionJudge(winner).Judge(best.free_points);
+  r->ladder = v.nominal;
+  r->converged = v.feasible;
+  r->summary = v.nominal.steps.front();  // the nominal model's, at h
+  r->samples = TimeSeriesRows(SimulateMotion(winner, best.free_points));
 }
 
 RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
@@ -326,6 +321,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   if (spec.search.evaluations > 0) {
     const search::ScoreContext context(spec);
     global = search::GlobalSearch(spec, context, StartSeed(spec), run);
+    const MotionJudge judge(spec);  // the final judge: the full step ladder
     for (const auto& r : global.restarts) {  // judged with the context's model and splines
       StartResult s;
       s.index = static_cast<int>(starts.size());
@@ -338,13 +334,14 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
       s.wall_time_s = r.wall_time_s;
       if (spec.design.empty()) {
         s.free_points = r.best.x;
-        JudgeFinalPoint(spec, context.model, context.splines, &s);
+        JudgeFinalPoint(judge, nullptr, &s);
       } else {  // judged at the candidate's own design
         const search::SplitPoint p = search::Split(context, r.best.x);
         const RunSpec designed = DesignedSpec(spec, p.design);
         s.free_points = p.motion;
         s.design = DesignValues(spec, designed);
-        JudgeFinalPoint(designed, designed.Model(), context.splines, &s);
+        const RobotModel model = designed.Model();
+        JudgeFinalPoint(judge, &model, &s);
       }
       starts.push_back(std::move(s));
     }
@@ -385,7 +382,8 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
 GradientCheck CheckGradient(const RunSpec& spec, const std::vector<double>& x, double step) {
   const RobotModel model = spec.Model();
   const JointSplines splines = MakeJointSplines(spec.sim);
-  const JumpCost cost(JumpCostParamsOf(spec), model, splines);
+  const JumpCostParams cost_params = JumpCostParamsOf(spec);
+  const JumpCost cost(cost_params, model, splines);
   std::unique_ptr<ceres::CostFunction> f(MakeCostFunction(&cost));
   const int n = cost.layout().num_params, m = cost.layout().num_residuals;
   std::vector<double> r(m), J(static_cast<size_t>(m) * n);
@@ -403,7 +401,7 @@ GradientCheck CheckGradient(const RunSpec& spec, const std::vector<double>& x, d
     for (int k = 0; k < tr.num_steps; ++k) {
       sig.push_back((tr.impulse[k](0) > 0) + 2 * (tr.impulse[k](2) > 0) + 4 * tr.spring_engaged[k]);
       for (int j = 0; j < 3; ++j) {  // torque-limit activity switches the penalty's kink
-        sig.push_back(std::abs(tr.tau[k](j)) > spec.torque_limit_Nm);
+        sig.push_back(std::abs(tr.tau[k](j)) > cost_params.torque_limit_Nm);
       }
     }
     return sig;

@@ -62,10 +62,12 @@ const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
 // What a cell's number means (the README's "A run's value").
 const char* const kValueDefinition =
     "Value: each cell is the best task performance among the motions its search found that are "
-    "feasible: |tau| <= 1.01 x 20 N m and |qdot| <= 1.01 x 20 rad/s at every step, trunk within "
-    "10 deg of upright at t_f, penetration <= 2 mm, exactly one jump (a flight of >= 20 ms "
-    "entered with upward COM velocity; lift-offs entered moving down are unweighting), and every "
-    "body point other than heel and toe at or above the ground. Penalty and regularizing terms "
+    "feasible on the step ladder h, h/2, h/4, h/8 (at every step, and the value within 1 % "
+    "down the ladder): |tau| <= 1.01 x 20 N m at every step and |qdot| <= 1.01 x 20 rad/s on "
+    "the continuous spline, trunk within 10 deg of upright at t_f, penetration <= 2 mm, exactly "
+    "one jump (a flight of >= 20 ms entered with upward COM velocity; lift-offs entered moving "
+    "down are unweighting), every body point other than heel and toe at or above the ground, "
+    "and no impact (heel and toe approach the ground at <= 0.1 mm/s). Penalty and regularizing terms "
     "steer the search only; they never rank two feasible motions. A sweep's cells are "
     "cross-seeded: every cell also tried every other cell's winner (the motion does not depend "
     "on the spring).";

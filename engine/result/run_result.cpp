@@ -36,6 +36,9 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r) {
       {"jumps", static_cast<double>(s.jumps)},
       {"unweightings", static_cast<double>(s.unweightings)},
       {"min_clearance_m", s.min_clearance_m},
+      {"max_touchdown_speed_mps", s.max_touchdown_speed_mps},
+      {"step_drift", r.ladder.steps.empty() ? nan : r.ladder.drift},
+      {"converged", r.ladder.steps.empty() ? nan : (r.converged ? 1.0 : 0.0)},
       {"objective", r.objective},
       {"best_start", static_cast<double>(r.best_start)},
   };
@@ -46,6 +49,22 @@ nlohmann::json DesignJson(const std::vector<std::pair<std::string, double>>& des
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, value] : design) j[name] = value;
   return j;
+}
+
+nlohmann::json LadderJson(const LadderJudgement& ladder) {
+  nlohmann::json a = nlohmann::json::array();
+  for (size_t i = 0; i < ladder.steps.size(); ++i) {
+    const MotionSummary& m = ladder.steps[i];
+    a.push_back({{"step", StepName(ladder.divisors[i])},
+                 {"dt_s", ladder.dt_s[i]},
+                 {"performance_m", m.performance},
+                 {"feasible", m.feasibility.feasible},
+                 {"peak_torque_Nm", m.peak_torque_Nm},
+                 {"max_touchdown_speed_mps", m.max_touchdown_speed_mps},
+                 {"final_trunk_angle_deg", m.feasibility.final_trunk_angle_deg},
+                 {"violations", m.feasibility.violations}});
+  }
+  return a;
 }
 
 nlohmann::json StartToJson(const StartResult& s) {
@@ -87,12 +106,19 @@ nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec) {
   j["violations"] = r.summary.feasibility.violations;
   j["min_clearance_point"] = r.summary.min_clearance_point;
   j["flights"] = FlightsJson(r.summary);
+  j["touchdowns"] = TouchdownsJson(r.summary);
+  j["ladder"] = LadderJson(r.ladder);
   j["starts"] = nlohmann::json::array();
   for (const auto& s : r.starts) j["starts"].push_back(StartToJson(s));
   j["free_points"] = r.free_points;
   j["design"] = DesignJson(r.design);
   if (!r.worst_scenario.empty()) j["worst_scenario"] = r.worst_scenario;
   j["wall_time_s"] = r.wall_time_s;
+  // The global stage's best feasible J_perf as it improved (not stored).
+  j["search_progress"] = nlohmann::json::array();
+  for (const auto& p : r.search_progress) {
+    j["search_progress"].push_back({{"evaluations", p[0]}, {"wall_time_s", p[1]}, {"performance_m", p[2]}});
+  }
   return j;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/result/status.h"
+#include "engine/sim/step_ladder.h"
 #include "engine/sim/summary.h"
 #include "engine/spec/run_spec.h"
 
@@ -65,6 +66,12 @@ struct RunResult {
   // reached. `summary` is the nominal model's. NaN and empty for a plain run.
   double robust_performance = std::numeric_limits<double>::quiet_NaN();
   std::string worst_scenario;
+  // The winner judged on the full step ladder (MODEL.md §7) under the
+  // nominal model: its J_perf, rules and touchdowns at h, h/2, h/4, h/8.
+  // `converged`: feasible there (for a robust run, in every scenario too),
+  // which an ok result always is.
+  LadderJudgement ladder;
+  bool converged = false;
   std::vector<StartResult> starts;
   std::vector<std::vector<double>> samples;  // TimeSeriesRows of the best start
   double wall_time_s = 0;
@@ -79,6 +86,10 @@ std::vector<std::pair<std::string, double>> ResultScalars(const RunResult& r);
 
 // {coordinate: value}, or null when `design` is empty (a run without design keys).
 nlohmann::json DesignJson(const std::vector<std::pair<std::string, double>>& design);
+
+// [{dt_s, performance_m, feasible, peak_torque_Nm, max_touchdown_speed_mps,
+//   violations}, ...]: the ladder, one entry per step.
+nlohmann::json LadderJson(const LadderJudgement& ladder);
 
 nlohmann::json StartToJson(const StartResult& s);
 nlohmann::json RunResultToJson(const RunResult& r, const RunSpec& spec);

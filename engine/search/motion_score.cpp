@@ -5,16 +5,29 @@
 
 #include "engine/search/initial_guess.h"
 #include "engine/spec/robust.h"
-#include "engine/sim/simulate.h"
-#include "engine/sim/simulate_double.h"
 
 namespace jumpsweep::search {
 
+std::vector<int> SearchLadder(const RunSpec& spec) {
+  switch (spec.search.ladder) {
+    case SearchSettings::Ladder::kH: return {1};
+    case SearchSettings::Ladder::kHAndFinest: return {1, FullLadder().back()};
+    case SearchSettings::Ladder::kFull: break;
+  }
+  return FullLadder();
+}
+
 ScoreContext::ScoreContext(const RunSpec& spec)
-    : model(spec.Model()),
-      sim(spec.sim),
-      splines(MakeJointSplines(spec.sim)),
-      limits(LimitsOf(spec)),
+    : ScoreContext(spec, MotionJudge(spec, SearchLadder(spec),
+                                     spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff
+                                                                   : INFINITY,
+                                     spec.search.margin)) {}
+
+ScoreContext::ScoreContext(const RunSpec& spec, const std::vector<int>& divisors)
+    : ScoreContext(spec, MotionJudge(spec, divisors)) {}
+
+ScoreContext::ScoreContext(const RunSpec& spec, MotionJudge j)
+    : judge(std::move(j)),
       penalty(spec.search.penalty),
       spec(spec),
       design(DesignCoordinates(spec)),
@@ -24,7 +37,6 @@ ScoreContext::ScoreContext(const RunSpec& spec)
     lower.push_back(kJointLower[i / F]);
     upper.push_back(kJointUpper[i / F]);
   }
-  for (const auto& [name, s] : RobustSpecs(spec)) robust.push_back({s.Model(), s.sim});
   for (size_t d = 0; d < design.size(); ++d) {
     lower.push_back(0.0);
     upper.push_back(kDesignSpan);
@@ -47,19 +59,17 @@ SplitPoint Split(const ScoreContext& c, const std::vector<double>& x) {
 }
 
 MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
-  // Reused per thread: this is the search's inner loop, allocation-free.
+  // Reused per thread: this is the search's inner loop.
   thread_local std::vector<double> clamped;
-  thread_local Trajectory<double> tr;
   clamped.assign(x.begin(), x.end());
   double box = 0;
   for (size_t i = 0; i < x.size(); ++i) {
     clamped[i] = std::clamp(x[i], c.lower[i], c.upper[i]);
     box += std::abs(x[i] - clamped[i]);
   }
-  MotionSummary s;
+  MotionVerdict v;
   if (c.design.empty()) {
-    Simulate<double>(c.model, c.sim, c.splines, clamped.data(), &tr);
-    s = Summarize(c.limits, c.model, tr, /*describe=*/false);
+    v = c.judge.Judge(clamped.data(), /*describe=*/false);
   } else {
     // The design's own model (its spring, its masses); the motion is the same.
     std::vector<double> values(c.design.size());
@@ -67,20 +77,12 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
       values[d] = FromSearchUnits(c.design[d], clamped[c.num_motion + d]);
     }
     const RobotModel model = DesignedSpec(c.spec, values).Model();
-    Simulate<double>(model, c.sim, c.splines, clamped.data(), &tr);
-    s = Summarize(c.limits, model, tr, /*describe=*/false);
+    v = c.judge.Judge(clamped.data(), /*describe=*/false, &model);
   }
   MotionScore m;
-  m.feasible = s.feasibility.feasible;
-  m.performance = s.performance;
-  m.violation = s.feasibility.violation;
-  for (const ScoreContext::Scenario& sc : c.robust) {  // the worst case (robust objective)
-    Simulate<double>(sc.model, sc.sim, c.splines, clamped.data(), &tr);
-    const MotionSummary r = Summarize(c.limits, sc.model, tr, /*describe=*/false);
-    m.feasible = m.feasible && r.feasibility.feasible;
-    m.performance = std::min(m.performance, r.performance);
-    m.violation += r.feasibility.violation;
-  }
+  m.feasible = v.feasible;
+  m.performance = v.performance;
+  m.violation = v.violation;
   if (m.feasible) {
     m.fitness = -m.performance + box;
   } else if (c.penalty > 0 && m.violation < kInfeasibleOffset) {

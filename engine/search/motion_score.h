@@ -11,7 +11,10 @@
 // point outside the joint limits (the motion simulated is always that of
 // the clamped point). Lower is better.
 //
-// Robust objective: J_perf is the minimum over the nominal model and the
+// The §7 judge is the run's MotionJudge (engine/spec/motion_judge.h) on the
+// search's step ladder: h, and h/search.fine_step when that key is > 0 (the
+// final judge of every row uses the full ladder h, h/2, h/4, h/8). Robust
+// objective: J_perf is the minimum over the nominal model and the
 // scenarios, `violation` their sum (0 iff feasible in each).
 //
 // Co-design (engine/spec/design.h): x = [3 x num_free control points (rad),
@@ -27,9 +30,9 @@
 #include <vector>
 
 #include "engine/spec/design.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/run_spec.h"
 #include "engine/sim/summary.h"
-#include "engine/spline/joint_splines.h"
 
 namespace jumpsweep::search {
 
@@ -42,27 +45,27 @@ struct MotionScore {
   double violation = 0;    // graded §7 violation
 };
 
+// The divisors of the search's step ladder (search.ladder).
+std::vector<int> SearchLadder(const RunSpec& spec);
+
 // What a score needs, built once per run and shared read-only.
 struct ScoreContext {
+  // The search's judge: its ladder (SearchLadder), its cutoff and margin.
   explicit ScoreContext(const RunSpec& spec);
-  RobotModel model;
-  SimSettings sim;
-  JointSplines splines;
-  FeasibilityLimits limits;
+  // The exact judge on `divisors` (no cutoff, no margin): cross-seeded
+  // replays, the search-quality benchmark.
+  ScoreContext(const RunSpec& spec, const std::vector<int>& divisors);
+  MotionJudge judge;   // on the search's ladder, with the robust scenarios
   double penalty = 0;  // search.penalty
   // Per coordinate: the joint limits on the free points (rad), then
   // [0, kDesignSpan] for each design coordinate.
   std::vector<double> lower, upper;
-  // Robust objective (engine/spec/robust.h): each evaluation also simulates
-  // the motion under these models and settings; the score is the worst case.
-  struct Scenario {
-    RobotModel model;
-    SimSettings sim;
-  };
-  std::vector<Scenario> robust;
   RunSpec spec;                           // co-design: the spec each evaluation designs
   std::vector<DesignCoordinate> design;   // empty: the model above is the only one
   int num_motion = 0;                     // 3 x num_free
+
+ private:
+  ScoreContext(const RunSpec& spec, MotionJudge judge);
 };
 
 // A search point split into its motion (clamped control points, rad) and

@@ -11,6 +11,20 @@ struct SearchSettings {
   int popsize = 24;          // first restart's population (0: 4 + floor(3 ln n) = 12)
   int polish = 4;            // distinct CMA-ES candidates refined by LM
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
+  // The steps at which the search judges a candidate (MODEL.md §7-§8): the
+  // run's step h only, h and h/8, or the full ladder h, h/2, h/4, h/8. The
+  // final judge of every row is always the full ladder. h and h/8 (9 step-h
+  // simulations of work instead of 15) with the margin below finds motions
+  // that hold at h/2 and h/4 too (MODEL.md §8 has the measurements).
+  enum class Ladder { kH, kHAndFinest, kFull };
+  Ladder ladder = Ladder::kHAndFinest;
+  // A candidate whose graded violation exceeds this at the coarser steps is
+  // not simulated at the finer ones (its violation is extrapolated; 0: always
+  // all steps). The final judge always simulates every step.
+  double ladder_cutoff = 0.5;
+  // The search judges with every limit tightened by this fraction, so that
+  // what it finds at its steps holds at the ladder's others too.
+  double margin = 0.005;
 };
 
 }  // namespace jumpsweep

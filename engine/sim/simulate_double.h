@@ -13,6 +13,13 @@ namespace jumpsweep {
 
 JointSplines MakeJointSplines(const SimSettings& sim);
 
+// Simulate<double> (engine/sim/simulate.h), instantiated once, in simulate_double.cpp.
+template <typename T>
+void Simulate(const RobotModel& model, const SimSettings& settings, const JointSplines& splines,
+              const T* free, Trajectory<T>* out);
+extern template void Simulate<double>(const RobotModel&, const SimSettings&, const JointSplines&,
+                                      const double*, Trajectory<double>*);
+
 // Simulates `free` (3 x sim.layout.num_free, joint-major). The run-level
 // overload (a RunSpec) is in engine/spec/run_motion.h.
 Trajectory<double> SimulateMotion(const RobotModel& model, const SimSettings& sim,

@@ -10,6 +10,8 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 // Normalization of the graded clearance violation: 1 per this depth, m.
 constexpr double kClearanceScale_m = 0.01;
+// A touchdown's graded violation is its speed over the limit per cm/s.
+constexpr double kTouchdownScale_mps = 0.01;
 // Graded violation of a motion whose simulation failed.
 constexpr double kFailedViolation = 1e3;
 
@@ -57,6 +59,18 @@ nlohmann::json FlightsJson(const MotionSummary& s) {
   return a;
 }
 
+nlohmann::json TouchdownsJson(const MotionSummary& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Touchdown& t : s.touchdowns) {
+    a.push_back({{"time_s", t.time_s},
+                 {"point", t.point == 0 ? "heel" : "toe"},
+                 {"kind", t.contact ? "touchdown" : "near miss"},
+                 {"approach_speed_mps", t.approach_speed_mps},
+                 {"after_jump", t.after_jump}});
+  }
+  return a;
+}
+
 MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
                         const Trajectory<double>& tr, bool describe) {
   MotionSummary s;
@@ -73,6 +87,8 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
     }
   };
   s.standing_com_height_m = StandingComHeight(model);
+  s.simulated = tr.ok;
+  s.error = tr.error;
   if (!tr.ok) violate(kFailedViolation, [&](std::ostream& o) { o << "simulation failed: " << tr.error; });
   // The series are complete up to the failed step.
   const int last_state = tr.ok ? tr.num_steps : std::max(tr.failed_step, 0);
@@ -93,10 +109,10 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
     }
   }
   s.min_clearance_m = INFINITY;
+  // Joint velocities on the continuous spline, not at the samples.
+  s.peak_velocity_radps = tr.peak_velocity_radps;
+  s.peak_velocity_time_s = tr.peak_velocity_time_s;
   for (int k = 0; k <= last_state; ++k) {
-    for (int j = 0; j < 3; ++j) {
-      s.peak_velocity_radps[j] = std::max(s.peak_velocity_radps[j], std::abs(tr.v[k](3 + j)));
-    }
     f.max_penetration_m = std::max(f.max_penetration_m, -std::min(tr.gap[k](0), tr.gap[k](1)));
     const auto z = BodyPointHeights(model, tr.q[k]);
     for (int p = 0; p < 4; ++p) {
@@ -129,6 +145,49 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
     k = end;
   }
 
+  // Touchdowns and near misses (MODEL.md §7). A heel or toe without an
+  // impulse and less than touchdown_zone_m above the ground is *approaching*;
+  // an approach ends when its impulse starts (a touchdown) or when it leaves
+  // the zone (a near miss). Its speed is the fastest downward v_n over the
+  // approach's steps and the touchdown step itself.
+  int last_takeoff_step = -1;
+  for (const Flight& fl : s.flights) {
+    if (fl.jump) last_takeoff_step = static_cast<int>(std::lround(fl.takeoff_time_s / h));
+  }
+  for (int i = 0; i < 2; ++i) {
+    const int n = 2 * i;  // impulse layout (heel n, heel t, toe n, toe t)
+    double fastest = 0;   // of the approach under way, m/s
+    int since = -1;       // its first step (-1: none under way)
+    auto record = [&](int k, bool contact) {
+      Touchdown td;
+      td.time_s = k * h;
+      td.point = i;
+      td.contact = contact;
+      td.approach_speed_mps = fastest;
+      td.after_jump = last_takeoff_step >= 0 && k > last_takeoff_step;
+      s.max_touchdown_speed_mps = std::max(s.max_touchdown_speed_mps, td.approach_speed_mps);
+      s.touchdowns.push_back(td);
+    };
+    for (int k = 1; k < last_step; ++k) {
+      const bool free = tr.impulse[k](n) == 0.0;
+      const double down = std::max(0.0, -tr.contact_vel[k](i));
+      if (free && tr.gap[k](i) < lim.touchdown_zone_m) {
+        if (since < 0) since = k, fastest = 0;
+        fastest = std::max(fastest, down);
+      } else if (!free && tr.impulse[k - 1](n) == 0.0) {  // the impulse starts: a touchdown
+        if (since < 0) fastest = 0;
+        fastest = std::max(fastest, down);
+        record(k, true);
+        since = -1;
+      } else if (since >= 0) {  // left the zone without touching
+        if (fastest > 0) record(k, false);
+        since = -1;
+      }
+    }
+  }
+  std::sort(s.touchdowns.begin(), s.touchdowns.end(),
+            [](const Touchdown& a, const Touchdown& b) { return a.time_s < b.time_s; });
+
   s.spring_engaged = tr.engages;
   if (tr.engages) {
     s.engage_time_s = tr.engage_time_s;
@@ -155,8 +214,8 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
     }
     if (s.peak_velocity_radps[j] > vel_bound) {
       violate(s.peak_velocity_radps[j] / vel_bound - 1, [&](std::ostream& o) {
-        o << names[j] << " velocity " << s.peak_velocity_radps[j] << " rad/s exceeds 1.01 x "
-          << lim.velocity_radps;
+        o << names[j] << " velocity " << s.peak_velocity_radps[j] << " rad/s (at t = "
+          << s.peak_velocity_time_s[j] << " s, on the spline) exceeds 1.01 x " << lim.velocity_radps;
       });
     }
   }
@@ -182,6 +241,20 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
       o << s.jumps << " jump(s) (flights of >= " << lim.min_flight_s * 1000
         << " ms entered with upward COM velocity), expected exactly " << lim.jumps;
     });
+  }
+  const double touchdown_limit = lim.touchdown_speed_mps;  // m/s
+  for (const Touchdown& td : s.touchdowns) {
+    if (td.approach_speed_mps > touchdown_limit) {
+      violate((td.approach_speed_mps - touchdown_limit) / kTouchdownScale_mps, [&](std::ostream& o) {
+        o << (td.point == 0 ? "heel" : "toe")
+          << (!td.contact ? " passes within " : td.after_jump ? " lands" : " touches down");
+        if (!td.contact) o << lim.touchdown_zone_m * 1000 << " mm of the ground";
+        o << " at " << td.time_s << " s moving down at " << td.approach_speed_mps
+          << " m/s, over the limit " << touchdown_limit
+          << " m/s (an impact" << (td.contact ? "" : " at a step a little finer or coarser")
+          << ": its impulse reaches the motors as impulse/h)";
+      });
+    }
   }
   if (s.min_clearance_m < lim.body_clearance_m) {
     violate((lim.body_clearance_m - s.min_clearance_m) / kClearanceScale_m, [&](std::ostream& o) {

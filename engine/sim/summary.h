@@ -28,6 +28,24 @@ struct Flight {
   bool unweighting = false;
 };
 
+// A contact point landing: step k has a normal impulse at the point and
+// step k - 1 had none. Its approach speed is the point's downward velocity
+// at t_k, the last state before the impulse. With rigid contact and
+// prescribed joints a landing at speed v takes an impulse ~ v that does not
+// shrink with h, so the step's motor torque carries impulse/h: only a
+// landing at (nearly) zero speed is a motion of the robot rather than of
+// the time step (MODEL.md §7).
+// An approach of heel or toe to the ground (MODEL.md §7): the point carries
+// no impulse and is within FeasibilityLimits::touchdown_zone_m of the ground
+// until its impulse starts (a touchdown) or it leaves the zone (a near miss).
+struct Touchdown {
+  double time_s = 0;              // t_k of the touchdown, or of leaving the zone, s
+  int point = 0;                  // 0 heel, 1 toe
+  bool contact = true;            // a touchdown (else a near miss)
+  double approach_speed_mps = 0;  // fastest max(0, -v_n(t_k)) over the approach, m/s
+  bool after_jump = false;        // a landing after the (last) jump's take-off
+};
+
 struct Feasibility {
   bool feasible = true;
   std::vector<std::string> violations;  // one sentence each, with numbers
@@ -53,16 +71,28 @@ struct FeasibilityLimits {
   int jumps = 1;                      // exactly this many jumps (limits.jumps; -1: any)
   double min_flight_s = 0.020;        // a flight shorter than this is not a jump
   double body_clearance_m = 0.0;      // every non-contact body point z >= this (limits.body_clearance_m)
+  // Every approach's speed <= touchdown_speed_mps at every step
+  // (limits.touchdown_speed, m/s): an impact's impulse reaches the motors as
+  // impulse/h, so a landing must be (nearly) at rest (MODEL.md §7).
+  double touchdown_speed_mps = 1e-4;
+  // A heel or toe without an impulse this close to the ground is approaching
+  // it (limits.touchdown_zone_m), m: a near miss at one step is an impact at
+  // another.
+  double touchdown_zone_m = 1e-4;
+  double step_drift = 0.01;           // |J(h/d) - J(h)| <= this x |J(h)| on the step ladder (limits.step_drift)
 };
 
 struct MotionSummary {
+  bool simulated = true;        // the simulation reached t_f (tr.ok)
+  std::string error;            // why not
   double standing_com_height_m = 0;
   double jump_height_m = 0;     // z_com(t_f) - z_stand
   double jump_distance_m = 0;   // x_com(t_f) - x_com(0)
   double performance = 0;       // the task's J_perf (height or distance), m
   double takeoff_time_s = -1;   // the (first) jump's take-off; -1: no jump
   std::array<double, 3> peak_torque_Nm{};        // max |tau_j|
-  std::array<double, 3> peak_velocity_radps{};   // max |qdot_j|
+  std::array<double, 3> peak_velocity_radps{};   // max_t |qdot_j(t)| on the spline (exact)
+  std::array<double, 3> peak_velocity_time_s{};  // where
   double peak_normal_force_N = 0;                // max (heel + toe) normal force
   bool spring_engaged = false;
   double engage_time_s = -1, rest_length_m = 0;
@@ -70,6 +100,8 @@ struct MotionSummary {
   double peak_spring_energy_J = 0;               // max T^2 / (2k) while engaged
   std::vector<Flight> flights;                   // in time order
   int jumps = 0, unweightings = 0;
+  std::vector<Touchdown> touchdowns;             // in time order
+  double max_touchdown_speed_mps = 0;
   // Lowest non-contact body point over the motion (ankle, knee, hip, trunk top).
   double min_clearance_m = 0;
   std::string min_clearance_point;
@@ -81,6 +113,8 @@ struct MotionSummary {
 nlohmann::json SpringSummaryJson(const MotionSummary& s);
 // [{takeoff_time_s, duration_s, takeoff_vz_mps, kind: jump|unweighting|hop}, ...].
 nlohmann::json FlightsJson(const MotionSummary& s);
+// [{time_s, point: heel|toe, approach_speed_mps, after_jump}, ...].
+nlohmann::json TouchdownsJson(const MotionSummary& s);
 
 // `describe` = false skips the violation sentences (the search's inner loop);
 // everything else, the graded violation included, is the same.

@@ -14,7 +14,7 @@ const std::vector<std::string>& TimeSeriesColumns() {
       "f_heel_n_N", "f_heel_t_N", "f_toe_n_N", "f_toe_t_N", "gap_heel_m", "gap_toe_m",
       "spring_length_m", "spring_tension_N", "spring_engaged",
       "com_x_m", "com_z_m", "com_vx_mps", "com_vz_mps", "angmom_com_kgm2ps",
-      "power_hip_W", "power_knee_W", "power_ankle_W"};
+      "power_hip_W", "power_knee_W", "power_ankle_W", "vn_heel_mps", "vn_toe_mps"};
   return cols;
 }
 
@@ -43,6 +43,8 @@ std::vector<std::vector<double>> TimeSeriesRows(const Trajectory<double>& tr) {
     r.push_back(tr.com_vel[k](1));
     r.push_back(tr.angmom[k]);
     for (int i = 0; i < 3; ++i) r.push_back(step ? tr.power[k](i) : nan);
+    r.push_back(tr.contact_vel[k](0));
+    r.push_back(tr.contact_vel[k](1));
     rows.push_back(std::move(r));
   }
   return rows;

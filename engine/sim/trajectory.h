@@ -3,6 +3,7 @@
 // have N+1 entries (k = 0..N), step series N.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct Trajectory {
   // State at t_k (N+1).
   std::vector<Vec6<T>> q, v;        // generalized coordinates and velocities
   std::vector<Vec2<T>> gap;         // heel and toe heights phi, m
+  std::vector<Vec2<T>> contact_vel; // heel and toe normal (z) velocities J_n v, m/s
   std::vector<Vec2<T>> com;         // COM position, m
   std::vector<Vec2<T>> com_vel;     // COM velocity J_com(q_k) v_k, m/s
   std::vector<T> angmom;            // angular momentum about the COM, kg m^2/s
@@ -29,6 +31,10 @@ struct Trajectory {
   std::vector<T> spring_tension;    // T over the step, N
   std::vector<char> spring_engaged; // 1 while the spring acts
   std::vector<Vec3<T>> power;       // tau * mean joint rate over the step, W
+  // Joint velocity peaks on the continuous spline (engine/spline/speed_peaks.h):
+  // max_t |qdot_j(t)| (rad/s) and where (s); filled by the double simulation.
+  std::array<double, 3> peak_velocity_radps{};
+  std::array<double, 3> peak_velocity_time_s{};
   // Events.
   bool engages = false;             // the knee reaches theta0
   T engage_time_s = T(0.0);         // t*, root of q_knee(t) = theta0
@@ -58,6 +64,7 @@ struct Trajectory {
     size(q, steps + 1);
     size(v, steps + 1);
     size(gap, steps + 1);
+    size(contact_vel, steps + 1);
     size(com, steps + 1);
     size(com_vel, steps + 1);
     size(angmom, steps + 1);
@@ -69,6 +76,8 @@ struct Trajectory {
     size(spring_tension, steps);
     size(spring_engaged, steps);
     size(power, steps);
+    peak_velocity_radps.fill(0.0);
+    peak_velocity_time_s.fill(0.0);
     engages = false;
     engage_time_s = T(0.0);
     rest_length_m = T(0.0);

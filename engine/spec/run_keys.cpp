@@ -154,9 +154,9 @@ std::vector<RunKeyDef> MakeTable() {
                      [](auto& s) -> auto& { return s.velocity_limit_radps; }));
   t.push_back(Choice<VelocityOn>(
       "limits.velocity_on",
-      {{"samples", VelocityOn::kSamples}, {"control_points", VelocityOn::kControlPoints}},
-      "what the velocity residuals bound: every step's qdot (what feasibility judges), or the "
-      "derivative spline's control points (the paper's form)",
+      {{"spline", VelocityOn::kSpline}, {"control_points", VelocityOn::kControlPoints}},
+      "what the velocity residuals bound: qdot where it peaks on the continuous spline (what "
+      "feasibility judges), or the derivative spline's control points (the paper's form)",
       [](auto& s) -> auto& { return s.velocity_on; }));
   t.push_back(Integer("limits.jumps", {-1, 100},
                       "feasible: exactly this many jumps (flights >= 20 ms entered moving up); "
@@ -165,6 +165,17 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Number("limits.body_clearance_m", "m", {-10.0, 10.0},
                      "feasible: ankle, knee, hip and trunk top at or above this height",
                      [](auto& s) -> auto& { return s.body_clearance_m; }));
+  t.push_back(Number("limits.touchdown_speed", "m/s", {0.0, 10.0, true},
+                     "feasible: a heel or toe approaching the ground (touching down, or without "
+                     "contact within limits.touchdown_zone_m of it) moves down at most this fast "
+                     "(no impact), at every step of the ladder",
+                     [](auto& s) -> auto& { return s.touchdown_speed_mps; }));
+  t.push_back(Number("limits.touchdown_zone_m", "m", {0.0, 1.0},
+                     "a heel or toe without contact this close to the ground is approaching it",
+                     [](auto& s) -> auto& { return s.touchdown_zone_m; }));
+  t.push_back(Number("limits.step_drift", "", {0.0, 1.0, true},
+                     "feasible: J_perf at h/2, h/4 and h/8 within this fraction of its value at h",
+                     [](auto& s) -> auto& { return s.step_drift; }));
   t.push_back(Integer("spline.free", {1, 30}, "free control points per joint",
                       [](auto& s) -> auto& { return s.sim.layout.num_free; }));
   t.push_back(Integer("spline.clamp_start", {3, 10},
@@ -209,6 +220,9 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Number("weights.height", "1/m", weight,
                      "broad: on max(0, 0.85 z_stand - z_com(t_f))",
                      [](auto& s) -> auto& { return s.weights.height; }));
+  t.push_back(Number("weights.touchdown", "s/m", weight,
+                     "on each approaching point's downward speed over limits.touchdown_speed",
+                     [](auto& s) -> auto& { return s.weights.touchdown; }));
   t.push_back(Integer("solver.max_iterations", {0, 100000}, "LM iterations per stage",
                       [](auto& s) -> auto& { return s.solver.max_iterations; }));
   t.push_back(Number("solver.function_tolerance", "", tolerance, "Ceres function tolerance",
@@ -233,6 +247,22 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Number("search.penalty", "m", {0.0, 1e6},
                      "ranking: m of fitness per unit of graded violation (0: feasible first)",
                      [](auto& s) -> auto& { return s.search.penalty; }));
+  t.push_back(Number("search.margin", "", {0.0, 0.5},
+                     "the search judges with every limit tightened by this fraction (the final "
+                     "judge uses the limits themselves)",
+                     [](auto& s) -> auto& { return s.search.margin; }));
+  t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
+                     "a candidate this far from feasible (graded violation) at the coarser steps "
+                     "is not simulated at the finer ones (0: always every step)",
+                     [](auto& s) -> auto& { return s.search.ladder_cutoff; }));
+  t.push_back(Choice<SearchSettings::Ladder>(
+      "search.ladder",
+      {{"h", SearchSettings::Ladder::kH},
+       {"h+h/8", SearchSettings::Ladder::kHAndFinest},
+       {"full", SearchSettings::Ladder::kFull}},
+      "the steps at which the search judges a candidate: h, h and h/8, or h, h/2, h/4, h/8 (the "
+      "final judge is always the full ladder)",
+      [](auto& s) -> auto& { return s.search.ladder; }));
 
   RunKeyDef design;
   design.name = "design", design.type = KeyType::kDesign;

@@ -31,6 +31,9 @@ FeasibilityLimits LimitsOf(const RunSpec& spec) {
   lim.broad = spec.task == Task::kBroad;
   lim.jumps = spec.jumps;
   lim.body_clearance_m = spec.body_clearance_m;
+  lim.touchdown_speed_mps = spec.touchdown_speed_mps;
+  lim.touchdown_zone_m = spec.touchdown_zone_m;
+  lim.step_drift = spec.step_drift;
   return lim;
 }
 

@@ -32,7 +32,7 @@
 namespace jumpsweep {
 
 // Bump when a change alters stored results: it is part of every run key.
-inline constexpr const char* kModelVersion = "2";
+inline constexpr const char* kModelVersion = "3";
 
 // A design key freed within [lo, hi] (engine/spec/design.h).
 struct DesignBound {
@@ -50,9 +50,12 @@ struct RunSpec {
   SimSettings sim;                    // t_final, dt, friction, q_start, q_final, spline layout
   double torque_limit_Nm = 20.0;
   double velocity_limit_radps = 20.0;
-  VelocityOn velocity_on = VelocityOn::kSamples;
+  VelocityOn velocity_on = VelocityOn::kSpline;
   int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7); -1: any
   double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
+  double touchdown_speed_mps = 1e-4;  // feasible: every approach's speed at most this
+  double touchdown_zone_m = 1e-4;     // a free heel or toe this close to the ground is approaching it
+  double step_drift = 0.01;           // feasible: J_perf moves at most this (relative) on the step ladder
   std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
   int starts = 3;                     // LM starts from the three initial guesses and perturbations
   int seed = 0;

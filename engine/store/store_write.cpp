@@ -31,6 +31,8 @@ std::vector<std::string> ResultColumnNames() {
   names.push_back("best_origin");
   names.push_back("design_json");
   names.push_back("worst_scenario");
+  names.push_back("touchdowns_json");
+  names.push_back("ladder_json");
   return names;
 }
 
@@ -132,6 +134,8 @@ class ResultWriter {
     insert_result_.BindTextOrNull(i++, origin);
     insert_result_.BindTextOrNull(i++, r.design.empty() ? "" : DesignJson(r.design).dump());
     insert_result_.BindTextOrNull(i++, r.worst_scenario);
+    insert_result_.Bind(i++, TouchdownsJson(r.summary).dump());
+    insert_result_.Bind(i++, LadderJson(r.ladder).dump());
     insert_result_.Run();
   }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "engine/sim/simulate_double.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/run_motion.h"
 
 namespace jumpsweep::validate {
@@ -14,23 +15,35 @@ Resimulation Resimulate(const std::string& scenario, const std::string& kind, co
   r.scenario = scenario;
   r.kind = kind;
   r.spec = spec;
-  const RobotModel model = spec.Model();
-  const Trajectory<double> tr = SimulateMotion(model, spec.sim, MakeJointSplines(spec.sim), free);
-  r.ok = tr.ok;
-  r.error = tr.error;
-  r.summary = Summarize(spec, model, tr);
+  const MotionVerdict v = MotionJudge(spec).Judge(free);
+  r.ok = v.nominal.simulated_at_h;
+  r.error = v.nominal.error;
+  r.summary = v.nominal.steps.front();
+  r.feasible = v.feasible;
+  r.violations = v.violations;
   return r;
 }
 
-std::vector<Resimulation> StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
-                                        const std::vector<int>& divisors) {
-  std::vector<Resimulation> out;
-  for (int div : divisors) {
-    RunSpec s = spec;
-    s.sim.dt_s = spec.sim.dt_s / div;  // t_f / (h / d) = d N: still an integer
-    out.push_back(Resimulate(div == 1 ? "nominal" : "dt/" + std::to_string(div), "step", s, free));
+StepStudy StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
+                        const std::vector<int>& divisors) {
+  StepStudy study;
+  const StepLadder ladder(spec.sim, divisors);
+  study.ladder = JudgeOnLadder(spec.Model(), ladder, LimitsOf(spec), free.data());
+  for (int i = 0; i < ladder.size(); ++i) {
+    const int div = ladder.divisor(i);
+    Resimulation r;
+    r.scenario = div == 1 ? "nominal" : "dt/" + std::to_string(div);
+    r.kind = "step";
+    r.spec = spec;
+    r.spec.sim = ladder.sim(i);
+    r.summary = study.ladder.steps[i];
+    r.ok = r.summary.simulated;
+    r.error = r.summary.error;
+    r.feasible = r.summary.feasibility.feasible;
+    r.violations = r.summary.feasibility.violations;
+    study.steps.push_back(std::move(r));
   }
-  return out;
+  return study;
 }
 
 double ObservedOrder(double j_h, double j_h2, double j_h4) {

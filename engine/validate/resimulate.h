@@ -2,8 +2,10 @@
 // step (step-size convergence) or perturbed model parameters (robustness).
 // The motion is the run's own: its free control points, replayed with the
 // same splines (continuous in time, so a finer grid samples the same q_a(t)).
-// Each re-simulation is judged by MODEL.md §7 (Summarize) under its own
-// settings.
+// Each is judged by the run's own judge (engine/sim/step_ladder.h, MODEL.md
+// §7): a scenario on the full step ladder, a step by its own rules, and the
+// step study as a whole by the ladder's verdict (feasible at every step,
+// J_perf within limits.step_drift).
 #pragma once
 
 #include <string>
@@ -11,6 +13,7 @@
 
 #include "engine/spec/robust.h"
 #include "engine/spec/run_spec.h"
+#include "engine/sim/step_ladder.h"
 #include "engine/sim/summary.h"
 
 namespace jumpsweep::validate {
@@ -22,17 +25,24 @@ struct Resimulation {
   RunSpec spec;           // the settings simulated
   bool ok = false;        // the simulation ran to t_f (every LCP solved)
   std::string error;      // why not
-  MotionSummary summary;  // what the motion achieved there, and §7
+  MotionSummary summary;  // what the motion achieved there (at spec.sim.dt_s), and §7 there
+  bool feasible = false;  // the verdict: a scenario's on its full ladder; a step's at its step
+  std::vector<std::string> violations;  // the verdict's sentences
 };
 
-// Simulates `free` (3 x num_free, rad) with `spec` and summarizes it.
+// `free` (3 x num_free, rad) under `spec`, judged on the full step ladder.
 Resimulation Resimulate(const std::string& scenario, const std::string& kind, const RunSpec& spec,
                         const std::vector<double>& free);
 
-// The motion at h, h/2, h/4, ... (h = spec.sim.dt_s, one entry per divisor;
-// divisor 1 is "nominal", d is "dt/d").
-std::vector<Resimulation> StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
-                                        const std::vector<int>& divisors = {1, 2, 4});
+// The motion at h / d for each divisor d (h = spec.sim.dt_s; 1 first, named
+// "nominal", d named "dt/d"), each judged at its own step, and the ladder's
+// verdict over them all.
+struct StepStudy {
+  std::vector<Resimulation> steps;
+  LadderJudgement ladder;
+};
+StepStudy StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
+                        const std::vector<int>& divisors = FullLadder());
 
 // Observed order of convergence of a first-order quantity J(h) from J(h),
 // J(h/2), J(h/4): with J(h) = J* + C h^p + o(h^p),
@@ -40,9 +50,6 @@ std::vector<Resimulation> StepSizeStudy(const RunSpec& spec, const std::vector<d
 // so p = log2 of that ratio. NaN when the ratio is not positive (the
 // differences change sign or vanish: not in the asymptotic range).
 double ObservedOrder(double j_h, double j_h2, double j_h4);
-
-// Richardson's estimate of J* from J(h) and J(h/2) for order p = 1: 2 J(h/2) - J(h).
-inline double RichardsonLimit(double j_h, double j_h2) { return 2 * j_h2 - j_h; }
 
 // The scenarios (friction, link masses, spring) are those of
 // engine/spec/robust.h, shared with the robust objective.

@@ -21,15 +21,17 @@ ValidationRow RowOf(const Resimulation& r) {
   row.performance_m = s.performance;
   row.jump_height_m = s.jump_height_m;
   row.takeoff_time_s = s.takeoff_time_s;
-  row.feasible = s.feasibility.feasible;
-  row.violations = s.feasibility.violations;
+  row.feasible = r.feasible;
+  row.violations = r.violations;
   row.details = {{"torque_ratio", s.feasibility.torque_ratio},
                  {"velocity_ratio", s.feasibility.velocity_ratio},
                  {"final_trunk_angle_deg", s.feasibility.final_trunk_angle_deg},
                  {"max_penetration_m", s.feasibility.max_penetration_m},
                  {"jumps", s.jumps},
                  {"unweightings", s.unweightings},
-                 {"peak_torque_Nm", s.peak_torque_Nm}};
+                 {"peak_torque_Nm", s.peak_torque_Nm},
+                 {"max_touchdown_speed_mps", s.max_touchdown_speed_mps},
+                 {"touchdowns", TouchdownsJson(s)}};
   return row;
 }
 
@@ -51,8 +53,31 @@ RunValidation ValidateMotion(const std::string& key, const RunSpec& spec,
   RunValidation v;
   v.key = key;
   v.source_performance_m = source_performance_m;
-  // Step-size convergence.
-  for (const Resimulation& r : StepSizeStudy(spec, free, options.divisors)) v.rows.push_back(RowOf(r));
+  // Step-size convergence: each step, then the ladder's verdict over them
+  // (the row "ladder": feasible at every step and J_perf within
+  // limits.step_drift of its value at h, i.e. converged).
+  const StepStudy study = StepSizeStudy(spec, free, options.divisors);
+  for (const Resimulation& r : study.steps) v.rows.push_back(RowOf(r));
+  {
+    const LadderJudgement& l = study.ladder;
+    ValidationRow row;
+    row.scenario = "ladder";
+    row.kind = "step";
+    row.dt_s = spec.sim.dt_s;
+    row.ok = l.simulated;
+    row.error = l.error;
+    row.performance_m = l.performance;
+    row.jump_height_m = l.steps.front().jump_height_m;
+    row.takeoff_time_s = l.steps.front().takeoff_time_s;
+    row.feasible = l.feasible;
+    row.violations = l.violations;
+    row.details = {{"converged", l.feasible},
+                   {"drift", l.drift},
+                   {"drift_step", StepName(l.drift_divisor)},
+                   {"step_drift_limit", LimitsOf(spec).step_drift},
+                   {"divisors", l.divisors}};
+    v.rows.push_back(row);
+  }
   // Robustness to the uncertain parameters.
   if (options.robustness) {
     for (const auto& [name, s] : RobustnessScenarios(spec, options.robust)) {

@@ -30,7 +30,7 @@ struct ValidationRow {
 };
 
 struct ValidateOptions {
-  std::vector<int> divisors{1, 2, 4};  // time steps h / d
+  std::vector<int> divisors = FullLadder();  // time steps h / d
   bool robustness = true;
   bool mujoco = true;
   RobustnessSettings robust;

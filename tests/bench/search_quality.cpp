@@ -1,9 +1,11 @@
 // Search quality per unit of time (not a test: minutes to hours).
 //
 //   jumpsweep_search_bench best-known [--scale 10] [--seeds 5] [--jobs 2] [--out FILE]
+//                                     [--replay RUN.json ...]
 //     Long runs (scale x the default search.evaluations, several seeds) of
 //     the benchmark cells; every winner is also replayed on every other
-//     cell (the motion does not depend on the spring). Writes the best
+//     cell (the motion does not depend on the spring), and so is the
+//     winner of every `optimize --json` output given with --replay. Writes the best
 //     known value of each cell with its free points, so that anyone can
 //     check it by simulating them (tests/opt/best_known_test.cpp does).
 //   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
@@ -11,7 +13,8 @@
 //     its gap to best known, the success rate (feasible and within 1 %),
 //     and the median time to reach within 1 %.
 //
-// Cells: Table III's three and five of Table IV.
+// Cells: Table III's three and two corners of Table IV (the softest spring
+// engaged earliest, the stiffest engaged latest).
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -24,6 +27,7 @@
 
 #include "engine/opt/optimizer.h"
 #include "engine/search/motion_score.h"
+#include "engine/spec/motion_judge.h"
 
 using namespace jumpsweep;
 using nlohmann::json;
@@ -43,10 +47,7 @@ std::vector<Cell> Cells() {
           {"III mono k=10000 t0=-90", {{"robot", "monoarticular"}, {"spring.stiffness", 10000}, {"spring.activation_angle_deg", -90}}},
           {"III bi k=10000 t0=-90", bi(10000, -90)},
           {"IV bi k=5000 t0=-70", bi(5000, -70)},
-          {"IV bi k=5000 t0=-100", bi(5000, -100)},
-          {"IV bi k=10000 t0=-100", bi(10000, -100)},
-          {"IV bi k=15000 t0=-90", bi(15000, -90)},
-          {"IV bi k=10000 t0=-110", bi(10000, -110)}};
+          {"IV bi k=15000 t0=-110", bi(15000, -110)}};
 }
 
 StartRunner Parallel() {
@@ -65,6 +66,16 @@ std::string Arg(const std::vector<std::string>& a, const std::string& name, cons
     if (a[i] == name) return a[i + 1];
   }
   return def;
+}
+
+// A best-known motion must also hold when the run's own step is h/8: judged
+// on h/8 .. h/64 (tests/opt/best_known_test.cpp checks the same). A
+// touchdown slower than a_td h/8 is below the ladder's resolution and shows
+// only there (MODEL.md §7).
+bool FeasibleAtFinerStep(const json& keys, const std::vector<double>& x) {
+  json finer = keys;
+  finer["dt"] = ResolveRunSpec(keys).sim.dt_s / 8;
+  return MotionJudge(ResolveRunSpec(finer)).Judge(x, false).feasible;
 }
 
 int BestKnown(const std::vector<std::string>& args) {
@@ -87,29 +98,44 @@ int BestKnown(const std::vector<std::string>& args) {
       keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
       const RunSpec spec = ResolveRunSpec(keys);
       const RunResult r = Optimize(spec, Parallel());
-      const double v = r.status == RunStatus::kOk ? r.summary.performance : -INFINITY;
-      values[c].push_back(v);
-      std::cerr << cells[c].name << " seed " << seed << ": " << StatusName(r.status) << " " << v << " m in "
-                << r.wall_time_s << " s\n";
-      if (r.status == RunStatus::kOk) {
+      const bool ok = r.status == RunStatus::kOk;
+      const bool finer = ok && FeasibleAtFinerStep(cells[c].keys, r.free_points);
+      const double v = finer ? r.summary.performance : -INFINITY;
+      values[c].push_back(v);  // null in the file: infeasible, at h's ladder or at h/8's
+      std::cerr << cells[c].name << " seed " << seed << ": " << StatusName(r.status) << " "
+                << r.summary.performance << " m in " << r.wall_time_s << " s"
+                << (ok && !finer ? " (infeasible with the step at h/8)" : "") << "\n";
+      if (ok) {
         winners.emplace_back(r.free_points, cells[c].name + " seed " + std::to_string(seed));
-        if (v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
+        if (finer && v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
       }
     }
   }
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] != "--replay") continue;
+    std::ifstream in(args[i + 1]);
+    if (!in) throw std::runtime_error("cannot read " + args[i + 1]);
+    const json run = json::parse(in);
+    winners.emplace_back(run.at("free_points").get<std::vector<double>>(),
+                         "optimize run " + run.value("run_key", std::string("?")).substr(0, 12));
+  }
   // Cross-replay: every winner on every cell (all cells share a group).
   for (size_t c = 0; c < cells.size(); ++c) {
-    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys));
+    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys), FullLadder());
     for (const auto& [x, source] : winners) {
       const search::MotionScore s = search::ScoreMotion(ctx, x);
-      if (s.feasible && s.performance > best[c].value) best[c] = {s.performance, x, "replay of " + source};
+      if (s.feasible && s.performance > best[c].value && FeasibleAtFinerStep(cells[c].keys, x)) {
+        best[c] = {s.performance, x, "replay of " + source};
+      }
     }
   }
   json j = json::object();
   j["_about"] = "Best known vertical-jump values of the search-quality cells: the best of " +
                 std::to_string(seeds) + " seeds at " + std::to_string(scale) +
-                "x the default search.evaluations, and of every winner replayed on every cell. "
-                "Written by jumpsweep_search_bench best-known.";
+                "x the default search.evaluations, and of every winner (and of the optimize runs "
+                "given with --replay) replayed on every cell, judged on the step ladder "
+                "h, h/2, h/4, h/8 and, with the step at h/8, on h/8 .. h/64. Written by "
+                "jumpsweep_search_bench best-known.";
   j["_model_version"] = kModelVersion;
   for (size_t c = 0; c < cells.size(); ++c) {
     j[cells[c].name] = {{"keys", cells[c].keys}, {"value_m", best[c].value},

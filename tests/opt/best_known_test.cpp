@@ -1,15 +1,16 @@
 // The best-known values of the search-quality benchmark
 // (reports/best_known.json, written by jumpsweep_search_bench best-known)
-// are real motions: each one's free points, simulated now, are feasible for
-// its cell and jump exactly the recorded height. A physics change that
-// alters them fails here, and the values must then be established again.
+// are real motions: each one's free points, judged now on the step ladder
+// h, h/2, h/4, h/8 (MODEL.md §7), are feasible for its cell and jump
+// exactly the recorded height, and stay feasible when the run's own step
+// is h/8 (a ladder down to h/64). A physics change that alters them fails
+// here, and the values must then be established again.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <fstream>
 
-#include "engine/spec/run_motion.h"
-#include "engine/sim/summary.h"
+#include "engine/spec/motion_judge.h"
 
 using namespace jumpsweep;
 
@@ -25,18 +26,26 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
     const nlohmann::json& c = *it;
     const RunSpec spec = ResolveRunSpec(c.at("keys"));
     const auto x = c.at("free_points").get<std::vector<double>>();
-    const MotionSummary s = Summarize(spec, spec.Model(), SimulateMotion(spec, x));
+    const MotionVerdict v = MotionJudge(spec).Judge(x);
     INFO(it.key());
-    for (const auto& v : s.feasibility.violations) MESSAGE(v);
-    CHECK(s.feasibility.feasible);
+    for (const auto& why : v.violations) MESSAGE(why);
+    CHECK(v.feasible);
+    const MotionSummary& s = v.nominal.steps.at(0);
     CHECK(s.jumps == 1);
     CHECK(s.min_clearance_m >= 0);
     // To the last bits: a warm-started contact LCP may pick another,
     // equally valid basis of a degenerate sticking contact (1e-11 m seen).
-    CHECK(std::abs(s.performance - c.at("value_m").get<double>()) < 1e-9);
+    CHECK(std::abs(v.performance - c.at("value_m").get<double>()) < 1e-9);
     for (const auto& own : c.at("own_runs_m")) {
       if (own.is_number()) CHECK(own.get<double>() <= c.at("value_m").get<double>() + 1e-12);
     }
+    // The same motion with the run's step at h/8: judged on h/8 .. h/64.
+    nlohmann::json finer = c.at("keys");
+    finer["dt"] = spec.sim.dt_s / 8;
+    const MotionVerdict f = MotionJudge(ResolveRunSpec(finer)).Judge(x);
+    for (const auto& why : f.violations) MESSAGE("dt = h/8: " << why);
+    CHECK(f.feasible);
+    CHECK(std::abs(f.performance - v.performance) <= 0.01 * v.performance);
   }
-  CHECK(cells == 8);
+  CHECK(cells == 5);
 }

@@ -15,14 +15,23 @@ namespace {
 // (infeasible only by its 12 degree trunk tilt at t_f) and the optimum of its
 // basin (a feasible 4 cm "no jump").
 std::vector<double> PoorFeasibleStart(const std::string& robot) {
-  const RunSpec s = ResolveRunSpec({{"robot", robot}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 40}});
+  // A short global search at h (LM alone from the linear guess finds no jump
+  // under the touchdown rule of MODEL.md §7).
+  const RunSpec s = ResolveRunSpec({{"robot", robot}, {"starts", 1}, {"search.evaluations", 3000},
+                                    {"search.ladder", "h"}, {"search.polish", 0}, {"solver.max_iterations", 0}});
   const auto best = Optimize(s).free_points;
   const auto lin = MakeInitialGuess(InitialGuess::kLinear, s.sim.layout, s.sim.q_start, s.sim.q_final);
-  // The largest share of the linear guess (from 30% down) that keeps it feasible.
-  for (double a : {0.3, 0.2, 0.15, 0.1, 0.05}) {
-    std::vector<double> x(lin.size());
-    for (size_t i = 0; i < x.size(); ++i) x[i] = a * lin[i] + (1 - a) * best[i];
-    if (Summarize(s, s.Model(), SimulateMotion(s, x)).feasibility.feasible) return x;
+  const auto hold = MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
+  // The largest share of the linear (or else the hold-extend) guess, from 30%
+  // down, that keeps it feasible.
+  for (const auto* g : {&lin, &hold}) {
+    for (double a : {0.3, 0.2, 0.15, 0.1, 0.05}) {
+      std::vector<double> x(lin.size());
+      for (size_t i = 0; i < x.size(); ++i) x[i] = a * (*g)[i] + (1 - a) * best[i];
+      const auto f = Summarize(s, s.Model(), SimulateMotion(s, x)).feasibility;
+      MESSAGE(std::string(g == &lin ? "linear " : "hold ") << a << ": " << (f.feasible ? "feasible" : f.violations[0]));
+      if (f.feasible) return x;
+    }
   }
   return best;
 }

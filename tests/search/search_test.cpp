@@ -91,9 +91,12 @@ TEST_CASE("the normal variates are standard normal") {
 }
 
 TEST_CASE("a seeded global search of a jump reproduces itself on any number of threads") {
-  // Strict feasibility-first ranking stops restarts early: several within the budget.
+  // An unreachable rule (exactly two jumps) makes the strict feasibility-first
+  // fitness flat (a constant violation of 1) where the motion jumps once, so
+  // CMA-ES stops on tol_fun and restarts within the budget.
   const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"search.evaluations", 1200},
-                                       {"search.penalty", 0}, {"search.popsize", 12}});
+                                       {"search.penalty", 0}, {"search.popsize", 12},
+                                       {"limits.jumps", 2}});
   const ScoreContext ctx(spec);
   const GlobalSearchResult a = GlobalSearch(spec, ctx, 123);
   const GlobalSearchResult b = GlobalSearch(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {

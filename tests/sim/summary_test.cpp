@@ -3,8 +3,13 @@
 // both rules are graded violations.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
+#include "engine/search/initial_guess.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/run_motion.h"
 #include "engine/sim/summary.h"
+#include "engine/spline/speed_peaks.h"
 
 using namespace jumpsweep;
 
@@ -124,4 +129,84 @@ TEST_CASE("a knee below the ground is infeasible, with the point and the depth")
   lax.body_clearance_m = -0.05;
   tr.q[50](5) = 2.0;
   CHECK_FALSE(Mentions(Summarize(lax, lax.Model(), tr).feasibility, "below the ground"));
+}
+
+// MODEL.md §7, impacts: a motion that lands from an unweighting flight. The
+// robot flexes its knee and hip fast enough that the ground lets it fall
+// (the feet leave at 0.06 s), then extends into the ground; the toe lands at
+// 0.17 s at 0.9 m/s. With the torque and velocity limits out of the way,
+// the earlier rules (every other rule, on every step of the ladder) accept
+// it; the touchdown rule does not, and says how fast the toe came down. With
+// the real torque limit, the impact's impulse over one step is the reason:
+// the torques grow as 1/h.
+TEST_CASE("a landing from an unweighting flight is an impact, named with its approach speed") {
+  const nlohmann::json motion = {1.919, 2.8,  1.5,  -1.0, 0.0,  -2.094, -3.1, -1.5,
+                                 -0.5,  -0.3, 0.873, 1.5, 0.4,  -0.8,   -1.0};
+  nlohmann::json keys = {{"robot", "conventional"}, {"spline.free_points", motion},
+                         {"limits.torque", 1000}, {"limits.velocity", 1000}};
+  const auto judge = [](const nlohmann::json& k) {
+    const RunSpec s = ResolveRunSpec(k);
+    return MotionJudge(s).Judge(*s.free_points);
+  };
+  keys["limits.touchdown_speed"] = 10;  // no touchdown rule: the rules before it
+  const MotionVerdict before = judge(keys);
+  CHECK(before.feasible);
+  REQUIRE(before.nominal.steps[0].flights.size() == 2);
+  CHECK(before.nominal.steps[0].flights[0].unweighting);
+  keys.erase("limits.touchdown_speed");  // the default: 0.1 mm/s
+  const MotionVerdict now = judge(keys);
+  CHECK_FALSE(now.feasible);
+  const MotionSummary& at_h = now.nominal.steps[0];
+  CHECK(at_h.max_touchdown_speed_mps > 0.5);
+  bool named = false;
+  for (const std::string& v : now.violations) {
+    named = named || (v.rfind("at h: toe touches down at 0.17 s moving down at 0.9", 0) == 0 &&
+                      v.find("m/s, over the limit 0.0001 m/s") != std::string::npos);
+  }
+  CHECK(named);
+  // Graded by how far the approach speed exceeds the limit at each step, per cm/s.
+  CHECK(now.violation > before.violation + (at_h.max_touchdown_speed_mps - 1e-4) / 0.01 - 1e-9);
+  // Under the real torque limit the impact needs torques that grow as 1/h.
+  keys.erase("limits.torque");
+  const MotionVerdict limited = judge(keys);
+  const auto peak = [](const MotionSummary& s) {
+    return *std::max_element(s.peak_torque_Nm.begin(), s.peak_torque_Nm.end());
+  };
+  CHECK(peak(limited.nominal.steps[3]) > 2 * peak(limited.nominal.steps[0]));
+}
+
+// MODEL.md §7, velocity: the limit is judged on the continuous spline. A
+// motion whose joint velocity peaks between two samples: the exact peak
+// (the roots of qddot, engine/spline/speed_peaks.h) agrees with a 2 us
+// sampling, lies above every 5 ms sample, and a limit between the two is
+// broken.
+TEST_CASE("a joint velocity that peaks between samples is judged by its exact peak") {
+  RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> free = MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout,
+                                                    s.sim.q_start, s.sim.q_final);
+  const JointSplines splines = MakeJointSplines(s.sim);
+  const Trajectory<double> tr = SimulateMotion(s, free);
+  bool between = false;
+  for (int j = 0; j < 3; ++j) {
+    const std::vector<double> ctrl = splines.ControlPoints(j, s.sim.q_start, free.data(), s.sim.q_final);
+    double fine = 0, sampled = 0;
+    for (double t = 0; t <= s.sim.t_final_s; t += 2e-6) {
+      fine = std::max(fine, std::abs(splines.basis().Value(ctrl, t, 1)));
+    }
+    for (int k = 0; k <= tr.num_steps; ++k) sampled = std::max(sampled, std::abs(tr.v[k](3 + j)));
+    const SpeedPeak peak = MaxSpeed(splines.basis(), ctrl.data());
+    CHECK(std::abs(peak.velocity) == doctest::Approx(fine).epsilon(1e-9));
+    CHECK(std::abs(peak.velocity) >= sampled - 1e-12);
+    CHECK(tr.peak_velocity_radps[j] == std::abs(peak.velocity));
+    if (std::abs(peak.velocity) > sampled * (1 + 1e-4)) {
+      between = true;
+      // A limit between the samples' maximum and the exact peak is broken.
+      s.velocity_limit_radps = 0.5 * (sampled + std::abs(peak.velocity)) / 1.01;
+      const MotionSummary m = Summarize(s, s.Model(), tr);
+      CHECK_FALSE(m.feasibility.feasible);
+      CHECK(Mentions(m.feasibility, std::string(kJointNames[j]) + " velocity"));
+      s.velocity_limit_radps = 20;
+    }
+  }
+  CHECK(between);  // the motion does peak between samples at some joint
 }

@@ -78,20 +78,21 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
   CHECK(s < 5.0);  // a guard against the quadratic edit distance (~20 s), not a benchmark
 }
 
-// Run keys computed before the key table was rewritten (one definition per
-// key): the canonical form, and so every stored run's key, is unchanged.
-TEST_CASE("run keys are those of the previous key table, bit for bit") {
+// Run keys of model version 3 (the step-size contract, MODEL.md §7): a change
+// of the canonical form, and so of every stored run's key, must be deliberate
+// (a new model version, or a new key's default) and show here.
+TEST_CASE("run keys are those of model version 3, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "d2face82c828bb8901258ea159712c21ec9956df6e323a6ebdabdefe4e4c34e0"},
-    {R"({"task":"broad"})", "03a674bb5122f31490347a57ccee001f2e3f978da7dd053df0807d31ed445d0e"},
-    {R"({"masses":"III","robot":"conventional"})", "f14176782d082229ea797c2bb2f1482276a608b16222787ce56c046979ecd60f"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "32a01fd6de935f67b84a3e2e5253f658f4c175ebb5e0bc3e3f342bdae19cc4f8"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "afd16c22f194ac2d752a7b4510c9eb8e2cce11163bc3504cb651a93d784d8bc9"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "630bd626d12ce21fdd5871e94221989d0239c551a33a0495f2a376a3bba51458"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "d4efe50ff4c1b4b07b24532a4703d3531ab82e7ffa9bf7c156cf804d92caad53"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "55d72ccbc6ef3465079c844db1a6e414a94281b3d011d606ae3fff929b8331b6"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "02750b5de72c0ad9885ee2edd8b03cb01e753d36ff154579ed3c73747b322874"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "0283b0f9969071d3f7da17c33656d2aa801548fd1e240171557d83f788d5e1cc"},
+    {R"({})", "cf10b11f95391cd1a76fdcb06ab9aeb6c5ff97000a61442d5f710a985ebad2ad"},
+    {R"({"task":"broad"})", "309cb41808d964b72d10e2950293182a57091f0600eeb94a36d29f05cbfdb749"},
+    {R"({"masses":"III","robot":"conventional"})", "aac699bad212e4727f890dd3d61b081a97220fc3e9108377a434324b262717f1"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "cfe45e676cddcd2ff6f6db7b513ba7f2875c7e3e27aa574f7a998fe054574c19"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "9f399dfc10af41dacb318d8595ffc1d4456d4478c0b80c764d982b647a379347"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "6c34e81ae7716c4f73a91eb340b4b3295db8c70d5216fc287962d44183583c70"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "ec415e7bcbdc1e13285043ca56017c63a7f304a454ba0f8183d6b17f98fd53fb"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "f63ffc19685e41619869c744081c06d3e52badd4fff3dea18ea962253eda39a8"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "96c97f5ef53bf8426f01e9f0e0777d2fde38e1c7f12ed7f6643e91693fa60c32"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "1626491da3a2a6cd1305ede38c3707a8a41b99fa3db01952cb5b702c6d6081c6"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);

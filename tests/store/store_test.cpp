@@ -147,7 +147,7 @@ TEST_CASE("migrations create the schema and track user_version") {
     expect.push_back("free_points_json");
     expect.push_back("violations_json");
     for (const char* c : {"min_clearance_point", "flights_json", "best_origin", "design_json",
-                          "worst_scenario"}) {
+                          "worst_scenario", "touchdowns_json", "ladder_json"}) {
       expect.push_back(c);
     }
     // Later migrations append columns: compare as sets.

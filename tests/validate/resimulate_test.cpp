@@ -32,56 +32,78 @@ TEST_CASE("the observed order recovers p from exact power laws and refuses non-a
   }
   CHECK(std::isnan(ObservedOrder(1.0, 1.0, 1.0)));   // no change at all
   CHECK(std::isnan(ObservedOrder(1.0, 2.0, 1.0)));   // differences change sign
-  CHECK(RichardsonLimit(0.3 + 0.005, 0.3 + 0.0025) == doctest::Approx(0.3));
 }
 
 // A robot thrown clear of the ground with its joints held is a rigid body in
 // flight: its COM height at t_f is exactly z0 + v0 t_f - g t_f^2 / 2. The
-// semi-implicit Euler step of MODEL.md §4 (v += h a, then q += h v) gives
-// z_N = exact - g t_f h / 2: first order, the error halving with h.
-TEST_CASE("a ballistic flight's COM error is first order in h") {
+// step of MODEL.md §4 propagates the linear momentum exactly and moves the
+// base by the trapezoidal rule, exact for a constant acceleration: the COM
+// is on the parabola to rounding at every step size. (The plain
+// semi-implicit Euler step, q += h v after v += h a, was off by g t_f h / 2:
+// 7.4 mm at h = 5 ms.)
+TEST_CASE("a ballistic flight's COM is exact at every step size") {
   RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
   const std::vector<double> free = Hold(&s);
   s.sim.initial_lift_m = 0.5;
   s.sim.initial_vz_mps = 1.0;
   s.sim.t_final_s = 0.3;  // apex at 0.1 s, still 0.4 m up at t_f
-  std::vector<double> err;
-  for (const Resimulation& r : StepSizeStudy(s, free, {1, 2, 4, 8})) {
+  for (const Resimulation& r : StepSizeStudy(s, free, {1, 2, 4, 8}).steps) {
     REQUIRE(r.ok);
     const RobotModel model = r.spec.Model();
     const Trajectory<double> tr = SimulateMotion(r.spec, free);
     const double T = s.sim.t_final_s, g = model.gravity_mps2;
     const double exact = tr.com[0](1) + s.sim.initial_vz_mps * T - g * T * T / 2;
-    err.push_back(tr.com.back()(1) - exact);
-    CHECK(err.back() == doctest::Approx(-g * T * r.spec.sim.dt_s / 2).epsilon(1e-6));
+    CHECK(std::abs(tr.com.back()(1) - exact) < 1e-12);
   }
-  for (size_t i = 0; i + 1 < err.size(); ++i) CHECK(err[i] / err[i + 1] == doctest::Approx(2.0).epsilon(1e-6));
 }
 
 // A jump with contact (the hold-extend guess: squat held, then an explosive
-// extension and a take-off). The jump height's observed order from h, h/2,
-// h/4 (with J = J* + C h^p + o(h^p)) must be near 1: a first-order scheme
-// gives p -> 1 as h -> 0; at these h the o(h) terms (contact switches fall
-// on the grid, the take-off step rounds to the grid) move it by a few tenths
-// at most. The window 0.7 < p < 1.3 rejects a scheme that does not converge
-// (p ~ 0: e.g. a re-simulation that ignores the finer step), one of the
-// wrong order (p ~ 2), and differences that change sign (p = NaN).
-TEST_CASE("a jump's height converges at first order in h") {
+// extension and a take-off). At h = 5 ms its take-off falls on the step
+// grid (0.190 s; 0.1925 s at every finer step), which costs 1.3 % of its
+// low 8 cm height; from h/2 on, J_perf is within 0.2 % of its value at h/16, and the
+// differences shrink as h halves. (With the plain Stewart-Trinkle step the
+// height at h was 13 % above its value at h/16, converging at first order.)
+TEST_CASE("a jump's height converges in h") {
   RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
   const std::vector<double> free =
       MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
-  const std::vector<Resimulation> study = StepSizeStudy(s, free, {1, 2, 4});
-  REQUIRE(study.size() == 3);
-  for (const Resimulation& r : study) {
+  const StepStudy study = StepSizeStudy(s, free, {1, 2, 4, 8, 16});
+  std::vector<double> J;
+  for (const Resimulation& r : study.steps) {
     REQUIRE(r.ok);
     REQUIRE(r.summary.jumps == 1);
+    J.push_back(r.summary.performance);
   }
-  const double p = ObservedOrder(study[0].summary.performance, study[1].summary.performance,
-                                 study[2].summary.performance);
-  MESSAGE("heights " << study[0].summary.performance << " " << study[1].summary.performance << " "
-                     << study[2].summary.performance << ", observed order " << p);
-  CHECK(p > 0.7);
-  CHECK(p < 1.3);
+  MESSAGE("heights at h .. h/16: " << J[0] << " " << J[1] << " " << J[2] << " " << J[3] << " " << J[4]);
+  const double ref = J[4];
+  CHECK(std::abs(J[0] - ref) < 0.015 * ref);
+  for (int i = 1; i < 4; ++i) CHECK(std::abs(J[i] - ref) < 2e-3 * ref);
+  for (int i = 0; i + 1 < 4; ++i) CHECK(std::abs(J[i + 1] - ref) < std::abs(J[i] - ref));
+}
+
+// The step study is the judge's ladder: every step's verdict and value are
+// those of JudgeOnLadder (one implementation of the rules), and the study's
+// verdict is the ladder's (the drift rule included).
+TEST_CASE("the step study is the judge's ladder") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> free =
+      MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
+  const StepStudy study = StepSizeStudy(s, free);
+  const LadderJudgement j =
+      JudgeOnLadder(s.Model(), StepLadder(s.sim, FullLadder()), LimitsOf(s), free.data());
+  REQUIRE(study.steps.size() == 4);
+  for (int i = 0; i < 4; ++i) {
+    CHECK(study.steps[i].spec.sim.dt_s == s.sim.dt_s / FullLadder()[i]);
+    CHECK(study.steps[i].summary.performance == j.steps[i].performance);
+    CHECK(study.steps[i].feasible == j.steps[i].feasibility.feasible);
+    // A step alone is what `simulate` at that step judges at h.
+    RunSpec at = s;
+    at.sim.dt_s = s.sim.dt_s / FullLadder()[i];
+    const Trajectory<double> tr = SimulateMotion(at, free);
+    CHECK(Summarize(at, at.Model(), tr).performance == j.steps[i].performance);
+  }
+  CHECK(study.ladder.feasible == j.feasible);
+  CHECK(study.ladder.drift == j.drift);
 }
 
 TEST_CASE("robustness scenarios perturb exactly what they name") {

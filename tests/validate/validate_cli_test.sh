@@ -30,13 +30,14 @@ check "bad input wrote nothing" "[ \"\$(sha256sum '$tmp/v.db' | cut -d' ' -f1)\"
 out=$("$JS" validate "${key:0:10}" --db "$tmp/v.db"); rc=$?
 check "validate RUN exits 0" "[ $rc -eq 0 ]"
 check "validate prints step size, robustness and MuJoCo" "grep -q 'step size' <<<\"\$out\" && grep -q 'robustness' <<<\"\$out\" && grep -q 'mujoco:' <<<\"\$out\""
-# 3 step rows, 10 robustness scenarios (conventional: no spring), 1 MuJoCo.
-check "14 validation rows stored" "[ \$(sqlite3 '$tmp/v.db' \"select count(*) from validation where run_key = '$key'\") -eq 14 ]"
+# 4 step rows (h, h/2, h/4, h/8) and the ladder's verdict, 10 robustness
+# scenarios (conventional: no spring), 1 MuJoCo.
+check "16 validation rows stored" "[ \$(sqlite3 '$tmp/v.db' \"select count(*) from validation where run_key = '$key'\") -eq 16 ]"
 check "MuJoCo row ok with a height" "[ \$(sqlite3 '$tmp/v.db' \"select count(*) from validation where scenario = 'mujoco' and status = 'ok' and performance_m is not null\") -eq 1 ]"
 "$JS" validate --all --db "$tmp/v.db" --json > "$tmp/v.json"; rc=$?
 check "validate --all --json exits 0" "[ $rc -eq 0 ]"
-check "rewriting keeps one row per scenario" "[ \$(sqlite3 '$tmp/v.db' 'select count(*) from validation') -eq 14 ]"
-check "--json has the rows" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d) == 1 and len(d[0][\"rows\"]) == 14' '$tmp/v.json'"
+check "rewriting keeps one row per scenario" "[ \$(sqlite3 '$tmp/v.db' 'select count(*) from validation') -eq 16 ]"
+check "--json has the rows" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d) == 1 and len(d[0][\"rows\"]) == 16' '$tmp/v.json'"
 
 table=$("$JS" report validation3 --db "$tmp/v.db"); rc=$?
 check "report validation3 exits 0" "[ $rc -eq 0 ]"

@@ -1,0 +1,89 @@
+#include "engine/sim/step_ladder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/sim/simulate_double.h"
+
+namespace jumpsweep {
+namespace {
+
+// Relative drift below this J_perf is measured against it instead, m (a
+// motion that does not jump has no meaningful relative drift).
+constexpr double kDriftFloor_m = 0.001;
+
+}  // namespace
+
+StepLadder::StepLadder(const SimSettings& sim, std::vector<int> divisors)
+    : divisors_(std::move(divisors)) {
+  if (divisors_.empty() || divisors_[0] != 1) {
+    throw std::invalid_argument("a step ladder starts with the divisor 1");
+  }
+  for (int d : divisors_) {
+    SimSettings s = sim;
+    s.dt_s = sim.dt_s / d;  // t_f / (h / d) = d N: still an integer
+    sims_.push_back(s);
+    splines_.emplace_back(s.layout, s.t_final_s, s.NumSteps());
+  }
+}
+
+std::string StepName(int divisor) { return divisor == 1 ? "h" : "h/" + std::to_string(divisor); }
+
+LadderJudgement JudgeOnLadder(const RobotModel& model, const StepLadder& ladder,
+                              const FeasibilityLimits& limits, const double* free, bool describe,
+                              Trajectory<double>* tr_out, double stop_above) {
+  // Reused per thread: the search calls this in its inner loop.
+  thread_local Trajectory<double> scratch;
+  LadderJudgement j;
+  j.feasible = true;
+  j.divisors = ladder.divisors();
+  for (int i = 0; i < ladder.size(); ++i) j.dt_s.push_back(ladder.sim(i).dt_s);
+  for (int i = 0; i < ladder.size(); ++i) {
+    Trajectory<double>& tr = (i == 0 && tr_out) ? *tr_out : scratch;
+    Simulate<double>(model, ladder.sim(i), ladder.splines(i), free, &tr);
+    j.steps.push_back(Summarize(limits, model, tr, describe));
+    const MotionSummary& s = j.steps.back();
+    if (i == 0) {
+      j.simulated_at_h = tr.ok;
+      j.lcp_fallbacks = tr.lcp_fallbacks;
+    }
+    if (!tr.ok && j.simulated) {
+      j.simulated = false;
+      j.error = (ladder.size() > 1 ? "at " + StepName(ladder.divisor(i)) + ": " : "") + tr.error;
+    }
+    j.feasible = j.feasible && s.feasibility.feasible;
+    j.violation += s.feasibility.violation;
+    if (describe) {
+      const std::string at = ladder.size() > 1 ? "at " + StepName(ladder.divisor(i)) + ": " : "";
+      for (const std::string& v : s.feasibility.violations) j.violations.push_back(at + v);
+    }
+    if (j.violation > stop_above && i + 1 < ladder.size()) {
+      j.complete = false;
+      j.violation *= static_cast<double>(ladder.size()) / (i + 1);
+      j.performance = j.steps[0].performance;
+      return j;
+    }
+  }
+  j.performance = j.steps[0].performance;
+  const double scale = std::max(std::abs(j.performance), kDriftFloor_m);
+  for (int i = 1; i < ladder.size(); ++i) {
+    const double d = std::abs(j.steps[i].performance - j.performance) / scale;
+    if (d > j.drift) j.drift = d, j.drift_divisor = ladder.divisor(i);
+  }
+  if (j.drift > limits.step_drift) {
+    j.feasible = false;
+    j.violation += j.drift / limits.step_drift - 1;
+    if (describe) {
+      std::ostringstream os;
+      os << "J_perf moves by " << j.drift * 100 << " % at " << StepName(j.drift_divisor)
+         << " (" << j.steps[0].performance << " m at h), more than " << limits.step_drift * 100
+         << " %";
+      j.violations.push_back(os.str());
+    }
+  }
+  return j;
+}
+
+}  // namespace jumpsweep
