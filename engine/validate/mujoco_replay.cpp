@@ -4,133 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <iomanip>
-#include <memory>
-#include <sstream>
 
 #include "engine/dynamics/spring.h"
 #include "engine/sim/simulate_double.h"
+#include "engine/validate/motor_limits.h"
+#include "engine/validate/mujoco_model.h"
 
 namespace jumpsweep::validate {
 namespace {
 
-// MuJoCo reports warnings through a global hook; keep the last one (the
-// replay is judged by the warning counters in mjData) instead of printing.
-thread_local std::string last_warning;
-void KeepWarning(const char* msg) { last_warning = msg ? msg : ""; }
-
-const char* const kWarningNames[mjNWARNING] = {
-    "near-singular inertia", "contact list full", "constraint list full", "visual geoms full",
-    "bad qpos",              "bad qvel",          "bad qacc",             "bad ctrl"};
-
 // MuJoCo's active-joint order (tree order: ankle, knee, hip) from ours (hip, knee, ankle).
 constexpr int kMjJoint[3] = {5, 4, 3};  // qpos / dof index of joint j = kHip, kKnee, kAnkle
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
-std::unique_ptr<mjModel, ModelDeleter> LoadFromString(const std::string& xml, std::string* error) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "leg.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    *error = "MuJoCo: cannot create the in-memory model file";
-    return nullptr;
-  }
-  const int i = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
-  if (!m) *error = std::string("MuJoCo: ") + err;
-  return std::unique_ptr<mjModel, ModelDeleter>(m);
-}
-
-// The first warning MuJoCo counted, or "".
-std::string FirstWarning(const mjData* d) {
-  for (int w = 0; w < mjNWARNING; ++w) {
-    if (d->warning[w].number > 0) {
-      return std::string("MuJoCo warning: ") + kWarningNames[w] + " (" + last_warning + ")";
-    }
-  }
-  return "";
-}
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 }  // namespace
-
-std::string MakeMjcf(const RobotModel& model, double friction, double timestep_s,
-                     const MujocoSettings& s) {
-  std::ostringstream o;
-  o << std::setprecision(17);
-  const double r = s.contact_radius_m;
-  // One link's inertial: COM (x, 0, z) in the link frame, I_yy = I about the COM.
-  const auto inertial = [&](int link) {
-    const double I = model.inertia_kgm2[link];
-    o << "<inertial pos=\"" << model.com_local_m[link][0] << " 0 " << model.com_local_m[link][1]
-      << "\" mass=\"" << model.mass_kg[link] << "\" diaginertia=\"" << I << " " << I << " " << I
-      << "\"/>\n";
-  };
-  o << "<mujoco model=\"jumpsweep_leg\">\n"
-    << "<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-    << "<option timestep=\"" << timestep_s << "\" gravity=\"0 0 " << -model.gravity_mps2
-    << "\" integrator=\"Euler\" cone=\"pyramidal\" iterations=\"200\" tolerance=\"1e-12\"/>\n"
-    << "<default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\" friction=\"" << friction
-    << " 0 0\" solref=\"" << s.contact_timeconst_s << " " << s.contact_dampratio
-    << "\" solimp=\"0.9 0.95 0.001\"/>"
-    << "<joint limited=\"false\" damping=\"0\" armature=\"0\"/></default>\n"
-    << "<worldbody>\n"
-    << "<geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" contype=\"1\" conaffinity=\"1\"/>\n"
-    // The foot: the floating base, angle counter-clockwise in (x, z) = about -y.
-    << "<body name=\"foot\" pos=\"0 0 0\">\n"
-    << "<joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
-    << "<joint name=\"base_z\" type=\"slide\" axis=\"0 0 1\"/>\n"
-    << "<joint name=\"base_rot\" type=\"hinge\" axis=\"0 -1 0\"/>\n";
-  inertial(kFoot);
-  // Heel and toe: spheres whose lowest point is (-+e/2, -d) in the foot frame.
-  o << "<geom name=\"heel\" type=\"sphere\" size=\"" << r << "\" pos=\"" << -model.e_m / 2 << " 0 "
-    << -model.d_m + r << "\" contype=\"1\" conaffinity=\"1\"/>\n"
-    << "<geom name=\"toe\" type=\"sphere\" size=\"" << r << "\" pos=\"" << model.e_m / 2 << " 0 "
-    << -model.d_m + r << "\" contype=\"1\" conaffinity=\"1\"/>\n"
-    // Hinges about +y: the hinge angle is the MODEL.md joint angle.
-    << "<body name=\"calf\" pos=\"0 0 0\">\n<joint name=\"ankle\" type=\"hinge\" axis=\"0 1 0\"/>\n";
-  inertial(kCalf);
-  o << "<body name=\"thigh\" pos=\"0 0 " << model.c_m
-    << "\">\n<joint name=\"knee\" type=\"hinge\" axis=\"0 1 0\"/>\n";
-  inertial(kThigh);
-  o << "<body name=\"trunk\" pos=\"0 0 " << model.b_m
-    << "\">\n<joint name=\"hip\" type=\"hinge\" axis=\"0 1 0\"/>\n";
-  inertial(kTrunk);
-  o << "</body>\n</body>\n</body>\n</body>\n</worldbody>\n<actuator>\n";
-  // Servos: force = kp ctrl - kp q - kv qdot, with ctrl = q_ref + (kv/kp) qdot_ref.
-  for (const char* j : {"hip", "knee", "ankle"}) {
-    o << "<general name=\"" << j << "\" joint=\"" << j << "\" gainprm=\"" << s.kp_Nm_per_rad
-      << "\" biastype=\"affine\" biasprm=\"0 " << -s.kp_Nm_per_rad << " " << -s.kv_Nms_per_rad
-      << "\"/>\n";
-  }
-  o << "</actuator>\n</mujoco>\n";
-  return o.str();
-}
-
-MujocoReplay ReplayInMujoco(const RunSpec& spec, const std::vector<double>& free,
-                            const MujocoSettings& settings) {
-  // The explicit servo is stable only below a step set by the smallest
-  // effective joint inertia, which depends on the masses and the posture:
-  // on an instability (MuJoCo's bad-qacc warning) halve the step, at most
-  // kMaxHalvings times.
-  constexpr int kMaxHalvings = 3;
-  MujocoSettings s = settings;
-  MujocoReplay out;
-  for (int i = 0; i <= kMaxHalvings; ++i, s.max_timestep_s /= 2) {
-    out = internal::ReplayOnce(spec, free, s);
-    if (out.ok || out.error.find("bad q") == std::string::npos) break;
-  }
-  return out;
-}
 
 namespace internal {
 
@@ -143,19 +30,23 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   const double h = sim.dt_s;
   out.substeps = static_cast<int>(std::ceil(h / settings.max_timestep_s - 1e-9));
   out.timestep_s = h / out.substeps;
+  out.torque_limited = settings.torque_limited;
   const double ts = out.timestep_s;
 
-  mju_user_warning = KeepWarning;
-  last_warning.clear();
+  KeepMujocoWarnings();
   std::string error;
-  auto m = LoadFromString(MakeMjcf(model, sim.friction, ts, settings), &error);
-  if (!m) {
+  MjModelPtr mp = LoadMjcf(MakeMjcf(model, sim.friction, ts, settings), &error);
+  if (!mp) {
     out.error = error;
     return out;
   }
-  std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
-  const int heel = mj_name2id(m.get(), mjOBJ_GEOM, "heel");
-  const int toe = mj_name2id(m.get(), mjOBJ_GEOM, "toe");
+  mjModel* m = mp.get();
+  MjDataPtr dp(mj_makeData(m));
+  mjData* d = dp.get();
+  const int heel = mj_name2id(m, mjOBJ_GEOM, "heel");
+  const int toe = mj_name2id(m, mjOBJ_GEOM, "toe");
+  const int foot_body = mj_name2id(m, mjOBJ_BODY, "foot");
+  const int trunk_body = mj_name2id(m, mjOBJ_BODY, "trunk");
 
   // The joints' reference: the run's splines in continuous time.
   const JointSplines splines = MakeJointSplines(sim);
@@ -170,6 +61,22 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
     const double lead = settings.kv_Nms_per_rad / settings.kp_Nm_per_rad;  // s
     for (int j = 0; j < 3; ++j) d->ctrl[j] = q_ref(j, t, 0) + lead * q_ref(j, t, 1);
   };
+  // The motor's range at MuJoCo's current joint rates: the servos' clamp
+  // when torque-limited (MuJoCo reads actuator_forcerange at every step),
+  // and the limit that time_at_limit_s measures against either way.
+  std::array<TorqueRange, 3> range{};
+  const auto update_range = [&] {
+    if (settings.torque_limit_Nm > 0) {
+      for (auto& r : range) r = {-settings.torque_limit_Nm, settings.torque_limit_Nm};
+    } else {
+      range = MotorTorqueRange(spec, {d->qvel[kMjJoint[0]], d->qvel[kMjJoint[1]], d->qvel[kMjJoint[2]]});
+    }
+    if (!settings.torque_limited) return;
+    for (int j = 0; j < 3; ++j) {
+      m->actuator_forcerange[2 * j + 0] = range[j].lo;
+      m->actuator_forcerange[2 * j + 1] = range[j].hi;
+    }
+  };
 
   // Initial state (MODEL.md §4): the squat, foot flat, heel at x = 0, at rest.
   d->qpos[0] = model.e_m / 2;
@@ -177,21 +84,9 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   d->qpos[2] = 0;
   for (int j = 0; j < 3; ++j) d->qpos[kMjJoint[j]] = sim.q_start[j];
 
-  // Per MuJoCo step: the contact normal forces (heel, toe) of the step.
-  const auto contact_forces = [&](std::array<double, 2>* f) {
-    *f = {0, 0};
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& c = d->contact[i];
-      mjtNum w[6];
-      mj_contactForce(m.get(), d.get(), i, w);
-      const int side = (c.geom1 == heel || c.geom2 == heel) ? 0 : (c.geom1 == toe || c.geom2 == toe) ? 1 : -1;
-      if (side >= 0) (*f)[side] += w[0];
-      out.max_penetration_m = std::max(out.max_penetration_m, -c.dist);
-    }
-  };
   const auto step = [&]() -> bool {
-    mj_step(m.get(), d.get());
-    const std::string w = FirstWarning(d.get());
+    mj_step(m, d);
+    const std::string w = FirstWarning(d);
     if (!w.empty()) out.error = w;
     return w.empty();
   };
@@ -200,18 +95,20 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   set_servo(0.0);
   const int settle_steps = static_cast<int>(std::lround(settings.settle_s / ts));
   for (int n = 0; n < settle_steps; ++n) {
+    update_range();
     if (!step()) return out;
   }
   out.settle_drift_m = std::abs(d->qpos[0] - model.e_m / 2);
-  out.max_penetration_m = 0;
 
   const auto record_state = [&](int k) {
-    mj_forward(m.get(), d.get());
-    out.com[k] = {d->subtree_com[3 * 1 + 0], d->subtree_com[3 * 1 + 2]};
+    mj_forward(m, d);
+    out.com[k] = {d->subtree_com[3 * foot_body + 0], d->subtree_com[3 * foot_body + 2]};
+    for (int j = 0; j < 3; ++j) out.q_a[k][j] = d->qpos[kMjJoint[j]];
+  };
+  const auto track = [&](double t) {
     for (int j = 0; j < 3; ++j) {
-      out.q_a[k][j] = d->qpos[kMjJoint[j]];
-      out.max_tracking_error_rad =
-          std::max(out.max_tracking_error_rad, std::abs(out.q_a[k][j] - q_ref(j, k * h, 0)));
+      out.tracking_error_rad[j] =
+          std::max(out.tracking_error_rad[j], std::abs(d->qpos[kMjJoint[j]] - q_ref(j, t, 0)));
     }
   };
 
@@ -219,10 +116,10 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   out.q_a.resize(N + 1);
   out.tau.assign(N, {0, 0, 0});
   out.normal_force.assign(N, {0, 0});
-  // Per MuJoCo step n: airborne, and the COM height at its start.
+  // Per MuJoCo step n: the COM height at its start.
   const int total = N * out.substeps;
-  std::vector<char> airborne(total, 0);
   std::vector<double> com_z(total + 1, 0);
+  std::vector<mjtNum> qvel(m->nv), jacp(3 * m->nv);
   enum class Spring { kWaiting, kEngaged, kReleased } spring = Spring::kWaiting;
   double rest_length = 0, prev_knee = d->qpos[kMjJoint[kKnee]];
   const double theta0 = model.spring.activation_angle_rad;
@@ -232,7 +129,9 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
     for (int s = 0; s < out.substeps; ++s) {
       const int n = k * out.substeps + s;
       const double t = n * ts;
+      track(t);
       set_servo(t);
+      update_range();
       // The spring (MODEL.md §3), from MuJoCo's own knee angle.
       const double knee = d->qpos[kMjJoint[kKnee]], ankle = d->qpos[kMjJoint[kAnkle]];
       const SpringState<double> sl = ComputeSpringLength<double>(model, knee, ankle);
@@ -247,42 +146,94 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
       const double T = spring == Spring::kEngaged ? SpringTension(model, sl.length, rest_length) : 0.0;
       for (int j = 0; j < 3; ++j) d->qfrc_applied[kMjJoint[j]] = -T * sl.dl_dqa(j);
 
+      std::copy(d->qvel, d->qvel + m->nv, qvel.begin());  // v at the step's start
       if (!step()) return out;
-      // mj_step's forces and COM are those of this step's start state.
-      com_z[n] = d->subtree_com[3 * 1 + 2];
-      std::array<double, 2> f;
-      contact_forces(&f);
-      airborne[n] = f[0] + f[1] < settings.airborne_force_N;
-      if (spring == Spring::kEngaged && airborne[n]) spring = Spring::kReleased;
-      for (int j = 0; j < 3; ++j) out.tau[k][j] += d->actuator_force[j] / out.substeps;
-      out.normal_force[k][0] += f[0] / out.substeps;
-      out.normal_force[k][1] += f[1] / out.substeps;
+      // mj_step's forces, contacts, kinematics and COM are those of this
+      // step's start state (it integrates after computing them).
+      com_z[n] = d->subtree_com[3 * foot_body + 2];
+      std::array<double, 2> fn{0, 0};
+      for (int i = 0; i < d->ncon; ++i) {
+        const mjContact& c = d->contact[i];
+        const int side = (c.geom1 == heel || c.geom2 == heel) ? 0 : (c.geom1 == toe || c.geom2 == toe) ? 1 : -1;
+        out.max_penetration_m = std::max(out.max_penetration_m, -c.dist);
+        if (side < 0) continue;
+        mjtNum w[6];  // in the contact frame: normal, then the two tangents
+        mj_contactForce(m, d, i, w);
+        fn[side] += w[0];
+        out.peak_normal_force_N[side] = std::max(out.peak_normal_force_N[side], w[0]);
+        out.peak_tangential_force_N[side] =
+            std::max(out.peak_tangential_force_N[side], std::hypot(w[1], w[2]));
+        if (w[0] < settings.airborne_force_N) continue;
+        // Slip: the foot's velocity at the contact point, along the floor (x).
+        mj_jac(m, d, jacp.data(), nullptr, c.pos, foot_body);
+        double vx = 0;
+        for (int i2 = 0; i2 < m->nv; ++i2) vx += jacp[i2] * qvel[i2];
+        out.slip_m[side] += std::abs(vx) * ts;
+      }
+      const bool airborne = fn[0] + fn[1] < settings.airborne_force_N;
+      if (spring == Spring::kEngaged && airborne) spring = Spring::kReleased;
+      for (int j = 0; j < 3; ++j) {
+        const double tau = d->actuator_force[j];
+        out.tau[k][j] += tau / out.substeps;
+        out.peak_servo_torque_Nm[j] = std::max(out.peak_servo_torque_Nm[j], std::abs(tau));
+        // At the limit: clamped (limited), or beyond the range (unlimited).
+        const double eps = 1e-9 * std::max(1.0, range[j].hi - range[j].lo);
+        const bool at_limit = settings.torque_limited
+                                  ? (tau >= range[j].hi - eps || tau <= range[j].lo + eps)
+                                  : (tau > range[j].hi || tau < range[j].lo);
+        if (at_limit) out.time_at_limit_s[j] += ts;
+      }
+      out.normal_force[k][0] += fn[0] / out.substeps;
+      out.normal_force[k][1] += fn[1] / out.substeps;
     }
   }
+  track(sim.t_final_s);
   record_state(N);
   com_z[total] = out.com[N][1];
 
-  // Outcomes, by the rules of MODEL.md §7 for flights.
+  // Outcomes.
   const double z_stand = StandingComHeight(model);
   out.jump_height_m = out.com[N][1] - z_stand;
   out.jump_distance_m = out.com[N][0] - out.com[0][0];
+  out.performance_m = spec.task == Task::kBroad ? out.jump_distance_m : out.jump_height_m;
+  // alpha_trunk: the angle of the trunk's z axis (xmat column 2) from
+  // vertical, counter-clockwise in (x, z): z_axis = (-sin a, cos a).
+  const mjtNum* R = d->xmat + 9 * trunk_body;
+  out.final_trunk_angle_deg = std::atan2(-R[2], R[8]) * kRadToDeg;
   for (int k = 0; k < N; ++k) {
     for (int j = 0; j < 3; ++j) out.peak_torque_Nm[j] = std::max(out.peak_torque_Nm[j], std::abs(out.tau[k][j]));
   }
+  out.max_tracking_error_rad =
+      *std::max_element(out.tracking_error_rad.begin(), out.tracking_error_rad.end());
+  // Flights, as the engine counts them (MODEL.md §7), on its grid of h:
+  // step k is airborne when heel and toe carry no load over it (their mean
+  // normal force below airborne_force_N). Per MuJoCo step the soft contact
+  // flickers at lift-off and touchdown (contacts of well under 1 N coming
+  // and going for tens of us), which would count as dozens of flights.
   const FeasibilityLimits lim = LimitsOf(spec);
-  for (int n = 0; n < total;) {
-    if (!airborne[n]) {
-      ++n;
+  const auto grid_airborne = [&](int k) {
+    return out.normal_force[k][0] + out.normal_force[k][1] < settings.airborne_force_N;
+  };
+  for (int k = 0; k < N;) {
+    if (!grid_airborne(k)) {
+      ++k;
       continue;
     }
-    int end = n;
-    while (end < total && airborne[end]) ++end;
-    const double vz = (com_z[n + 1] - com_z[n]) / ts;  // COM velocity entering the flight, m/s
-    if (vz > 0 && (end - n) * ts >= lim.min_flight_s - 1e-9) {
-      ++out.jumps;
-      if (out.takeoff_time_s < 0) out.takeoff_time_s = n * ts;
-    }
-    n = end;
+    int end = k;
+    while (end < N && grid_airborne(end)) ++end;
+    const int n = k * out.substeps;
+    Flight fl;
+    fl.takeoff_time_s = k * h;
+    fl.duration_s = (end - k) * h;
+    fl.takeoff_vz_mps = (com_z[n + 1] - com_z[n]) / ts;  // COM velocity at t_k
+    fl.unweighting = fl.takeoff_vz_mps <= 0.0;
+    fl.jump = !fl.unweighting && fl.duration_s >= lim.min_flight_s - 1e-9;
+    out.jumps += fl.jump;
+    out.unweightings += fl.unweighting;
+    out.touchdowns += end < N;
+    if (fl.jump && out.takeoff_time_s < 0) out.takeoff_time_s = fl.takeoff_time_s;
+    out.flights.push_back(fl);
+    k = end;
   }
   out.ok = true;
   return out;

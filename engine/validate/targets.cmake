@@ -1,4 +1,4 @@
-# js_validate: trust in stored optima (issue #12): re-simulation at finer
+# js_validate: trust in stored optima: re-simulation at finer
 # time steps and under perturbed model parameters, and the replay in MuJoCo
 # (Debian's libmujoco-dev, C API). Debian's mujocoConfig.cmake lists
 # /usr/include/libqhull_r/ as an include directory, which only exists with
@@ -8,7 +8,10 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 
 add_library(js_validate
             ${CMAKE_SOURCE_DIR}/engine/validate/resimulate.cpp
+            ${CMAKE_SOURCE_DIR}/engine/validate/mujoco_model.cpp
             ${CMAKE_SOURCE_DIR}/engine/validate/mujoco_replay.cpp
+            ${CMAKE_SOURCE_DIR}/engine/validate/mujoco_step.cpp
+            ${CMAKE_SOURCE_DIR}/engine/validate/motor_limits.cpp
             ${CMAKE_SOURCE_DIR}/engine/validate/validation.cpp)
 target_include_directories(js_validate SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(js_validate PUBLIC js_search js_store PRIVATE ${MUJOCO_LIBRARY})

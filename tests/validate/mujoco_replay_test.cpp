@@ -2,6 +2,7 @@
 // against jumpsweep's static contact forces and torques, and a jump.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/spec/run_motion.h"
@@ -51,8 +52,15 @@ TEST_CASE("a standing motion replayed in MuJoCo has jumpsweep's static forces an
   CHECK(mj.normal_force[0][0] == doctest::Approx(5.70).epsilon(0.02));
   CHECK(mj.normal_force[0][1] == doctest::Approx(37.72).epsilon(0.005));
   CHECK(mj.jumps == 0);
+  CHECK(mj.flights.empty());
   CHECK(mj.max_tracking_error_rad < 1e-3);
   CHECK(mj.max_penetration_m < 1e-4);
+  // The squat's trunk leans 40 deg forward (MODEL.md §1), and a foot at rest
+  // on the floor does not slide (the soft contact creeps by < 1 um here).
+  CHECK(mj.final_trunk_angle_deg == doctest::Approx(-40.0).epsilon(0.002));
+  CHECK(mj.slip_m[0] < 1e-6);
+  CHECK(mj.slip_m[1] < 1e-6);
+  CHECK(mj.peak_normal_force_N[1] == doctest::Approx(37.72).epsilon(0.005));
 }
 
 // A jump (the hold-extend guess): jumpsweep at h = 5 ms is 0.0897 m, and
@@ -87,4 +95,142 @@ TEST_CASE("a jump replayed in MuJoCo takes off with jumpsweep's torques") {
   // The spring engages at the same knee angle, so at the same time.
   REQUIRE(mj.spring_engaged);
   CHECK(mj.engage_time_s == doctest::Approx(tr.engage_time_s).epsilon(0.01));
+}
+
+// ---- Torque-limited replays (MODEL.md §11) ----
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
+// A slow motion inside every limit: the engine's linear initial guess
+// (straight lines from q_start to q_final in control-point space), which
+// stands up in 0.5 s with peak torques of 10-12 N m (limit 20) and rates
+// of 5 rad/s (limit 20), never leaving the ground.
+std::vector<double> SlowMotion(const RunSpec& s) {
+  return MakeInitialGuess(InitialGuess::kLinear, s.sim.layout, s.sim.q_start, s.sim.q_final);
+}
+
+// A hard landing, made by hand: hip, knee and ankle flex further at once
+// (hip 1.92 -> 2.15 rad, knee -2.09 -> -2.46 rad, ankle 0.87 -> 1.07 rad
+// in the first two free points), pulling the foot off the ground while the
+// body falls (an unweighting flight from 20 to 60 ms in jumpsweep at
+// h = 5 ms); then the leg extends into the landing and on to a jump.
+// jumpsweep's rigid landing needs 21.8, 28.6, 31.2 N m (hip, knee, ankle),
+// up to 1.6 x the 20 N m limit, as the paper's optima do at their landing.
+std::vector<double> HardLanding() {
+  return {2.15, 2.15, 1.5, 0.5, 0.175,  -2.46, -2.46, -1.5, -0.3, -0.262,  1.07, 1.07, 0.0, -1.0, -1.047};
+}
+
+MujocoSettings Limited(double limit_Nm = 0) {
+  MujocoSettings m;
+  m.torque_limited = true;
+  m.torque_limit_Nm = limit_Nm;
+  return m;
+}
+
+double MaxOf(const std::array<double, 3>& x) { return *std::max_element(x.begin(), x.end()); }
+
+}  // namespace
+
+TEST_CASE("a motion inside every limit tracks within 0.1 deg with and without torque limits") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> free = SlowMotion(s);
+  const MotionSummary sum = Summarize(s, s.Model(), SimulateMotion(s, free));
+  REQUIRE(MaxOf(sum.peak_torque_Nm) < 0.7 * s.torque_limit_Nm);  // the premise: inside the limits
+  const MujocoReplay lim = ReplayInMujoco(s, free, Limited());
+  const MujocoReplay unl = ReplayInMujoco(s, free);
+  REQUIRE_MESSAGE(lim.ok, lim.error);
+  REQUIRE_MESSAGE(unl.ok, unl.error);
+  MESSAGE("tracking (deg) limited " << lim.tracking_error_rad[0] / kDeg << " " << lim.tracking_error_rad[1] / kDeg
+          << " " << lim.tracking_error_rad[2] / kDeg << ", unlimited " << unl.max_tracking_error_rad / kDeg
+          << "; heights " << lim.jump_height_m << " " << unl.jump_height_m << " (jumpsweep "
+          << sum.jump_height_m << "); steps " << lim.timestep_s << " " << unl.timestep_s
+          << "; trunk " << lim.final_trunk_angle_deg << " (jumpsweep " << sum.feasibility.final_trunk_angle_deg
+          << "); slip " << lim.slip_m[0] << " " << lim.slip_m[1] << "; flights " << lim.flights.size());
+  CHECK(lim.torque_limited);
+  CHECK_FALSE(unl.torque_limited);
+  CHECK(lim.max_tracking_error_rad < 0.1 * kDeg);
+  CHECK(unl.max_tracking_error_rad < 0.1 * kDeg);
+  CHECK(std::abs(lim.jump_height_m - unl.jump_height_m) < 1e-3);
+  for (int j = 0; j < 3; ++j) {
+    CHECK(lim.time_at_limit_s[j] == 0);
+    CHECK(unl.time_at_limit_s[j] == 0);
+  }
+  CHECK(lim.flights.empty());  // it never leaves the ground, as in jumpsweep
+  CHECK(lim.touchdowns == 0);
+}
+
+TEST_CASE("a hard landing saturates a torque-limited servo and tracks worse than a motion inside the limits") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> hard = HardLanding();
+  const MotionSummary sum = Summarize(s, s.Model(), SimulateMotion(s, hard));
+  REQUIRE(sum.unweightings >= 1);  // the premise: an unweighting flight, then a landing
+  const MujocoReplay slow = ReplayInMujoco(s, SlowMotion(s), Limited());
+  const MujocoReplay lim = ReplayInMujoco(s, hard, Limited());
+  const MujocoReplay unl = ReplayInMujoco(s, hard);
+  REQUIRE_MESSAGE(slow.ok, slow.error);
+  REQUIRE_MESSAGE(lim.ok, lim.error);
+  REQUIRE_MESSAGE(unl.ok, unl.error);
+  MESSAGE("at the limit (s) " << lim.time_at_limit_s[0] << " " << lim.time_at_limit_s[1] << " "
+          << lim.time_at_limit_s[2] << "; tracking (deg) " << lim.tracking_error_rad[0] / kDeg << " "
+          << lim.tracking_error_rad[1] / kDeg << " " << lim.tracking_error_rad[2] / kDeg << " vs slow "
+          << slow.max_tracking_error_rad / kDeg << "; unlimited peak " << unl.peak_servo_torque_Nm[0] << " "
+          << unl.peak_servo_torque_Nm[1] << " " << unl.peak_servo_torque_Nm[2] << "; heights "
+          << lim.jump_height_m << " " << unl.jump_height_m << "; flights " << lim.flights.size() << " ("
+          << lim.unweightings << " unweighting, " << lim.jumps << " jumps, " << lim.touchdowns
+          << " touchdowns), steps " << lim.timestep_s << " " << unl.timestep_s);
+  CHECK(MaxOf(lim.time_at_limit_s) > 0);
+  CHECK(lim.max_tracking_error_rad > slow.max_tracking_error_rad);
+  // The servo never exceeds its limit; unlimited, the landing needs more.
+  for (int j = 0; j < 3; ++j) CHECK(lim.peak_servo_torque_Nm[j] <= 1.01 * s.torque_limit_Nm + 1e-9);
+  CHECK(MaxOf(unl.peak_servo_torque_Nm) > 1.01 * s.torque_limit_Nm);
+  CHECK(MaxOf(unl.time_at_limit_s) > 0);  // unlimited: time beyond the motor's range
+  // The unweighting flight and its touchdown are counted as jumpsweep counts them.
+  CHECK(lim.unweightings >= 1);
+  CHECK(lim.touchdowns >= 1);
+}
+
+TEST_CASE("torque-limited and unlimited replays agree when the limit is far above the torque needed") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> hard = HardLanding();
+  const MujocoReplay high = ReplayInMujoco(s, hard, Limited(1e4));
+  const MujocoReplay unl = ReplayInMujoco(s, hard);
+  REQUIRE_MESSAGE(high.ok, high.error);
+  REQUIRE_MESSAGE(unl.ok, unl.error);
+  CHECK(high.torque_limited);
+  CHECK(high.timestep_s == unl.timestep_s);
+  CHECK(high.jump_height_m == doctest::Approx(unl.jump_height_m).epsilon(1e-9));
+  for (int j = 0; j < 3; ++j) {
+    CHECK(high.tracking_error_rad[j] == doctest::Approx(unl.tracking_error_rad[j]).epsilon(1e-9));
+    CHECK(high.time_at_limit_s[j] == 0);
+  }
+}
+
+// From a first step of 0.5 ms: unlimited, the explicit servo is unstable
+// there and at 0.25 and 0.125 ms (bad qacc); torque-limited it stays
+// stable, the clamp bounding the servo, but is wrong by centimetres (0.082 m
+// at 0.5 ms, 0.060 m at 0.25 ms, 0.052 m from 0.1 ms down). Either way the
+// step chosen must be one whose halving no longer changes the height.
+TEST_CASE("the chosen MuJoCo step is stable: halving it changes the height by less than the tolerance") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
+  const std::vector<double> hard = HardLanding();
+  for (const bool limited : {true, false}) {
+    CAPTURE(limited);
+    MujocoSettings settings = Limited();
+    settings.torque_limited = limited;
+    settings.max_timestep_s = 5e-4;
+    const MujocoReplay chosen = ReplayInMujoco(s, hard, settings);
+    REQUIRE_MESSAGE(chosen.ok, chosen.error);
+    MujocoSettings half = settings;
+    half.max_timestep_s = chosen.timestep_s / 2;
+    const MujocoReplay finer = internal::ReplayOnce(s, hard, half);
+    REQUIRE_MESSAGE(finer.ok, finer.error);
+    MESSAGE("step " << chosen.timestep_s << " s after " << chosen.halvings << " halvings (change "
+                    << chosen.step_change_m << " m); at half of it " << finer.jump_height_m << " vs "
+                    << chosen.jump_height_m);
+    CHECK(finer.timestep_s == doctest::Approx(chosen.timestep_s / 2));
+    CHECK(chosen.step_change_m < settings.step_tolerance_m);
+    CHECK(std::abs(finer.jump_height_m - chosen.jump_height_m) < settings.step_tolerance_m);
+  }
 }
