@@ -7,7 +7,8 @@ Usage:
 Writes validation_dt_table3.png (and .svg): each Table III cell's jump height
 re-simulated at h, h/2 and h/4 (rows of `jumpsweep validate`) against h, the
 first-order extrapolation to h = 0 (Richardson, 2 J(h/4) - J(h/2), dashed)
-and the MuJoCo replay (dotted, drawn at MuJoCo's own step). Cells without
+and the MuJoCo replays (unlimited servos dotted with a star, torque-limited
+dash-dotted with a plus, each drawn at MuJoCo's own step). Cells without
 validation rows are skipped with a note. Needs Debian's python3-matplotlib.
 """
 
@@ -61,9 +62,9 @@ def main():
     for (name, want), marker in zip(CELLS, "osD"):
         key = find_run(con, want)
         rows = con.execute(
-            "SELECT scenario, dt_s, status, performance_m, feasible, details_json FROM validation "
+            "SELECT scenario, dt_s, status, performance_m, feasible, details_json, kind FROM validation "
             "WHERE run_key = ? AND kind IN ('step', 'mujoco') ORDER BY dt_s DESC", (key,)).fetchall() if key else []
-        step = [(dt * 1000, p, f) for sc, dt, st, p, f, _ in rows if sc != "mujoco" and st == "ok"]
+        step = [(dt * 1000, p, f) for sc, dt, st, p, f, _, kind in rows if kind == "step" and st == "ok"]
         if len(step) < 3:
             print(f"validation_figures: {name}: no validation rows, skipped")
             continue
@@ -75,18 +76,19 @@ def main():
                 ax.annotate("infeasible", (dt, h), textcoords="offset points", xytext=(4, -10), fontsize=7)
         limit = 2 * hs[2] - hs[1]  # first-order extrapolation from h/2, h/4
         ax.plot([0, dts[2]], [limit, hs[2]], "--", color=line.get_color(), linewidth=1)
-        for sc, dt, st, p, f, details in rows:
-            if sc == "mujoco" and st == "ok":
+        for sc, dt, st, p, f, details, kind in rows:
+            if kind == "mujoco" and st == "ok":
                 ts = json.loads(details).get("timestep_s", 0) * 1000
-                ax.axhline(p, linestyle=":", color=line.get_color(), linewidth=1)
-                ax.plot([ts], [p], marker="*", color=line.get_color(), markersize=10)
+                limited = sc == "mujoco-limited"
+                ax.axhline(p, linestyle="-." if limited else ":", color=line.get_color(), linewidth=1)
+                ax.plot([ts], [p], marker="P" if limited else "*", color=line.get_color(), markersize=10)
         drawn += 1
     if not drawn:
         print("validation_figures: nothing to draw (run `jumpsweep validate --sweep paper` first)")
         return
     ax.set_xlabel("time step h (ms)")
     ax.set_ylabel("jump height z_com(t_f) - z_stand (m)")
-    ax.set_title("Table III optima: height against time step\n(dashed: first-order limit; star, dotted: MuJoCo)")
+    ax.set_title("Table III optima: height against time step\n(dashed: first-order limit; MuJoCo: star, dotted unlimited,\nplus, dash-dot torque-limited)")
     ax.set_xlim(left=-0.2)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)

@@ -1,8 +1,10 @@
 // jumpsweep validate: trust in stored optima (README "Validation"). Each
 // run's winning motion is re-simulated at h/2 and h/4, under the model's
-// uncertain parameters, and replayed in MuJoCo; the rows go to the
-// `validation` table.
+// uncertain parameters, and replayed in MuJoCo with torque-limited servos
+// (with a verdict: would the robot perform it?) and with unlimited ones;
+// the rows go to the `validation` table.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -22,7 +24,38 @@ namespace {
 struct ValidateArgs {
   std::string run, db, sweep;
   bool all = false, json = false, no_mujoco = false, no_robust = false;
+  validate::MujocoSettings mujoco;  // the replays' options (defaults: mujoco_settings.h)
+  validate::VerdictSettings verdict;
 };
+
+// The MuJoCo and verdict options, checked before anything is opened.
+void CheckReplayOptions(const ValidateArgs& a) {
+  const auto positive = [](double x, const char* name, const char* what) {
+    if (!(x > 0) || !std::isfinite(x)) {
+      throw UsageError(std::string(name) + " must be a positive number (" + what + ")");
+    }
+  };
+  const validate::MujocoSettings& m = a.mujoco;
+  positive(m.kp_Nm_per_rad, "--mujoco-kp", "servo stiffness, N m/rad");
+  if (!(m.kv_Nms_per_rad >= 0) || !std::isfinite(m.kv_Nms_per_rad)) {
+    throw UsageError("--mujoco-kv must be a number >= 0 (servo damping, N m s/rad)");
+  }
+  positive(m.contact_timeconst_s, "--mujoco-timeconst", "contact time constant, s");
+  positive(m.contact_dampratio, "--mujoco-dampratio", "contact damping ratio");
+  positive(m.max_timestep_s, "--mujoco-step", "MuJoCo's first step, s");
+  if (m.max_timestep_s > 0.01) throw UsageError("--mujoco-step must be at most 0.01 s (it is a first step, halved until converged)");
+  positive(m.step_tolerance_m, "--mujoco-step-tolerance", "change of J_perf at a halving, m");
+  if (m.max_halvings < 0 || m.max_halvings > 12) {
+    throw UsageError("--mujoco-max-halvings must be an integer from 0 to 12");
+  }
+  if (!(m.torque_limit_Nm >= 0) || !std::isfinite(m.torque_limit_Nm)) {
+    throw UsageError("--mujoco-torque-limit must be a number >= 0 (N m; 0: the run's motor limit)");
+  }
+  positive(a.verdict.max_tracking_error_deg, "--verdict-tracking-deg", "largest joint tracking error, deg");
+  if (!(a.verdict.value_tolerance >= 0) || !(a.verdict.value_tolerance < 1)) {
+    throw UsageError("--verdict-value-tolerance must be a number in [0, 1) (relative, 0.02 = 2 %)");
+  }
+}
 
 // The run keys to validate, read on a read-only connection so that bad
 // input is refused before the database is opened for writing (or migrated).
@@ -69,17 +102,74 @@ std::string Describe(const RunSpec& s) {
   return o.str();
 }
 
+// Three numbers "a, b, c" (or two) with `digits` decimals.
+template <size_t N>
+std::string Triple(const std::array<double, N>& x, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits);
+  for (size_t i = 0; i < N; ++i) o << (i ? ", " : "") << x[i];
+  return o.str();
+}
+
+// One MuJoCo row: the outcome against the engine's, the motors, the
+// contacts, the flights, and for the torque-limited replay the verdict.
+void PrintReplay(const validate::ValidationRow& r) {
+  const bool limited = r.scenario == validate::kMujocoLimited;
+  std::cout << "  " << r.scenario << " (servos "
+            << (limited && r.replay && r.replay->servo_torque_limit_Nm
+                    ? "limited to " + Triple(std::array<double, 1>{*r.replay->servo_torque_limit_Nm}, 2) + " N m"
+                    : std::string("unlimited"))
+            << "): ";
+  if (!r.ok || !r.replay) {
+    std::cout << "failed: " << r.error << "\n";
+    if (limited && r.replay) std::cout << "    verdict: NOT PERFORMED (" << r.replay->verdict << ")\n";
+    return;
+  }
+  const validate::ReplayColumns& c = *r.replay;
+  const auto& d = r.details;
+  std::cout << std::fixed << std::setprecision(4) << r.performance_m << " m vs the engine's "
+            << c.comparison_performance_m << " m (" << std::showpos << std::setprecision(2)
+            << 100 * c.performance_gap << std::noshowpos << "%), step " << std::setprecision(2)
+            << c.timestep_s * 1e6 << " us (halving changed J by " << std::setprecision(3)
+            << c.step_change_m * 1000 << " mm)\n";
+  std::cout << "    tracking error (hip, knee, ankle) " << Triple(c.tracking_error_deg, 3)
+            << " deg; time " << (limited ? "at" : "beyond") << " the torque limit "
+            << Triple(c.at_limit_s, 3) << " s; peak servo torque "
+            << Triple(d.value("servo_peak_torque_Nm", std::array<double, 3>{}), 1) << " N m\n";
+  std::cout << "    contact (heel, toe): peak normal " << Triple(c.peak_normal_N, 1)
+            << " N, peak tangential " << Triple(c.peak_tangential_N, 1) << " N, slip "
+            << Triple(c.slip_mm, 2) << " mm; trunk at t_f " << std::setprecision(2)
+            << c.final_trunk_angle_deg << " deg\n";
+  std::cout << "    flights " << c.flights << " (jumps " << c.jumps << ", unweighting "
+            << c.unweightings << "), touchdowns " << c.touchdowns << "; take-off "
+            << std::setprecision(4);
+  if (r.takeoff_time_s >= 0) std::cout << r.takeoff_time_s << " s";
+  else std::cout << "none";
+  const auto js_to = d.value("jumpsweep_takeoff_time_s", nlohmann::json());
+  if (js_to.is_number()) std::cout << " vs " << js_to.get<double>() << " s";
+  std::cout << "; torque RMS difference to the engine (hip, knee, ankle) "
+            << Triple(d.value("torque_rms_diff_Nm", std::array<double, 3>{}), 2) << " N m";
+  if (d.contains("torque_rms_diff_h4_Nm") && d["torque_rms_diff_h4_Nm"].is_array()) {
+    std::cout << " (at h/4 " << Triple(d["torque_rms_diff_h4_Nm"].get<std::array<double, 3>>(), 2) << ")";
+  }
+  std::cout << "; penetration " << std::setprecision(2) << d.value("max_penetration_m", 0.0) * 1000
+            << " mm\n";
+  if (limited) {
+    std::cout << "    verdict: " << (c.performed.value_or(false) ? "performed" : "NOT PERFORMED (" + c.verdict + ")")
+              << "\n";
+  }
+}
+
 void PrintValidation(const validate::StoredRun& run, const validate::RunValidation& v) {
   using validate::ValidationRow;
   std::cout << std::fixed << std::setprecision(4);
   std::cout << "run " << run.key.substr(0, 12) << " (" << Describe(run.spec) << "): stored "
             << run.performance_m << " m (" << run.status << ")\n";
-  std::vector<const ValidationRow*> step, robust;
-  const ValidationRow* mujoco = nullptr;
+  std::vector<const ValidationRow*> step, robust, mujoco;
   for (const ValidationRow& r : v.rows) {
     if (r.kind == "step") step.push_back(&r);
     else if (r.kind == "robust") robust.push_back(&r);
-    else mujoco = &r;
+    else mujoco.push_back(&r);
   }
   const auto feas = [](const ValidationRow& r) {
     return !r.ok ? std::string("failed: ") + r.error : (*r.feasible ? "feasible" : "infeasible");
@@ -125,27 +215,38 @@ void PrintValidation(const validate::StoredRun& run, const validate::RunValidati
     }
     std::cout << "; peak torque up to " << std::setprecision(3) << worst_ratio << " x the limit\n";
   }
-  if (mujoco) {
-    if (!mujoco->ok) {
-      std::cout << "  mujoco: failed: " << mujoco->error << "\n";
-    } else {
-      const auto& d = mujoco->details;
-      const double js = d["jumpsweep_performance_m"].get<double>();
-      std::cout << "  mujoco: " << mujoco->performance_m << " m vs " << js << " m ("
-                << Percent(mujoco->performance_m, js) << "), take-off " << std::setprecision(4)
-                << mujoco->takeoff_time_s << " vs " << d["jumpsweep_takeoff_time_s"].get<double>()
-                << " s, torque RMS difference (hip, knee, ankle) " << std::setprecision(2);
-      for (int j = 0; j < 3; ++j) std::cout << (j ? ", " : "") << d["torque_rms_diff_Nm"][j].get<double>();
-      std::cout << " N m (stance ";
-      for (int j = 0; j < 3; ++j) std::cout << (j ? ", " : "") << d["stance_torque_rms_diff_Nm"][j].get<double>();
-      std::cout << "; against jumpsweep at h/4 ";
-      if (d["torque_rms_diff_h4_Nm"].is_array()) {
-        for (int j = 0; j < 3; ++j) std::cout << (j ? ", " : "") << d["torque_rms_diff_h4_Nm"][j].get<double>();
-      }
-      std::cout << "), tracking " << std::setprecision(2) << d["max_tracking_error_rad"].get<double>() * 1000
-                << " mrad, penetration " << d["max_penetration_m"].get<double>() * 1000 << " mm\n";
-    }
+  for (const ValidationRow* r : mujoco) PrintReplay(*r);
+}
+
+// A MuJoCo row's own columns (the names of schema/010_mujoco_limited.sql).
+nlohmann::json ReplayJson(const validate::ReplayColumns& c, bool ok) {
+  using nlohmann::json;
+  const auto num = [ok](double x) { return ok && std::isfinite(x) ? json(x) : json(nullptr); };
+  json j = {{"servo_torque_limit_Nm", c.servo_torque_limit_Nm ? json(*c.servo_torque_limit_Nm) : json(nullptr)},
+            {"comparison_performance_m", c.comparison_performance_m},
+            {"mujoco_timestep_s", c.timestep_s},
+            {"step_change_m", std::isfinite(c.step_change_m) ? json(c.step_change_m) : json(nullptr)},
+            {"performed", c.performed ? json(*c.performed) : json(nullptr)},
+            {"verdict", c.verdict.empty() ? json(nullptr) : json(c.verdict)}};
+  if (!ok) return j;
+  const char* joints[3] = {"hip", "knee", "ankle"};
+  const char* points[2] = {"heel", "toe"};
+  j["performance_gap"] = num(c.performance_gap);
+  for (int i = 0; i < 3; ++i) {
+    j[std::string("at_limit_") + joints[i] + "_s"] = num(c.at_limit_s[i]);
+    j[std::string("tracking_error_") + joints[i] + "_deg"] = num(c.tracking_error_deg[i]);
   }
+  for (int i = 0; i < 2; ++i) {
+    j[std::string("peak_normal_") + points[i] + "_N"] = num(c.peak_normal_N[i]);
+    j[std::string("peak_tangential_") + points[i] + "_N"] = num(c.peak_tangential_N[i]);
+    j[std::string("slip_") + points[i] + "_mm"] = num(c.slip_mm[i]);
+  }
+  j["final_trunk_angle_deg"] = num(c.final_trunk_angle_deg);
+  j["flights"] = c.flights;
+  j["jumps"] = c.jumps;
+  j["unweightings"] = c.unweightings;
+  j["touchdowns"] = c.touchdowns;
+  return j;
 }
 
 nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::RunValidation& v) {
@@ -153,6 +254,7 @@ nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::Ru
   j["key"] = run.key;
   j["status"] = run.status;
   j["stored_performance_m"] = run.performance_m;
+  j["comparison_performance_m"] = v.comparison_performance_m;
   j["rows"] = nlohmann::json::array();
   for (const auto& r : v.rows) {
     j["rows"].push_back({{"scenario", r.scenario},
@@ -165,6 +267,7 @@ nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::Ru
                          {"feasible", r.feasible ? nlohmann::json(*r.feasible) : nlohmann::json(nullptr)},
                          {"violations", r.violations},
                          {"details", r.details}});
+    if (r.replay) j["rows"].back()["replay"] = ReplayJson(*r.replay, r.ok);
   }
   return j;
 }
@@ -172,6 +275,7 @@ nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::Ru
 int RunValidate(const ValidateArgs& a) {
   const int selectors = !a.run.empty() + !a.sweep.empty() + a.all;
   if (selectors != 1) throw UsageError("validate: give exactly one of RUN, --sweep NAME or --all");
+  CheckReplayOptions(a);
   const std::string path = DatabasePath(a.db);
   if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
 
@@ -192,14 +296,18 @@ int RunValidate(const ValidateArgs& a) {
   validate::ValidateOptions options;
   options.mujoco = !a.no_mujoco;
   options.robustness = !a.no_robust;
+  options.mujoco_settings = a.mujoco;
+  options.verdict = a.verdict;
   store::Store store = store::Store::Open(path, /*read_only=*/false);
   nlohmann::json out = nlohmann::json::array();
-  int failed_rows = 0;
+  int failed_rows = 0, not_performed = 0;
   for (const validate::StoredRun& run : runs) {
-    const validate::RunValidation v =
-        validate::ValidateMotion(run.key, run.spec, run.free_points, run.performance_m, options);
+    const validate::RunValidation v = validate::ValidateMotion(run, options);
     validate::WriteValidation(store, v, EngineVersion(), GitCommit());
-    for (const auto& r : v.rows) failed_rows += !r.ok;
+    for (const auto& r : v.rows) {
+      failed_rows += !r.ok;
+      not_performed += r.replay && r.replay->performed && !*r.replay->performed;
+    }
     if (a.json) out.push_back(ValidationJson(run, v));
     else PrintValidation(run, v);
   }
@@ -208,6 +316,7 @@ int RunValidate(const ValidateArgs& a) {
   } else {
     for (const auto& why : skipped) std::cout << "skipped: " << why << "\n";
     std::cout << "validated " << runs.size() << " run(s) into " << path;
+    if (options.mujoco) std::cout << "; " << not_performed << " not performed by the torque-limited robot";
     if (failed_rows) std::cout << "; " << failed_rows << " re-simulation(s) failed (see above)";
     std::cout << "\n";
   }
@@ -227,6 +336,31 @@ void AddValidateCommand(CLI::App& app, CommandFn* run) {
   cmd->add_flag("--json", a->json, "Print the rows as JSON");
   cmd->add_flag("--no-mujoco", a->no_mujoco, "Skip the MuJoCo replay");
   cmd->add_flag("--no-robust", a->no_robust, "Skip the robustness scenarios");
+  validate::MujocoSettings& m = a->mujoco;
+  cmd->add_option("--mujoco-kp", m.kp_Nm_per_rad, "Servo stiffness, N m/rad")->capture_default_str();
+  cmd->add_option("--mujoco-kv", m.kv_Nms_per_rad, "Servo damping, N m s/rad")->capture_default_str();
+  cmd->add_option("--mujoco-timeconst", m.contact_timeconst_s, "Contact time constant (solref), s")
+      ->capture_default_str();
+  cmd->add_option("--mujoco-dampratio", m.contact_dampratio, "Contact damping ratio (solref)")
+      ->capture_default_str();
+  cmd->add_option("--mujoco-step", m.max_timestep_s,
+                  "MuJoCo's first step, s (halved on an instability, then until J changes less than "
+                  "--mujoco-step-tolerance)")
+      ->capture_default_str();
+  cmd->add_option("--mujoco-step-tolerance", m.step_tolerance_m,
+                  "A halving of the step must change J_perf by less than this, m")
+      ->capture_default_str();
+  cmd->add_option("--mujoco-max-halvings", m.max_halvings, "Halvings of the step at most")
+      ->capture_default_str();
+  cmd->add_option("--mujoco-torque-limit", m.torque_limit_Nm,
+                  "The limited servos' |tau| limit, N m (0: the run's motor limit, 1.01 x limits.torque)")
+      ->capture_default_str();
+  cmd->add_option("--verdict-tracking-deg", a->verdict.max_tracking_error_deg,
+                  "Performed: every joint tracks within this, deg")
+      ->capture_default_str();
+  cmd->add_option("--verdict-value-tolerance", a->verdict.value_tolerance,
+                  "Performed: J_perf at least (1 - this) x the engine's value (relative)")
+      ->capture_default_str();
   cmd->callback([a, run] { *run = [a] { return RunValidate(*a); }; });
 }
 

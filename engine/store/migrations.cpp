@@ -5,13 +5,18 @@
 namespace jumpsweep::store {
 
 int LatestSchemaVersion() {
+  // Numbers increase strictly. A number may be skipped (work developed in
+  // parallel reserves its migration's number; the gap closes when it lands),
+  // but never repeated or out of order.
   const auto& m = Migrations();
-  for (size_t i = 0; i < m.size(); ++i) {
-    if (m[i].version != static_cast<int>(i) + 1) {
-      throw DbError(std::string("schema migrations are not numbered 1, 2, ...: ") + m[i].name);
+  int last = 0;
+  for (const Migration& x : m) {
+    if (x.version <= last) {
+      throw DbError(std::string("schema migrations are not numbered in increasing order: ") + x.name);
     }
+    last = x.version;
   }
-  return static_cast<int>(m.size());
+  return last;
 }
 
 int SchemaVersion(const Database& db) {

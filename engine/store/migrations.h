@@ -9,7 +9,7 @@
 namespace jumpsweep::store {
 
 struct Migration {
-  int version;       // NNN of the file name; 1, 2, ... without gaps
+  int version;       // NNN of the file name; strictly increasing from 1
   const char* name;  // file name, e.g. "001_init.sql"
   const char* sql;   // its text
 };

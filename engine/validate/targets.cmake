@@ -12,6 +12,7 @@ add_library(js_validate
             ${CMAKE_SOURCE_DIR}/engine/validate/mujoco_replay.cpp
             ${CMAKE_SOURCE_DIR}/engine/validate/mujoco_step.cpp
             ${CMAKE_SOURCE_DIR}/engine/validate/motor_limits.cpp
+            ${CMAKE_SOURCE_DIR}/engine/validate/replay_verdict.cpp
             ${CMAKE_SOURCE_DIR}/engine/validate/validation.cpp)
 target_include_directories(js_validate SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(js_validate PUBLIC js_search js_store PRIVATE ${MUJOCO_LIBRARY})

@@ -1,9 +1,11 @@
 #include "engine/validate/validation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/sim/simulate_double.h"
 #include "engine/spec/run_motion.h"
+#include "engine/validate/motor_limits.h"
 
 namespace jumpsweep::validate {
 namespace {
@@ -43,14 +45,136 @@ std::string AsText(const store::Value& v) {
   return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
 }
 
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+// RMS over jumpsweep's steps of (tau_mujoco - tau_jumpsweep at h/4, averaged
+// back onto the h grid) per joint, N m; nullopt if the h/4 simulation failed.
+// jumpsweep's discretization error in the torques is first order too (an
+// impact's impulse over one step is a torque ~ 1/h), so the replay is also
+// compared with jumpsweep at h/4.
+std::optional<std::array<double, 3>> TorqueRmsAtQuarterStep(const RunSpec& spec,
+                                                             const std::vector<double>& free,
+                                                             const MujocoReplay& mj) {
+  RunSpec fine = spec;
+  fine.sim.dt_s = spec.sim.dt_s / 4;
+  const Trajectory<double> tr4 = SimulateMotion(fine, free);
+  if (!tr4.ok) return std::nullopt;
+  std::array<double, 3> rms{};
+  const int N = std::min<int>(tr4.num_steps / 4, static_cast<int>(mj.tau.size()));
+  for (int k = 0; k < N; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      double mean = 0;
+      for (int i = 0; i < 4; ++i) mean += tr4.tau[4 * k + i](j) / 4;
+      rms[j] += (mj.tau[k][j] - mean) * (mj.tau[k][j] - mean) / N;
+    }
+  }
+  for (double& x : rms) x = std::sqrt(x);
+  return rms;
+}
+
+// The servos' force limit of a torque-limited replay: the override, else the
+// motor's range at rest (the largest magnitude over the joints), N m.
+double ServoLimitOf(const RunSpec& spec, const MujocoSettings& s) {
+  if (s.torque_limit_Nm > 0) return s.torque_limit_Nm;
+  double out = 0;
+  for (const TorqueRange& r : MotorTorqueRange(spec, {0, 0, 0})) out = std::max({out, -r.lo, r.hi});
+  return out;
+}
+
+// One MuJoCo row: the replay `mj` against jumpsweep's simulation at h.
+ValidationRow ReplayRow(const std::string& scenario, const RunSpec& spec,
+                        const std::vector<double>& free, const MujocoReplay& mj,
+                        const Trajectory<double>& tr, const MotionSummary& summary,
+                        double comparison_m, const ValidateOptions& options) {
+  ValidationRow row;
+  row.scenario = scenario;
+  row.kind = "mujoco";
+  row.dt_s = spec.sim.dt_s;
+  row.ok = mj.ok;
+  row.error = mj.error;
+  ReplayColumns rc;
+  const MujocoSettings& ms = options.mujoco_settings;
+  if (mj.torque_limited) rc.servo_torque_limit_Nm = ServoLimitOf(spec, ms);
+  rc.comparison_performance_m = comparison_m;
+  rc.timestep_s = mj.timestep_s;
+  rc.step_change_m = mj.step_change_m;
+  if (mj.torque_limited) {
+    const Verdict v = JudgeReplay(spec, mj, comparison_m, options.verdict);
+    rc.performed = v.performed;
+    rc.verdict = v.Text();
+  }
+  if (mj.ok) {
+    rc.performance_gap = comparison_m != 0 ? mj.performance_m / comparison_m - 1 : NAN;
+    rc.at_limit_s = mj.time_at_limit_s;
+    for (int j = 0; j < 3; ++j) rc.tracking_error_deg[j] = mj.tracking_error_rad[j] * kRadToDeg;
+    rc.peak_normal_N = mj.peak_normal_force_N;
+    rc.peak_tangential_N = mj.peak_tangential_force_N;
+    for (int c = 0; c < 2; ++c) rc.slip_mm[c] = mj.slip_m[c] * 1000;
+    rc.final_trunk_angle_deg = mj.final_trunk_angle_deg;
+    rc.flights = static_cast<int>(mj.flights.size());
+    rc.jumps = mj.jumps;
+    rc.unweightings = mj.unweightings;
+    rc.touchdowns = mj.touchdowns;
+
+    const ReplayComparison c = CompareReplay(spec, tr, summary, mj);
+    row.performance_m = c.mujoco_performance_m;
+    row.jump_height_m = c.mujoco_jump_height_m;
+    row.takeoff_time_s = c.mujoco_takeoff_time_s;
+    const auto rms4 = TorqueRmsAtQuarterStep(spec, free, mj);
+    json flights = json::array();
+    for (const Flight& f : mj.flights) {
+      flights.push_back({{"takeoff_time_s", f.takeoff_time_s},
+                         {"duration_s", f.duration_s},
+                         {"takeoff_vz_mps", f.takeoff_vz_mps},
+                         {"kind", f.jump ? "jump" : (f.unweighting ? "unweighting" : "hop")}});
+    }
+    row.details = {{"jumpsweep_performance_m", c.performance_m},
+                   {"jumpsweep_takeoff_time_s", c.takeoff_time_s},
+                   {"torque_rms_diff_Nm", c.torque_rms_diff_Nm},
+                   {"stance_torque_rms_diff_Nm", c.stance_torque_rms_diff_Nm},
+                   {"torque_rms_diff_h4_Nm", rms4 ? json(*rms4) : json(nullptr)},
+                   {"peak_torque_Nm", c.mujoco_peak_torque_Nm},
+                   {"servo_peak_torque_Nm", mj.peak_servo_torque_Nm},
+                   {"jumpsweep_peak_torque_Nm", c.peak_torque_Nm},
+                   {"max_tracking_error_rad", c.max_tracking_error_rad},
+                   {"max_penetration_m", c.max_penetration_m},
+                   {"jumps", mj.jumps},
+                   {"flights", flights},
+                   {"spring_engage_time_s", mj.spring_engaged ? json(mj.engage_time_s) : json(nullptr)},
+                   {"jumpsweep_spring_engage_time_s",
+                    tr.engages ? json(tr.engage_time_s) : json(nullptr)}};
+  }
+  row.details.update({{"timestep_s", mj.timestep_s},
+                      {"halvings", mj.halvings},
+                      {"step_tolerance_m", ms.step_tolerance_m},
+                      {"max_timestep_s", ms.max_timestep_s},
+                      {"kp_Nm_per_rad", ms.kp_Nm_per_rad},
+                      {"kv_Nms_per_rad", ms.kv_Nms_per_rad},
+                      {"contact_timeconst_s", ms.contact_timeconst_s},
+                      {"contact_dampratio", ms.contact_dampratio},
+                      {"torque_limited", mj.torque_limited}});
+  if (mj.torque_limited) {
+    row.details["verdict_max_tracking_error_deg"] = options.verdict.max_tracking_error_deg;
+    row.details["verdict_value_tolerance"] = options.verdict.value_tolerance;
+    row.details["verdict_trunk_angle_deg"] = LimitsOf(spec).trunk_angle_deg;
+  }
+  row.replay = rc;
+  return row;
+}
+
 }  // namespace
 
-RunValidation ValidateMotion(const std::string& key, const RunSpec& spec,
-                             const std::vector<double>& free, double source_performance_m,
-                             const ValidateOptions& options) {
+double ComparisonValue(const StoredRun& run) {
+  return run.nominal_performance_m.value_or(run.performance_m);
+}
+
+RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& options) {
+  const RunSpec& spec = run.spec;
+  const std::vector<double>& free = run.free_points;
   RunValidation v;
-  v.key = key;
-  v.source_performance_m = source_performance_m;
+  v.key = run.key;
+  v.source_performance_m = run.performance_m;
+  v.comparison_performance_m = ComparisonValue(run);
   // Step-size convergence.
   for (const Resimulation& r : StepSizeStudy(spec, free, options.divisors)) v.rows.push_back(RowOf(r));
   // Robustness to the uncertain parameters.
@@ -59,60 +183,19 @@ RunValidation ValidateMotion(const std::string& key, const RunSpec& spec,
       v.rows.push_back(RowOf(Resimulate(name, "robust", s, free)));
     }
   }
-  // Replay in MuJoCo, compared with jumpsweep's own simulation at h.
+  // Replays in MuJoCo, torque-limited then unlimited, each compared with
+  // jumpsweep's own simulation at h.
   if (options.mujoco) {
     const RobotModel model = spec.Model();
     const Trajectory<double> tr = SimulateMotion(spec, free);
     const MotionSummary summary = Summarize(spec, model, tr);
-    const MujocoReplay mj = ReplayInMujoco(spec, free, options.mujoco_settings);
-    ValidationRow row;
-    row.scenario = "mujoco";
-    row.kind = "mujoco";
-    row.dt_s = spec.sim.dt_s;
-    row.ok = mj.ok;
-    row.error = mj.error;
-    if (mj.ok) {
-      const ReplayComparison c = CompareReplay(spec, tr, summary, mj);
-      row.performance_m = c.mujoco_performance_m;
-      row.jump_height_m = c.mujoco_jump_height_m;
-      row.takeoff_time_s = c.mujoco_takeoff_time_s;
-      // jumpsweep's discretization error in the torques is first order too
-      // (an impact's impulse over one step is a torque ~ 1/h): compare with
-      // jumpsweep at h/4 as well, its torques averaged back onto the h grid.
-      RunSpec fine = spec;
-      fine.sim.dt_s = spec.sim.dt_s / 4;
-      const Trajectory<double> tr4 = SimulateMotion(fine, free);
-      std::array<double, 3> rms4{};
-      const int N = std::min<int>(tr.num_steps, static_cast<int>(mj.tau.size()));
-      for (int k = 0; k < N && tr4.ok; ++k) {
-        for (int j = 0; j < 3; ++j) {
-          double mean = 0;
-          for (int i = 0; i < 4; ++i) mean += tr4.tau[4 * k + i](j) / 4;
-          rms4[j] += (mj.tau[k][j] - mean) * (mj.tau[k][j] - mean) / N;
-        }
-      }
-      for (double& x : rms4) x = std::sqrt(x);
-      const MujocoSettings& ms = options.mujoco_settings;
-      row.details = {{"jumpsweep_performance_m", c.performance_m},
-                     {"jumpsweep_takeoff_time_s", c.takeoff_time_s},
-                     {"torque_rms_diff_Nm", c.torque_rms_diff_Nm},
-                     {"stance_torque_rms_diff_Nm", c.stance_torque_rms_diff_Nm},
-                     {"torque_rms_diff_h4_Nm", tr4.ok ? json(rms4) : json(nullptr)},
-                     {"peak_torque_Nm", c.mujoco_peak_torque_Nm},
-                     {"jumpsweep_peak_torque_Nm", c.peak_torque_Nm},
-                     {"max_tracking_error_rad", c.max_tracking_error_rad},
-                     {"max_penetration_m", c.max_penetration_m},
-                     {"jumps", mj.jumps},
-                     {"spring_engage_time_s", mj.spring_engaged ? json(mj.engage_time_s) : json(nullptr)},
-                     {"jumpsweep_spring_engage_time_s",
-                      tr.engages ? json(tr.engage_time_s) : json(nullptr)},
-                     {"timestep_s", mj.timestep_s},
-                     {"kp_Nm_per_rad", ms.kp_Nm_per_rad},
-                     {"kv_Nms_per_rad", ms.kv_Nms_per_rad},
-                     {"contact_timeconst_s", ms.contact_timeconst_s},
-                     {"contact_dampratio", ms.contact_dampratio}};
+    for (const bool limited : {true, false}) {
+      MujocoSettings ms = options.mujoco_settings;
+      ms.torque_limited = limited;
+      const MujocoReplay mj = ReplayInMujoco(spec, free, ms);
+      v.rows.push_back(ReplayRow(limited ? kMujocoLimited : kMujocoUnlimited, spec, free, mj, tr,
+                                 summary, v.comparison_performance_m, options));
     }
-    v.rows.push_back(row);
   }
   return v;
 }
@@ -138,6 +221,13 @@ std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::str
   r.spec = ResolveRunSpec(json::parse(st.ColumnText(1)));
   r.free_points = points.get<std::vector<double>>();
   r.performance_m = st.ColumnDouble(3);
+  // A robust run's nominal value (schema 6 and later).
+  store::Statement has(db, "SELECT 1 FROM pragma_table_info('results') WHERE name = 'nominal_performance_m'");
+  if (has.Step()) {
+    store::Statement nom(db, "SELECT nominal_performance_m FROM results WHERE run_key = ?");
+    nom.Bind(1, key);
+    if (nom.Step() && !nom.IsNull(0)) r.nominal_performance_m = nom.ColumnDouble(0);
+  }
   if (r.free_points.size() != static_cast<size_t>(3 * r.spec.sim.layout.num_free)) {
     *why = "run " + key.substr(0, 12) + ": stored free points do not match its spline layout";
     return std::nullopt;
@@ -145,18 +235,70 @@ std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::str
   return r;
 }
 
+namespace {
+
+// The MuJoCo columns of schema 10, in the order they are bound and read.
+const char* const kReplayColumns =
+    "servo_torque_limit_Nm, comparison_performance_m, performance_gap, at_limit_hip_s, "
+    "at_limit_knee_s, at_limit_ankle_s, tracking_error_hip_deg, tracking_error_knee_deg, "
+    "tracking_error_ankle_deg, peak_normal_heel_N, peak_normal_toe_N, peak_tangential_heel_N, "
+    "peak_tangential_toe_N, slip_heel_mm, slip_toe_mm, final_trunk_angle_deg, flights, jumps, "
+    "unweightings, touchdowns, mujoco_timestep_s, step_change_m, performed, verdict";
+constexpr int kNumReplayColumns = 24;
+
+// Binds `rc` to columns first .. first + 23; a replay without an outcome
+// (ok = false) keeps only its limit, comparison value, step and verdict.
+void BindReplay(store::Statement& st, int first, const ValidationRow& row) {
+  int i = first;
+  const auto num = [&](double x, bool known) {
+    if (known && std::isfinite(x)) st.Bind(i, x);
+    else st.BindNull(i);
+    ++i;
+  };
+  if (!row.replay) {
+    for (int k = 0; k < kNumReplayColumns; ++k) st.BindNull(first + k);
+    return;
+  }
+  const ReplayColumns& rc = *row.replay;
+  const bool out = row.ok;
+  num(rc.servo_torque_limit_Nm.value_or(NAN), rc.servo_torque_limit_Nm.has_value());
+  num(rc.comparison_performance_m, true);
+  num(rc.performance_gap, out);
+  for (double x : rc.at_limit_s) num(x, out);
+  for (double x : rc.tracking_error_deg) num(x, out);
+  for (double x : rc.peak_normal_N) num(x, out);
+  for (double x : rc.peak_tangential_N) num(x, out);
+  for (double x : rc.slip_mm) num(x, out);
+  num(rc.final_trunk_angle_deg, out);
+  for (int x : {rc.flights, rc.jumps, rc.unweightings, rc.touchdowns}) {
+    if (out) st.Bind(i, x);
+    else st.BindNull(i);
+    ++i;
+  }
+  num(rc.timestep_s, rc.timestep_s > 0);
+  num(rc.step_change_m, true);
+  if (rc.performed) st.Bind(i, *rc.performed ? 1 : 0);
+  else st.BindNull(i);
+  ++i;
+  st.BindTextOrNull(i, rc.verdict);
+}
+
+}  // namespace
+
 void WriteValidation(store::Store& store, const RunValidation& v, const std::string& engine_version,
                      const std::string& git_commit) {
   store::Database& db = store.db();
   store::Transaction tx(db);
   store::Statement del(db, "DELETE FROM validation WHERE run_key = ?");
   del.Bind(1, v.key).Run();
+  std::string marks;
+  for (int k = 0; k < 16 + kNumReplayColumns; ++k) marks += k ? ", ?" : "?";
   store::Statement ins(
       db,
-      "INSERT INTO validation (run_key, scenario, kind, dt_s, status, error, performance_m, "
-      "jump_height_m, takeoff_time_s, feasible, violations_json, details_json, "
-      "source_performance_m, engine_version, git_commit, created_at) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      std::string("INSERT INTO validation (run_key, scenario, kind, dt_s, status, error, performance_m, "
+                  "jump_height_m, takeoff_time_s, feasible, violations_json, details_json, "
+                  "source_performance_m, engine_version, git_commit, created_at, ") +
+          kReplayColumns + ") VALUES (" + marks + ")");
   const double now = store::NowUnix();
   for (const ValidationRow& r : v.rows) {
     ins.Reset();
@@ -177,6 +319,7 @@ void WriteValidation(store::Store& store, const RunValidation& v, const std::str
     ins.Bind(11, json(r.violations).dump()).Bind(12, r.details.dump());
     ins.Bind(13, v.source_performance_m).BindTextOrNull(14, engine_version);
     ins.BindTextOrNull(15, git_commit).Bind(16, now);
+    BindReplay(ins, 17, r);
     ins.Run();
   }
   tx.Commit();
@@ -185,9 +328,9 @@ void WriteValidation(store::Store& store, const RunValidation& v, const std::str
 std::vector<ValidationRow> ReadValidation(const store::Store& store, const std::string& key,
                                           double* source_performance_m) {
   const store::Table t = store.Select(
-      "SELECT scenario, kind, dt_s, status, error, performance_m, jump_height_m, takeoff_time_s, "
-      "feasible, violations_json, details_json, source_performance_m FROM validation "
-      "WHERE run_key = ? ORDER BY rowid",
+      std::string("SELECT scenario, kind, dt_s, status, error, performance_m, jump_height_m, "
+                  "takeoff_time_s, feasible, violations_json, details_json, source_performance_m, ") +
+          kReplayColumns + " FROM validation WHERE run_key = ? ORDER BY rowid",
       {store::Value(key)});
   std::vector<ValidationRow> rows;
   for (const auto& c : t.rows) {
@@ -206,6 +349,28 @@ std::vector<ValidationRow> ReadValidation(const store::Store& store, const std::
     const json det = json::parse(AsText(c[10]), nullptr, false);
     if (det.is_object()) r.details = det;
     if (source_performance_m) *source_performance_m = AsDouble(c[11]).value_or(std::nan(""));
+    if (r.kind == "mujoco" && AsDouble(c[13])) {  // written with schema 10's columns
+      ReplayColumns rc;
+      size_t i = 12;
+      const auto num = [&] { return AsDouble(c[i++]).value_or(NAN); };
+      if (const auto lim = AsDouble(c[i++])) rc.servo_torque_limit_Nm = *lim;
+      rc.comparison_performance_m = num();
+      rc.performance_gap = num();
+      for (double& x : rc.at_limit_s) x = num();
+      for (double& x : rc.tracking_error_deg) x = num();
+      for (double& x : rc.peak_normal_N) x = num();
+      for (double& x : rc.peak_tangential_N) x = num();
+      for (double& x : rc.slip_mm) x = num();
+      rc.final_trunk_angle_deg = num();
+      for (int* x : {&rc.flights, &rc.jumps, &rc.unweightings, &rc.touchdowns}) {
+        *x = static_cast<int>(AsDouble(c[i++]).value_or(0));
+      }
+      rc.timestep_s = num();
+      rc.step_change_m = num();
+      if (const auto p = AsDouble(c[i++])) rc.performed = *p != 0;
+      rc.verdict = AsText(c[i++]);
+      r.replay = rc;
+    }
     rows.push_back(std::move(r));
   }
   return rows;

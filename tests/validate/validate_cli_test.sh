@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# jumpsweep validate and report validation3: rows stored per run, bad input
-# -> exit 2 with nothing written, the validation table rendered.
+# jumpsweep validate and report validation3: rows stored per run (both MuJoCo
+# replays and the verdict), bad input -> exit 2 with nothing written, the
+# validation table rendered, and a database validated before schema 10.
 set -u
 JS="$1"
 fail=0
@@ -25,18 +26,53 @@ bad ffff0000 --db "$tmp/v.db" "no run with key"
 bad XYZ --db "$tmp/v.db" "not hexadecimal"
 bad --sweep nosuch --db "$tmp/v.db" "no sweep named"
 bad "${key:0:8}" --db "$tmp/missing.db" "no database"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-kp 0 "mujoco-kp must be a positive number"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-kv -1 "mujoco-kv must be a number >= 0"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-step -1e-4 "mujoco-step must be a positive number"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-step 0.5 "mujoco-step must be at most 0.01 s"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-timeconst nan "mujoco-timeconst must be a positive number"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-step-tolerance 0 "mujoco-step-tolerance must be a positive number"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-max-halvings 13 "mujoco-max-halvings must be an integer from 0 to 12"
+bad "${key:0:8}" --db "$tmp/v.db" --mujoco-torque-limit -5 "mujoco-torque-limit must be a number >= 0"
+bad "${key:0:8}" --db "$tmp/v.db" --verdict-tracking-deg 0 "verdict-tracking-deg must be a positive number"
+bad "${key:0:8}" --db "$tmp/v.db" --verdict-value-tolerance 1.5 "verdict-value-tolerance must be a number in"
 check "bad input wrote nothing" "[ \"\$(sha256sum '$tmp/v.db' | cut -d' ' -f1)\" = '$sum' ]"
 
 out=$("$JS" validate "${key:0:10}" --db "$tmp/v.db"); rc=$?
 check "validate RUN exits 0" "[ $rc -eq 0 ]"
-check "validate prints step size, robustness and MuJoCo" "grep -q 'step size' <<<\"\$out\" && grep -q 'robustness' <<<\"\$out\" && grep -q 'mujoco:' <<<\"\$out\""
-# 3 step rows, 10 robustness scenarios (conventional: no spring), 1 MuJoCo.
-check "14 validation rows stored" "[ \$(sqlite3 '$tmp/v.db' \"select count(*) from validation where run_key = '$key'\") -eq 14 ]"
-check "MuJoCo row ok with a height" "[ \$(sqlite3 '$tmp/v.db' \"select count(*) from validation where scenario = 'mujoco' and status = 'ok' and performance_m is not null\") -eq 1 ]"
+check "validate prints step size, robustness, both MuJoCo replays and the verdict" "grep -q 'step size' <<<\"\$out\" && grep -q 'robustness' <<<\"\$out\" && grep -q 'mujoco-limited (servos limited to 20.20 N m):' <<<\"\$out\" && grep -q 'mujoco (servos unlimited):' <<<\"\$out\" && grep -q 'verdict: ' <<<\"\$out\""
+# 3 step rows, 10 robustness scenarios (conventional: no spring), 2 MuJoCo.
+q() { sqlite3 "$tmp/v.db" "$1"; }
+check "15 validation rows stored" "[ \$(q \"select count(*) from validation where run_key = '$key'\") -eq 15 ]"
+check "MuJoCo rows ok with a height" "[ \$(q \"select count(*) from validation where kind = 'mujoco' and status = 'ok' and performance_m is not null\") -eq 2 ]"
+check "the limited row: 20.2 N m servos, a verdict, its figures" "[ \"\$(q \"select servo_torque_limit_Nm, performed is not null, verdict is not null, comparison_performance_m = source_performance_m, tracking_error_knee_deg is not null, slip_toe_mm is not null, peak_normal_toe_N > 0, flights >= 1, mujoco_timestep_s > 0, step_change_m < 5e-4 from validation where scenario = 'mujoco-limited'\")\" = '20.2|1|1|1|1|1|1|1|1|1' ]"
+check "the unlimited row: no limit, no verdict" "[ \"\$(q \"select servo_torque_limit_Nm is null, performed is null, tracking_error_knee_deg is not null from validation where scenario = 'mujoco'\")\" = '1|1|1' ]"
 "$JS" validate --all --db "$tmp/v.db" --json > "$tmp/v.json"; rc=$?
 check "validate --all --json exits 0" "[ $rc -eq 0 ]"
-check "rewriting keeps one row per scenario" "[ \$(sqlite3 '$tmp/v.db' 'select count(*) from validation') -eq 14 ]"
-check "--json has the rows" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d) == 1 and len(d[0][\"rows\"]) == 14' '$tmp/v.json'"
+check "rewriting keeps one row per scenario" "[ \$(q 'select count(*) from validation') -eq 15 ]"
+check "--json has the rows and the limited replay's verdict" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); r=d[0][\"rows\"]; assert len(d) == 1 and len(r) == 15; m={x[\"scenario\"]: x for x in r}; assert m[\"mujoco-limited\"][\"replay\"][\"performed\"] in (True, False) and m[\"mujoco-limited\"][\"replay\"][\"servo_torque_limit_Nm\"] == 20.2 and m[\"mujoco\"][\"replay\"][\"performed\"] is None' '$tmp/v.json'"
+
+# The verdict's settings. A tracking tolerance no replay meets: not performed.
+"$JS" validate "$key" --db "$tmp/v.db" --no-robust --verdict-tracking-deg 1e-6 > "$tmp/strict.txt"; rc=$?
+check "validate --verdict-tracking-deg 1e-6 exits 0" "[ $rc -eq 0 ]"
+check "... not performed, for its tracking" "grep -q 'verdict: NOT PERFORMED (.*tracking error' '$tmp/strict.txt' && [ \$(q \"select performed from validation where scenario = 'mujoco-limited'\") -eq 0 ]"
+# Tolerances every replay meets: performed.
+"$JS" validate "$key" --db "$tmp/v.db" --no-robust --verdict-tracking-deg 45 --verdict-value-tolerance 0.5 > "$tmp/lenient.txt"; rc=$?
+check "validate with lenient verdict settings: performed" "[ $rc -eq 0 ] && grep -q 'verdict: performed' '$tmp/lenient.txt' && [ \$(q \"select performed from validation where scenario = 'mujoco-limited'\") -eq 1 ]"
+# A servo limit far above the torque needed: the two replays agree.
+"$JS" validate "$key" --db "$tmp/v.db" --no-robust --mujoco-torque-limit 1000 > /dev/null; rc=$?
+check "--mujoco-torque-limit 1000: limited equals unlimited" "[ $rc -eq 0 ] && [ \"\$(q \"select count(distinct performance_m), min(servo_torque_limit_Nm) from validation where kind = 'mujoco'\")\" = '1|1000.0' ]"
+
+# A database validated before schema 10 (one unlimited 'mujoco' row, no
+# replay columns): a writing command migrates it, keeping the old row as
+# the unlimited replay with nothing judged.
+cp "$tmp/v.db" "$tmp/old.db"
+cols=$(sed -n 's/^ALTER TABLE validation ADD COLUMN \([a-z_A-Z]*\) .*/\1/p' "$(dirname "$0")/../../schema/010_mujoco_limited.sql")
+for c in $cols; do sqlite3 "$tmp/old.db" "alter table validation drop column $c"; done
+sqlite3 "$tmp/old.db" "delete from validation where scenario = 'mujoco-limited'; pragma user_version = 7"
+check "the downgraded copy has no schema-10 columns" "[ \$(sqlite3 '$tmp/old.db' \"select count(*) from pragma_table_info('validation') where name = 'verdict'\") -eq 0 ]"
+"$JS" optimize --set task=broad --set robot=conventional --set search.evaluations=24 --set starts=0 --set search.polish=0 --db "$tmp/old.db" > /dev/null; rc=$?
+check "a writing command migrates the old database" "[ $rc -eq 0 ] && [ \$(sqlite3 '$tmp/old.db' 'pragma user_version') -ge 10 ] && [ \$(sqlite3 '$tmp/old.db' \"select count(*) from validation where scenario = 'mujoco' and performed is null and servo_torque_limit_Nm is null\") -eq 1 ]"
 
 table=$("$JS" report validation3 --db "$tmp/v.db"); rc=$?
 check "report validation3 exits 0" "[ $rc -eq 0 ]"
