@@ -21,12 +21,13 @@ bool IsMark(const std::string& engine) {
          engine.rfind("n/a", 0) == 0;
 }
 
-// The engine's number of a cell, if it is one.
+// The engine's number of a cell, if it is one (a value marked "(not
+// performed)" is still the engine's value).
 bool CellNumber(const Cell& c, double* v) {
   if (c.run.empty() || IsMark(c.engine)) return false;
   char* end = nullptr;
   *v = std::strtod(c.engine.c_str(), &end);
-  return end != c.engine.c_str() && *end == '\0';
+  return end != c.engine.c_str() && (*end == '\0' || std::string(end) == " (not performed)");
 }
 
 // White (lowest) to blue (highest).

@@ -18,8 +18,10 @@ namespace jumpsweep::report {
 namespace {
 
 bool IsMark(const std::string& engine) {
+  const std::string np = " (not performed)";
   return engine == "missing" || engine == "failed" || engine == "infeasible" ||
-         engine.rfind("n/a", 0) == 0;
+         engine.rfind("n/a", 0) == 0 ||
+         (engine.size() > np.size() && engine.compare(engine.size() - np.size(), np.size(), np) == 0);
 }
 
 std::string CellHtml(const Cell& c) {
@@ -127,7 +129,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   std::ostringstream body;
   body << "<h1>jumpsweep report</h1>\n<p>The paper's tables from this database: each cell is "
           "the engine's value (a link to its run) beside the paper's; <span class=\"mark\">"
-          "missing</span>, failed and infeasible cells are marked, never filled.</p>\n"
+          "missing</span>, failed and infeasible cells are marked, never filled; a value that "
+          "the torque-limited MuJoCo replay does not perform (jumpsweep validate) is marked "
+          "(not performed).</p>\n"
        << "<nav><ul>\n" << toc.str()
        << "<li><a href=\"#heat\">Heat maps</a></li>\n<li><a href=\"#status\">Status</a></li>\n"
           "<li><a href=\"#provenance\">Provenance</a></li>\n<li><a href=\"#runs\">All runs</a>"

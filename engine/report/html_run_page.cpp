@@ -162,7 +162,35 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
   if (validation.rows.empty()) {
     body << "<p>Not validated (no rows in the validation table).</p>\n";
   } else {
+    // The torque-limited replay's verdict: would the robot perform it?
+    const store::Table verdict = store.Select(
+        "SELECT performed, verdict FROM validation WHERE run_key = ? AND scenario = 'mujoco-limited'",
+        {key});
+    if (!verdict.rows.empty() && !Text(verdict.rows[0][0]).empty()) {
+      const bool performed = Number(verdict.rows[0][0]) != 0;
+      body << "<p>Torque-limited robot (MuJoCo replay with force-limited servos): <strong"
+           << (performed ? "" : " class=\"mark\"") << ">"
+           << (performed ? "performed" : "not performed") << "</strong>";
+      if (!performed) body << " — " << HtmlEscape(Text(verdict.rows[0][1]));
+      body << "</p>\n";
+    }
     body << HtmlTable(validation, "Re-simulations of the stored optimum (jumpsweep validate)");
+    const store::Table replays = store.Select(
+        "SELECT scenario, servo_torque_limit_Nm, performance_m, comparison_performance_m, "
+        "performance_gap, tracking_error_hip_deg, tracking_error_knee_deg, "
+        "tracking_error_ankle_deg, at_limit_hip_s, at_limit_knee_s, at_limit_ankle_s, "
+        "peak_normal_heel_N, peak_normal_toe_N, peak_tangential_heel_N, peak_tangential_toe_N, "
+        "slip_heel_mm, slip_toe_mm, final_trunk_angle_deg, flights, jumps, unweightings, "
+        "touchdowns, mujoco_timestep_s, step_change_m, performed, verdict FROM validation "
+        "WHERE run_key = ? AND kind = 'mujoco' ORDER BY scenario DESC",
+        {key});
+    if (!replays.rows.empty()) {
+      body << HtmlTable(replays,
+                        "MuJoCo replays: torque-limited (servo limit in N m) and unlimited; "
+                        "tracking errors in deg, time at (limited) or beyond (unlimited) the "
+                        "torque limit in s, peak contact forces in N, slip in mm, flights as "
+                        "jumpsweep counts them, MuJoCo's step in s");
+    }
   }
   return HtmlPage("jumpsweep run " + Key12(key), body.str());
 }

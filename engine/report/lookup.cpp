@@ -102,8 +102,11 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
   const store::Table t = store.Select(
       "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "
       "s.jump_height_m, s.jump_distance_m, s.jumps, s.unweightings, s.min_clearance_m, "
-      "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin "
-      "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key ORDER BY r.key");
+      "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin, v.performed, v.verdict, "
+      "v.source_performance_m, s.performance_m "
+      "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key "
+      "LEFT JOIN validation AS v ON v.run_key = r.key AND v.scenario = 'mujoco-limited' "
+      "ORDER BY r.key");
   std::vector<RunRow> runs;
   for (const auto& row : t.rows) {
     RunRow r;
@@ -122,6 +125,12 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
     r.min_clearance_point = AsText(row[11]);
     r.peak_tension_N = AsDouble(row[12]);
     r.best_origin = AsText(row[13]);
+    // A verdict on the value still stored (cross-seeding may have improved it since).
+    const auto source = AsDouble(row[16]), value = AsDouble(row[17]);
+    if (const auto p = AsDouble(row[14]); p && source && value && std::fabs(*source - *value) <= 1e-12) {
+      r.performed = *p != 0;
+      r.verdict = AsText(row[15]);
+    }
     runs.push_back(std::move(r));
   }
   return runs;
@@ -145,6 +154,7 @@ Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
     } else {
       o.value = *v;
       o.wall_time_s = r->wall_time_s.value_or(0);
+      o.not_performed = r->performed && !*r->performed;
     }
   }
   counts_[o.ok() ? "ok" : o.mark]++;
@@ -192,6 +202,35 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
                     " cells hold a motion found by cross-seeding (another cell's winner, "
                     "replayed and polished); largest peak spring tension " + Fixed(tension, 1) +
                     " N");
+  }
+  // The torque-limited MuJoCo replays' verdicts over the ok cells used, and
+  // which of the verdict's rules the cells marked (not performed) miss.
+  int judged = 0, not_performed = 0;
+  std::map<std::string, int> missed;
+  for (const RunRow* r : used_) {
+    if (r->status != RunStatus::kOk || !r->performed) continue;
+    ++judged;
+    if (*r->performed) continue;
+    ++not_performed;
+    std::set<std::string> rules;
+    for (size_t at = 0; at <= r->verdict.size();) {
+      const size_t end = std::min(r->verdict.find("; ", at), r->verdict.size());
+      const std::string why = r->verdict.substr(at, end - at);
+      rules.insert(why.find("tracking error") != std::string::npos ? "tracking error"
+                   : why.rfind("trunk", 0) == 0                       ? "upright at t_f"
+                   : why.rfind("the replay failed", 0) == 0           ? "replay failed"
+                                                                      : "value");
+      at = end + 2;
+    }
+    for (const auto& rule : rules) ++missed[rule];
+  }
+  if (judged > 0) {
+    std::string miss;
+    for (const auto& [rule, n] : missed) miss += (miss.empty() ? "" : ", ") + rule + " " + std::to_string(n);
+    notes.push_back("Torque-limited robot (MuJoCo replay of jumpsweep validate): " +
+                    std::to_string(judged - not_performed) + " of " + std::to_string(judged) +
+                    " judged cells performed" +
+                    (not_performed ? "; the cells marked (not performed) miss: " + miss : ""));
   }
   std::string cells = "Cells:";
   for (const char* s : {"ok", "infeasible", "failed", "missing"}) {

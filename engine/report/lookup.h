@@ -4,7 +4,10 @@
 // activation angle), not by sweep name or run key, so any database holding
 // the runs works whatever their search settings. A cell whose run is absent,
 // pending or running is `missing`; one whose run failed or is infeasible is
-// `failed` / `infeasible`; those cells never show an engine number.
+// `failed` / `infeasible`; those cells never show an engine number. An ok
+// cell whose run the torque-limited MuJoCo replay judged not performed
+// (`jumpsweep validate`, README "Validation") shows its number marked
+// `(not performed)`.
 #pragma once
 
 #include <limits>
@@ -42,6 +45,10 @@ struct RunRow {
   // The winner's flights, lowest body point and spring.
   std::optional<double> jumps, unweightings, min_clearance_m, peak_tension_N;
   std::string min_clearance_point, best_origin;
+  // The torque-limited replay's verdict on the stored result (nullopt: not
+  // judged, or judged before the value last changed), and why not.
+  std::optional<bool> performed;
+  std::string verdict;
 };
 
 // Every run with a readable spec, with its result if any.
@@ -55,6 +62,7 @@ struct Outcome {
   double value = 0;  // m: jump height or distance
   double wall_time_s = 0;
   std::string key;   // the run found ("" when none matched)
+  bool not_performed = false;  // ok, but the torque-limited replay does not perform it
   bool ok() const { return mark.empty(); }
 };
 

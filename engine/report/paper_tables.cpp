@@ -17,7 +17,8 @@ namespace {
 // ---- cell text ----
 
 std::string EngineText(const Outcome& o, int digits = 4) {
-  return o.ok() ? Fixed(o.value, digits) : o.mark;
+  if (!o.ok()) return o.mark;
+  return Fixed(o.value, digits) + (o.not_performed ? " (not performed)" : "");
 }
 
 std::string PaperText(const std::optional<double>& v, int digits = 4) {

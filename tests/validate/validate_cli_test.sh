@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # jumpsweep validate and report validation3: rows stored per run (both MuJoCo
 # replays and the verdict), bad input -> exit 2 with nothing written, the
-# validation table rendered, and a database validated before schema 10.
+# validation table rendered, the paper table's (not performed) mark, and a
+# database validated before schema 10.
 set -u
 JS="$1"
 fail=0
@@ -52,20 +53,32 @@ check "validate --all --json exits 0" "[ $rc -eq 0 ]"
 check "rewriting keeps one row per scenario" "[ \$(q 'select count(*) from validation') -eq 15 ]"
 check "--json has the rows and the limited replay's verdict" "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); r=d[0][\"rows\"]; assert len(d) == 1 and len(r) == 15; m={x[\"scenario\"]: x for x in r}; assert m[\"mujoco-limited\"][\"replay\"][\"performed\"] in (True, False) and m[\"mujoco-limited\"][\"replay\"][\"servo_torque_limit_Nm\"] == 20.2 and m[\"mujoco\"][\"replay\"][\"performed\"] is None' '$tmp/v.json'"
 
-# The verdict's settings. A tracking tolerance no replay meets: not performed.
+# The verdict in the reports. A tracking tolerance no replay meets: not performed.
 "$JS" validate "$key" --db "$tmp/v.db" --no-robust --verdict-tracking-deg 1e-6 > "$tmp/strict.txt"; rc=$?
 check "validate --verdict-tracking-deg 1e-6 exits 0" "[ $rc -eq 0 ]"
 check "... not performed, for its tracking" "grep -q 'verdict: NOT PERFORMED (.*tracking error' '$tmp/strict.txt' && [ \$(q \"select performed from validation where scenario = 'mujoco-limited'\") -eq 0 ]"
-# Tolerances every replay meets: performed.
+t3=$("$JS" report table3 --db "$tmp/v.db")
+check "report table3 marks the cell (not performed)" "grep -q '| Maximum jump height (m) | [0-9.]* (not performed) (paper' <<<\"\$t3\" && grep -q 'miss: tracking error 1' <<<\"\$t3\""
+v3=$("$JS" report validation3 --db "$tmp/v.db")
+check "report validation3 gives the verdict and the replay table" "grep -q 'NOT PERFORMED: .*tracking error' <<<\"\$v3\" && grep -q '### MuJoCo replays' <<<\"\$v3\" && grep -q '| conventional | limited (20.20 N m) |' <<<\"\$v3\" && grep -q '| conventional | unlimited |' <<<\"\$v3\""
+"$JS" report --format html --out "$tmp/html" --db "$tmp/v.db" > /dev/null; rc=$?
+check "the HTML report marks the cell and its run page gives the verdict and the replays" "[ $rc -eq 0 ] && grep -q 'class=\"engine mark\">[0-9.]* (not performed)<' '$tmp/html/index.html' && grep -q 'Torque-limited robot (MuJoCo replay with force-limited servos): <strong class=\"mark\">not performed</strong> — .*tracking error' '$tmp/html/runs/${key:0:12}.html' && grep -q '<caption>MuJoCo replays' '$tmp/html/runs/${key:0:12}.html'"
+# Tolerances every replay meets: performed, and the mark is gone.
 "$JS" validate "$key" --db "$tmp/v.db" --no-robust --verdict-tracking-deg 45 --verdict-value-tolerance 0.5 > "$tmp/lenient.txt"; rc=$?
 check "validate with lenient verdict settings: performed" "[ $rc -eq 0 ] && grep -q 'verdict: performed' '$tmp/lenient.txt' && [ \$(q \"select performed from validation where scenario = 'mujoco-limited'\") -eq 1 ]"
+check "report table3: no mark when performed" "! \"$JS\" report table3 --db '$tmp/v.db' | grep -q 'not performed'"
 # A servo limit far above the torque needed: the two replays agree.
 "$JS" validate "$key" --db "$tmp/v.db" --no-robust --mujoco-torque-limit 1000 > /dev/null; rc=$?
 check "--mujoco-torque-limit 1000: limited equals unlimited" "[ $rc -eq 0 ] && [ \"\$(q \"select count(distinct performance_m), min(servo_torque_limit_Nm) from validation where kind = 'mujoco'\")\" = '1|1000.0' ]"
+# A verdict on a value the run no longer has (cross-seeding improves values in place) is not shown.
+"$JS" validate "$key" --db "$tmp/v.db" --no-robust --verdict-tracking-deg 1e-6 > /dev/null
+q "update results set performance_m = performance_m + 0.01, jump_height_m = jump_height_m + 0.01"
+check "a stale verdict marks nothing" "! \"$JS\" report table3 --db '$tmp/v.db' | grep -q 'not performed'"
+q "update results set performance_m = performance_m - 0.01, jump_height_m = jump_height_m - 0.01"
 
 # A database validated before schema 10 (one unlimited 'mujoco' row, no
-# replay columns): a writing command migrates it, keeping the old row as
-# the unlimited replay with nothing judged.
+# replay columns): a writing command migrates it, the report reads the old
+# row as the unlimited replay and judges nothing.
 cp "$tmp/v.db" "$tmp/old.db"
 cols=$(sed -n 's/^ALTER TABLE validation ADD COLUMN \([a-z_A-Z]*\) .*/\1/p' "$(dirname "$0")/../../schema/010_mujoco_limited.sql")
 for c in $cols; do sqlite3 "$tmp/old.db" "alter table validation drop column $c"; done
@@ -73,6 +86,8 @@ sqlite3 "$tmp/old.db" "delete from validation where scenario = 'mujoco-limited';
 check "the downgraded copy has no schema-10 columns" "[ \$(sqlite3 '$tmp/old.db' \"select count(*) from pragma_table_info('validation') where name = 'verdict'\") -eq 0 ]"
 "$JS" optimize --set task=broad --set robot=conventional --set search.evaluations=24 --set starts=0 --set search.polish=0 --db "$tmp/old.db" > /dev/null; rc=$?
 check "a writing command migrates the old database" "[ $rc -eq 0 ] && [ \$(sqlite3 '$tmp/old.db' 'pragma user_version') -ge 10 ] && [ \$(sqlite3 '$tmp/old.db' \"select count(*) from validation where scenario = 'mujoco' and performed is null and servo_torque_limit_Nm is null\") -eq 1 ]"
+old3=$("$JS" report validation3 --db "$tmp/old.db")
+check "report validation3 shows the old row as the unlimited replay, not judged" "grep -q 'not judged (no torque-limited replay)' <<<\"\$old3\" && grep -q '| conventional | unlimited |' <<<\"\$old3\""
 
 table=$("$JS" report validation3 --db "$tmp/v.db"); rc=$?
 check "report validation3 exits 0" "[ $rc -eq 0 ]"
