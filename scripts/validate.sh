@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Validates the paper's optima (issue #12, README "Validation"): every run of
+# Validates the paper's optima (README "Validation"): every run of
 # sweeps/paper.json in the database is re-simulated at h/2 and h/4, under
-# the model's uncertain parameters, and replayed in MuJoCo; then the
-# validation tables (md, csv) and the height-against-step figure of Table
-# III are written. Run after scripts/reproduce.sh (same OUT and DB).
+# the model's uncertain parameters, and replayed in MuJoCo (torque-limited,
+# with a verdict, and unlimited); then the validation tables (md, csv) and
+# the height-against-step figure of Table III are written. Run after scripts/reproduce.sh (same OUT and DB).
 #   OUT=dir  (default out/)   DB=file (default $OUT/jumpsweep.db)
 #   DRIFT=relative threshold for flags (default 0.02)
 set -euo pipefail

@@ -328,13 +328,15 @@ int RunValidate(const ValidateArgs& a) {
 void AddValidateCommand(CLI::App& app, CommandFn* run) {
   auto a = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "validate", "Re-simulate stored optima at dt/2 and dt/4, under uncertain parameters, and in MuJoCo");
+      "validate",
+      "Re-simulate stored optima at dt/2 and dt/4, under uncertain parameters, and in MuJoCo "
+      "(torque-limited, with a verdict: would the robot perform it? and unlimited)");
   cmd->add_option("run", a->run, "Run key (or a unique prefix)");
   cmd->add_option("--sweep", a->sweep, "Every run of this sweep");
   cmd->add_flag("--all", a->all, "Every run in the database");
   cmd->add_option("--db", a->db, "Database file");
   cmd->add_flag("--json", a->json, "Print the rows as JSON");
-  cmd->add_flag("--no-mujoco", a->no_mujoco, "Skip the MuJoCo replay");
+  cmd->add_flag("--no-mujoco", a->no_mujoco, "Skip the MuJoCo replays");
   cmd->add_flag("--no-robust", a->no_robust, "Skip the robustness scenarios");
   validate::MujocoSettings& m = a->mujoco;
   cmd->add_option("--mujoco-kp", m.kp_Nm_per_rad, "Servo stiffness, N m/rad")->capture_default_str();
