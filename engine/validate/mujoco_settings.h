@@ -12,7 +12,8 @@ struct MujocoSettings {
   double kv_Nms_per_rad = 20;           // damping, N m s/rad
   // Torque limit. false: the servo delivers any torque. true: MuJoCo clamps
   // it (forcelimited) to the motor's range, MotorTorqueRange (motor_limits.h),
-  // or to +-torque_limit_Nm on every joint when that is > 0.
+  // or to +-torque_limit_Nm on every joint when that is > 0. Either way the
+  // replay's time at (or beyond) the limit is measured against that range.
   bool torque_limited = false;
   double torque_limit_Nm = 0;           // > 0: overrides the run's motor limit, N m
 
