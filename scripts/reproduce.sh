@@ -6,7 +6,7 @@
 #   OUT=dir  (default out/)   DB=file (default $OUT/jumpsweep.db)   JOBS=n (default all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh jumpsweep
 OUT=${OUT:-out}
 DB=${DB:-$OUT/jumpsweep.db}
 JOBS=${JOBS:-$(nproc)}

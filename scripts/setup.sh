@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages jumpsweep needs (if missing), then configures
 # and builds it in build/. Idempotent: a second run only rebuilds what changed.
+#   bash scripts/setup.sh [TARGET...]   (default: everything, the tests included;
+#                                        scripts/reproduce.sh builds only jumpsweep)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,5 +33,7 @@ fi
 
 BUILD_DIR=${BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$BUILD_DIR" -j "$(nproc)"
-echo "setup: built $BUILD_DIR/jumpsweep"
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build "$BUILD_DIR" -j "$(nproc)" "${targets[@]}"
+echo "setup: built ${*:-everything} in $BUILD_DIR"

@@ -12,7 +12,7 @@ OUT=${OUT:-out}
 DB=${DB:-$OUT/jumpsweep.db}
 DRIFT=${DRIFT:-0.02}
 JS=./build/jumpsweep
-[ -x "$JS" ] || bash scripts/setup.sh
+[ -x "$JS" ] || bash scripts/setup.sh jumpsweep
 [ -f "$DB" ] || { echo "validate: no database at $DB (run scripts/reproduce.sh first)" >&2; exit 2; }
 mkdir -p "$OUT/tables" "$OUT/figures"
 

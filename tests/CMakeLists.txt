@@ -26,6 +26,7 @@ jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
 jumpsweep_test(sim_test sim/simulate_test.cpp js_search)
 jumpsweep_test(summary_test sim/summary_test.cpp js_search)
+jumpsweep_test(step_ladder_test sim/step_ladder_test.cpp js_search)
 jumpsweep_test(spec_test spec/run_spec_test.cpp js_spec)
 jumpsweep_test(design_test spec/design_test.cpp js_spec)
 

@@ -37,8 +37,8 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   rec.before = self;
   rec.after = self;
   const RunSpec& spec = run.spec;
-  // Replays are judged as the run's own rows are: on the full step ladder.
-  const search::ScoreContext ctx(spec, FullLadder());
+  // Replays are judged as the run's own rows are: on the final ladder h .. h/64.
+  const search::ScoreContext ctx(spec, FinalLadder());
   struct Replay {
     const store::Winner* donor;
     search::MotionScore score;

@@ -85,6 +85,35 @@ ceres::Solver::Options SolverOptions(const SolverSettings& s, int max_iterations
   return opt;
 }
 
+// Keeps the point after every successful LM step: with
+// update_state_every_iteration, Ceres has written it into the parameter
+// block when the callback runs.
+class PathRecorder : public ceres::IterationCallback {
+ public:
+  PathRecorder(const std::vector<double>* x, std::vector<std::vector<double>>* path)
+      : x_(x), path_(path) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    if (it.iteration > 0 && it.step_is_successful) path_->push_back(*x_);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::vector<double>* x_;
+  std::vector<std::vector<double>>* path_;
+};
+
+// LM iterates judged, newest first, when the LM's last point fails the final
+// judge: at most this many (each costs up to 127 simulations at h).
+constexpr int kWalkBack = 8;
+
+// Projects x onto the joint box (the simulated motion is that of the
+// projected point, see jump_cost.h).
+void ClampToJointBox(const RunSpec& spec, std::vector<double>* x) {
+  const int F = spec.sim.layout.num_free;
+  const auto &lo = kJointLower, &hi = kJointUpper;
+  for (int i = 0; i < 3 * F; ++i) (*x)[i] = std::clamp((*x)[i], lo[i / F], hi[i / F]);
+}
+
 }  // namespace
 
 uint64_t StartSeed(const RunSpec& spec) {
@@ -157,6 +186,9 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     // max_iterations, the last what is left.
     s.iterations = 0;
     ceres::TerminationType termination = ceres::CONVERGENCE;
+    // The LM's path: the start, then every accepted step of every stage.
+    std::vector<std::vector<double>> path{x};
+    PathRecorder recorder(&x, &path);
     for (int stage = 0; stage < stages; ++stage) {
       JumpCostParams staged = JumpCostParamsOf(spec);
       staged.weights = ScalePenalties(spec.weights, std::pow(10.0, stage - stages + 1));
@@ -169,7 +201,10 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
                              ? std::max(spec.solver.max_iterations - s.iterations, 0)
                              : spec.solver.max_iterations / stages;
       ceres::Solver::Summary summary;
-      ceres::Solve(SolverOptions(spec.solver, budget), &problem, &summary);
+      ceres::Solver::Options options = SolverOptions(spec.solver, budget);
+      options.update_state_every_iteration = true;
+      options.callbacks.push_back(&recorder);
+      ceres::Solve(options, &problem, &summary);
       // Debugging aid (optimize --ceres-report): Ceres' full report per stage.
       if (spec.solver.print_ceres_report) {
         std::cerr << "start " << s.index << " stage " << stage << "\n" << summary.FullReport() << "\n";
@@ -182,12 +217,36 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
       if (termination == ceres::FAILURE) break;
     }
     s.evaluations = s.iterations + 1;
-    // The simulated motion is that of the projected point (see jump_cost.h).
-    const int F = spec.sim.layout.num_free;
-    const auto &lo = kJointLower, &hi = kJointUpper;
-    for (int i = 0; i < 3 * F; ++i) x[i] = std::clamp(x[i], lo[i / F], hi[i / F]);
+    ClampToJointBox(spec, &x);
     s.free_points = x;
-    JudgeFinalPoint(MotionJudge(spec), nullptr, &s);
+    const MotionJudge judge(spec, FinalLadder());
+    JudgeFinalPoint(judge, nullptr, &s);
+    // The LM sees the rules at h only (and some not at all), so its last
+    // point can fail the final judge while an earlier point of its path
+    // passes: the row is then the newest iterate the final judge accepts
+    // (kWalkBack of them judged, spread over the path, the start last).
+    if (s.status == RunStatus::kInfeasible && termination != ceres::FAILURE && path.size() > 1) {
+      // The screen stops at the first step with a violation (most iterates
+      // fail at h: 1 simulation instead of the ladder's 127).
+      const MotionJudge screen(spec, FinalLadder(), /*stop_above=*/0.0);
+      const int n = static_cast<int>(path.size()) - 1;  // path[n] is the last point
+      const int tries = std::min(kWalkBack, n);
+      for (int t = 1; t <= tries; ++t) {
+        const int i = n - (t * n + tries - 1) / tries;  // n - 1 ... 0, evenly
+        std::vector<double> y = path[i];
+        ClampToJointBox(spec, &y);
+        if (!screen.Judge(y, /*describe=*/false).feasible) continue;
+        StartResult back = s;
+        back.free_points = y;
+        JudgeFinalPoint(judge, nullptr, &back);
+        if (back.status != RunStatus::kOk) continue;
+        back.message = s.message + "; the last point fails the final judge (" +
+                       s.error.substr(0, 160) + "...); the row is LM iterate " + std::to_string(i) + " of " +
+                       std::to_string(n) + ", the newest it accepts";
+        s = std::move(back);
+        break;
+      }
+    }
     if (termination == ceres::FAILURE) {
       // The functor reports a failed simulation to Ceres only as `false`;
       // the re-simulation above gave the reason.
@@ -245,7 +304,7 @@ StartResult ReplayCandidate(const RunSpec& spec, const std::vector<double>& x, i
         spec.design.empty() ? spec
                             : DesignedSpec(spec, design.empty() ? NominalDesign(spec) : design);
     if (!spec.design.empty()) s.design = DesignValues(spec, designed);
-    JudgeFinalPoint(MotionJudge(designed), nullptr, &s);
+    JudgeFinalPoint(MotionJudge(designed, FinalLadder()), nullptr, &s);
   } catch (const std::exception& e) {
     s.status = RunStatus::kFailed;
     s.error = std::string("exception: ") + e.what();
@@ -299,7 +358,7 @@ void FillWinner(const RunSpec& spec, RunResult* r) {
   r->robust_performance = best.worst_scenario.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                       : best.performance;
   const RunSpec winner = RowSpec(spec, best);
-  const MotionVerdict v = MotionJudge(winner).Judge(best.free_points);
+  const MotionVerdict v = MotionJudge(winner, FinalLadder()).Judge(best.free_points);
   r->ladder = v.nominal;
   r->converged = v.feasible;
   r->summary = v.nominal.steps.front();  // the nominal model's, at h
@@ -321,7 +380,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   if (spec.search.evaluations > 0) {
     const search::ScoreContext context(spec);
     global = search::GlobalSearch(spec, context, StartSeed(spec), run);
-    const MotionJudge judge(spec);  // the final judge: the full step ladder
+    const MotionJudge judge(spec, FinalLadder());  // the final judge: h .. h/64
     for (const auto& r : global.restarts) {  // judged with the context's model and splines
       StartResult s;
       s.index = static_cast<int>(starts.size());

@@ -62,8 +62,8 @@ const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
 // What a cell's number means (the README's "A run's value").
 const char* const kValueDefinition =
     "Value: each cell is the best task performance among the motions its search found that are "
-    "feasible on the step ladder h, h/2, h/4, h/8 (at every step, and the value within 1 % "
-    "down the ladder): |tau| <= 1.01 x 20 N m at every step and |qdot| <= 1.01 x 20 rad/s on "
+    "feasible on the step ladder h, h/2, ..., h/64 (at every step, and the value spread by at most "
+    "1 % over the ladder): |tau| <= 1.01 x 20 N m at every step and |qdot| <= 1.01 x 20 rad/s on "
     "the continuous spline, trunk within 10 deg of upright at t_f, penetration <= 2 mm, exactly "
     "one jump (a flight of >= 20 ms entered with upward COM velocity; lift-offs entered moving "
     "down are unweighting), every body point other than heel and toe at or above the ground, "

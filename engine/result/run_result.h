@@ -66,8 +66,9 @@ struct RunResult {
   // reached. `summary` is the nominal model's. NaN and empty for a plain run.
   double robust_performance = std::numeric_limits<double>::quiet_NaN();
   std::string worst_scenario;
-  // The winner judged on the full step ladder (MODEL.md §7) under the
-  // nominal model: its J_perf, rules and touchdowns at h, h/2, h/4, h/8.
+  // The winner judged by the final judge (MODEL.md §7, the ladder h, h/2,
+  // ..., h/64) under the nominal model: its J_perf, rules and touchdowns at
+  // each step.
   // `converged`: feasible there (for a robust run, in every scenario too),
   // which an ok result always is.
   LadderJudgement ladder;

@@ -21,7 +21,7 @@ ScoreContext::ScoreContext(const RunSpec& spec)
     : ScoreContext(spec, MotionJudge(spec, SearchLadder(spec),
                                      spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff
                                                                    : INFINITY,
-                                     spec.search.margin)) {}
+                                     SearchMargins(spec))) {}
 
 ScoreContext::ScoreContext(const RunSpec& spec, const std::vector<int>& divisors)
     : ScoreContext(spec, MotionJudge(spec, divisors)) {}

@@ -12,8 +12,8 @@
 // the clamped point). Lower is better.
 //
 // The §7 judge is the run's MotionJudge (engine/spec/motion_judge.h) on the
-// search's step ladder: h, and h/search.fine_step when that key is > 0 (the
-// final judge of every row uses the full ladder h, h/2, h/4, h/8). Robust
+// search's step ladder (search.ladder; the final judge of every row uses
+// the ladder h, h/2, ..., h/64). Robust
 // objective: J_perf is the minimum over the nominal model and the
 // scenarios, `violation` their sum (0 iff feasible in each).
 //

@@ -13,7 +13,7 @@ struct SearchSettings {
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
   // The steps at which the search judges a candidate (MODEL.md §7-§8): the
   // run's step h only, h and h/8, or the full ladder h, h/2, h/4, h/8. The
-  // final judge of every row is always the full ladder. h and h/8 (9 step-h
+  // final judge of every row is always h, h/2, ..., h/64. h and h/8 (9 step-h
   // simulations of work instead of 15) with the margin below finds motions
   // that hold at h/2 and h/4 too (MODEL.md §8 has the measurements).
   enum class Ladder { kH, kHAndFinest, kFull };
@@ -22,9 +22,17 @@ struct SearchSettings {
   // not simulated at the finer ones (its violation is extrapolated; 0: always
   // all steps). The final judge always simulates every step.
   double ladder_cutoff = 0.5;
-  // The search judges with every limit tightened by this fraction, so that
+  // The search judges with the torque, velocity, trunk-angle and
+  // penetration limits (and the touchdown zone) tightened by this fraction, so that
   // what it finds at its steps holds at the ladder's others too.
   double margin = 0.005;
+  // Two rules are tightened further, because a coarse step sees less of
+  // them than a fine one (MODEL.md §8): an approach speed (a toe's return
+  // from a 1 um lift reads 6e-5 m/s at h/8 and 1.7e-4 m/s at h/64), and the
+  // spread of J over the ladder (the search sees h..h/8, the final judge
+  // h..h/64). The search judges them against (1 - margin) x the limit.
+  double touchdown_margin = 0.75;
+  double drift_margin = 0.5;
 };
 
 }  // namespace jumpsweep

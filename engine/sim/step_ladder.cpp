@@ -67,19 +67,29 @@ LadderJudgement JudgeOnLadder(const RobotModel& model, const StepLadder& ladder,
     }
   }
   j.performance = j.steps[0].performance;
+  // The spread of J over the ladder: it bounds |J(h/a) - J(h/b)| for every
+  // pair of steps, so every replay at a step of the ladder, judged on a
+  // sub-ladder of its own, sees a smaller drift.
   const double scale = std::max(std::abs(j.performance), kDriftFloor_m);
+  double lo = j.performance, hi = j.performance, farthest = 0;
   for (int i = 1; i < ladder.size(); ++i) {
-    const double d = std::abs(j.steps[i].performance - j.performance) / scale;
-    if (d > j.drift) j.drift = d, j.drift_divisor = ladder.divisor(i);
+    const double p = j.steps[i].performance;
+    lo = std::min(lo, p), hi = std::max(hi, p);
+    if (std::abs(p - j.performance) > farthest) {
+      farthest = std::abs(p - j.performance);
+      j.drift_divisor = ladder.divisor(i);
+    }
   }
+  j.drift = (hi - lo) / scale;
   if (j.drift > limits.step_drift) {
     j.feasible = false;
     j.violation += j.drift / limits.step_drift - 1;
     if (describe) {
       std::ostringstream os;
-      os << "J_perf moves by " << j.drift * 100 << " % at " << StepName(j.drift_divisor)
-         << " (" << j.steps[0].performance << " m at h), more than " << limits.step_drift * 100
-         << " %";
+      os << "J_perf moves by " << j.drift * 100 << " % over the steps h.."
+         << StepName(ladder.divisor(ladder.size() - 1)) << " (" << j.steps[0].performance
+         << " m at h, farthest at " << StepName(j.drift_divisor) << "), more than "
+         << limits.step_drift * 100 << " %";
       j.violations.push_back(os.str());
     }
   }

@@ -3,7 +3,8 @@
 // h/d for each divisor d of the ladder (1 first: the run's own step h) and
 // judged by the §7 rules at each; it is feasible only if it is feasible at
 // every step and its J_perf moves by at most `limits.step_drift` (relative,
-// 1 %) from its value at h. Its value is J_perf at h.
+// 1 %) over the ladder: the spread max_d J(h/d) - min_d J(h/d) over J(h).
+// Its value is J_perf at h.
 //
 // Graded violation (0 exactly when feasible): the sum of the steps' own
 // graded violations plus max(0, drift / step_drift - 1), so a search sees
@@ -24,9 +25,20 @@
 
 namespace jumpsweep {
 
-// The step divisors of the final judge: h, h/2, h/4, h/8.
+// The step divisors of a replay's judge (simulate, validate, and every
+// motion judged at a step of the user's choosing): h, h/2, h/4, h/8.
 inline const std::vector<int>& FullLadder() {
   static const std::vector<int> divisors{1, 2, 4, 8};
+  return divisors;
+}
+
+// The step divisors of the final judge of a stored row (MODEL.md §7):
+// h .. h/64, the union of the full ladders of the replays at h, h/2, h/4 and
+// h/8. A value so judged holds when it is replayed at any of those steps
+// and judged there on its own full ladder (its drift is the spread of the
+// whole ladder, so it bounds every replay's drift too).
+inline const std::vector<int>& FinalLadder() {
+  static const std::vector<int> divisors{1, 2, 4, 8, 16, 32, 64};
   return divisors;
 }
 
@@ -56,8 +68,8 @@ struct LadderJudgement {
   bool feasible = false;
   double violation = 0;               // graded (see above)
   double performance = 0;             // J_perf at h, m
-  double drift = 0;                   // max_d |J(h/d) - J(h)| / max(|J(h)|, 1 mm)
-  int drift_divisor = 1;              // where the drift is largest
+  double drift = 0;                   // (max_d J(h/d) - min_d J(h/d)) / max(|J(h)|, 1 mm)
+  int drift_divisor = 1;              // the step farthest from J(h)
   std::vector<std::string> violations;  // "at h/4: ..." sentences (describe only)
   bool complete = true;               // every step was judged (see stop_above)
   bool simulated = true;              // every step's simulation reached t_f

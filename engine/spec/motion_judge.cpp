@@ -6,23 +6,27 @@ namespace jumpsweep {
 
 namespace {
 
-FeasibilityLimits Tightened(FeasibilityLimits l, double margin) {
-  const double f = 1.0 - margin;
+FeasibilityLimits Tightened(FeasibilityLimits l, const JudgeMargins& m) {
+  const double f = 1.0 - m.limits;
   l.torque_Nm *= f;
   l.velocity_radps *= f;
   l.trunk_angle_deg *= f;
   l.penetration_m *= f;
-  l.touchdown_speed_mps *= f;
   l.touchdown_zone_m /= f;
-  l.step_drift *= f;
+  l.touchdown_speed_mps *= 1.0 - m.touchdown;
+  l.step_drift *= 1.0 - m.drift;
   return l;
 }
 
 }  // namespace
 
+JudgeMargins SearchMargins(const RunSpec& spec) {
+  return {spec.search.margin, spec.search.touchdown_margin, spec.search.drift_margin};
+}
+
 MotionJudge::MotionJudge(const RunSpec& spec, std::vector<int> divisors, double stop_above,
-                         double margin)
-    : limits_(Tightened(LimitsOf(spec), margin)),
+                         JudgeMargins margins)
+    : limits_(Tightened(LimitsOf(spec), margins)),
       stop_above_(stop_above),
       nominal_{"nominal", spec.Model(), StepLadder(spec.sim, divisors)} {
   for (const auto& [name, rs] : RobustSpecs(spec)) {

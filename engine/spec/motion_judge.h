@@ -35,16 +35,28 @@ struct MotionVerdict {
   std::string worst_scenario;
 };
 
+// A search's means (MODEL.md §8): the fractions by which it tightens the
+// limits. `limits`: the torque, velocity, trunk-angle and penetration
+// limits x (1 - limits), the touchdown zone / (1 - limits); `touchdown`:
+// the approach-speed limit x (1 - touchdown); `drift`: the step drift
+// limit x (1 - drift). The final judge has none.
+struct JudgeMargins {
+  double limits = 0;
+  double touchdown = 0;
+  double drift = 0;
+};
+
+// The spec's search margins (search.margin, .touchdown_margin, .drift_margin).
+JudgeMargins SearchMargins(const RunSpec& spec);
+
 class MotionJudge {
  public:
   // The run's model and scenarios, each with its ladder of `divisors`.
   // `stop_above`: JudgeOnLadder's shortcut for a search (the final judge
   // keeps the default, never).
-  // `margin` (a search's means, MODEL.md §8): every limit tightened by
-  // this fraction (the torque, velocity, trunk-angle, penetration, touchdown
-  // and drift limits x (1 - margin)).
+  // `margins`: a search's tightened limits (the final judge keeps none).
   MotionJudge(const RunSpec& spec, std::vector<int> divisors = FullLadder(),
-              double stop_above = INFINITY, double margin = 0.0);
+              double stop_above = INFINITY, JudgeMargins margins = {});
 
   // Judges `free` (3 x num_free, rad). `model` overrides the nominal model
   // (co-design: the designed model; a co-design run has no scenarios).

@@ -174,7 +174,8 @@ std::vector<RunKeyDef> MakeTable() {
                      "a heel or toe without contact this close to the ground is approaching it",
                      [](auto& s) -> auto& { return s.touchdown_zone_m; }));
   t.push_back(Number("limits.step_drift", "", {0.0, 1.0, true},
-                     "feasible: J_perf at h/2, h/4 and h/8 within this fraction of its value at h",
+                     "feasible: J_perf spreads (max - min) by at most this fraction of its value "
+                     "at h over the step ladder",
                      [](auto& s) -> auto& { return s.step_drift; }));
   t.push_back(Integer("spline.free", {1, 30}, "free control points per joint",
                       [](auto& s) -> auto& { return s.sim.layout.num_free; }));
@@ -248,9 +249,18 @@ std::vector<RunKeyDef> MakeTable() {
                      "ranking: m of fitness per unit of graded violation (0: feasible first)",
                      [](auto& s) -> auto& { return s.search.penalty; }));
   t.push_back(Number("search.margin", "", {0.0, 0.5},
-                     "the search judges with every limit tightened by this fraction (the final "
-                     "judge uses the limits themselves)",
+                     "the search judges with the torque, velocity, trunk-angle, penetration and "
+                     "touchdown-zone limits tightened by this fraction (the final judge uses the "
+                     "limits themselves)",
                      [](auto& s) -> auto& { return s.search.margin; }));
+  t.push_back(Number("search.touchdown_margin", "", {0.0, 0.99},
+                     "the global search judges approach speeds against (1 - this) x "
+                     "limits.touchdown_speed",
+                     [](auto& s) -> auto& { return s.search.touchdown_margin; }));
+  t.push_back(Number("search.drift_margin", "", {0.0, 0.99},
+                     "the search judges the spread of J over its ladder against (1 - this) x "
+                     "limits.step_drift",
+                     [](auto& s) -> auto& { return s.search.drift_margin; }));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",
@@ -261,7 +271,7 @@ std::vector<RunKeyDef> MakeTable() {
        {"h+h/8", SearchSettings::Ladder::kHAndFinest},
        {"full", SearchSettings::Ladder::kFull}},
       "the steps at which the search judges a candidate: h, h and h/8, or h, h/2, h/4, h/8 (the "
-      "final judge is always the full ladder)",
+      "final judge is always h, h/2, ..., h/64)",
       [](auto& s) -> auto& { return s.search.ladder; }));
 
   RunKeyDef design;

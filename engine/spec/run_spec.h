@@ -32,7 +32,8 @@
 namespace jumpsweep {
 
 // Bump when a change alters stored results: it is part of every run key.
-inline constexpr const char* kModelVersion = "3";
+// 4: the final judge of a row is h .. h/64 and its drift the spread of J.
+inline constexpr const char* kModelVersion = "4";
 
 // A design key freed within [lo, hi] (engine/spec/design.h).
 struct DesignBound {
@@ -55,7 +56,7 @@ struct RunSpec {
   double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
   double touchdown_speed_mps = 1e-4;  // feasible: every approach's speed at most this
   double touchdown_zone_m = 1e-4;     // a free heel or toe this close to the ground is approaching it
-  double step_drift = 0.01;           // feasible: J_perf moves at most this (relative) on the step ladder
+  double step_drift = 0.01;           // feasible: J_perf spreads at most this (relative to J(h)) over the step ladder
   std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
   int starts = 3;                     // LM starts from the three initial guesses and perturbations
   int seed = 0;

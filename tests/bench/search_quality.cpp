@@ -68,16 +68,6 @@ std::string Arg(const std::vector<std::string>& a, const std::string& name, cons
   return def;
 }
 
-// A best-known motion must also hold when the run's own step is h/8: judged
-// on h/8 .. h/64 (tests/opt/best_known_test.cpp checks the same). A
-// touchdown slower than a_td h/8 is below the ladder's resolution and shows
-// only there (MODEL.md §7).
-bool FeasibleAtFinerStep(const json& keys, const std::vector<double>& x) {
-  json finer = keys;
-  finer["dt"] = ResolveRunSpec(keys).sim.dt_s / 8;
-  return MotionJudge(ResolveRunSpec(finer)).Judge(x, false).feasible;
-}
-
 int BestKnown(const std::vector<std::string>& args) {
   const int scale = std::stoi(Arg(args, "--scale", "10"));
   const int seeds = std::stoi(Arg(args, "--seeds", "5"));
@@ -98,16 +88,16 @@ int BestKnown(const std::vector<std::string>& args) {
       keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
       const RunSpec spec = ResolveRunSpec(keys);
       const RunResult r = Optimize(spec, Parallel());
+      // ok: feasible by the final judge, h .. h/64 (so also when replayed
+      // with the run's step at h/8, judged on h/8 .. h/64).
       const bool ok = r.status == RunStatus::kOk;
-      const bool finer = ok && FeasibleAtFinerStep(cells[c].keys, r.free_points);
-      const double v = finer ? r.summary.performance : -INFINITY;
-      values[c].push_back(v);  // null in the file: infeasible, at h's ladder or at h/8's
+      const double v = ok ? r.summary.performance : -INFINITY;
+      values[c].push_back(v);  // null in the file: infeasible
       std::cerr << cells[c].name << " seed " << seed << ": " << StatusName(r.status) << " "
-                << r.summary.performance << " m in " << r.wall_time_s << " s"
-                << (ok && !finer ? " (infeasible with the step at h/8)" : "") << "\n";
+                << r.summary.performance << " m in " << r.wall_time_s << " s\n";
       if (ok) {
         winners.emplace_back(r.free_points, cells[c].name + " seed " + std::to_string(seed));
-        if (finer && v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
+        if (v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
       }
     }
   }
@@ -121,10 +111,10 @@ int BestKnown(const std::vector<std::string>& args) {
   }
   // Cross-replay: every winner on every cell (all cells share a group).
   for (size_t c = 0; c < cells.size(); ++c) {
-    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys), FullLadder());
+    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys), FinalLadder());
     for (const auto& [x, source] : winners) {
       const search::MotionScore s = search::ScoreMotion(ctx, x);
-      if (s.feasible && s.performance > best[c].value && FeasibleAtFinerStep(cells[c].keys, x)) {
+      if (s.feasible && s.performance > best[c].value) {
         best[c] = {s.performance, x, "replay of " + source};
       }
     }
@@ -133,8 +123,8 @@ int BestKnown(const std::vector<std::string>& args) {
   j["_about"] = "Best known vertical-jump values of the search-quality cells: the best of " +
                 std::to_string(seeds) + " seeds at " + std::to_string(scale) +
                 "x the default search.evaluations, and of every winner (and of the optimize runs "
-                "given with --replay) replayed on every cell, judged on the step ladder "
-                "h, h/2, h/4, h/8 and, with the step at h/8, on h/8 .. h/64. Written by "
+                "given with --replay) replayed on every cell, judged by the final judge on the "
+                "step ladder h, h/2, ..., h/64. Written by "
                 "jumpsweep_search_bench best-known.";
   j["_model_version"] = kModelVersion;
   for (size_t c = 0; c < cells.size(); ++c) {

@@ -34,16 +34,18 @@ namespace {
 // scenarios, from validate's re-simulations: (value, feasible in each).
 std::pair<double, bool> IndependentWorstCase(const RunSpec& plain, const std::vector<double>& free,
                                              const std::vector<std::string>& names) {
-  const validate::Resimulation nominal = validate::Resimulate("nominal", "step", plain, free);
-  double worst = nominal.summary.performance;
-  bool feasible = nominal.ok && nominal.summary.feasibility.feasible;
+  // Each model judged on its own, on the final judge's ladder h .. h/64 (a
+  // stored row's, MODEL.md §7).
+  const MotionVerdict nominal = MotionJudge(plain, FinalLadder()).Judge(free);
+  double worst = nominal.performance;
+  bool feasible = nominal.simulated && nominal.feasible;
   int found = 0;
   for (const auto& [name, s] : RobustnessScenarios(plain)) {
     if (std::find(names.begin(), names.end(), name) == names.end()) continue;
     ++found;
-    const validate::Resimulation r = validate::Resimulate(name, "robust", s, free);
-    worst = std::min(worst, r.summary.performance);
-    feasible = feasible && r.ok && r.summary.feasibility.feasible;
+    const MotionVerdict r = MotionJudge(s, FinalLadder()).Judge(free);
+    worst = std::min(worst, r.performance);
+    feasible = feasible && r.simulated && r.feasible;
   }
   REQUIRE(found == static_cast<int>(names.size()));
   return {worst, feasible};
@@ -95,7 +97,10 @@ TEST_CASE("robust judge = validate's worst case, for the final judge and the sea
     CHECK(judged.feasible == feasible);
     const StartResult nominal = ReplayCandidate(plain, x, 0);
     CHECK(judged.nominal_performance == doctest::Approx(nominal.performance).epsilon(1e-12));
-    const search::MotionScore score = search::ScoreMotion(search::ScoreContext(robust), x);
+    // The search's ranking judges the same worst case; on the final ladder
+    // (without the search's margins) it gives the same verdict too.
+    const search::MotionScore score =
+        search::ScoreMotion(search::ScoreContext(robust, FinalLadder()), x);
     CHECK(score.performance == doctest::Approx(worst).epsilon(1e-12));
     CHECK(score.feasible == feasible);
     feasible_seen += feasible;
@@ -109,7 +114,9 @@ TEST_CASE("robust judge = validate's worst case, for the final judge and the sea
 
 TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the nominal optimum") {
   TempDir dir;
-  const std::vector<std::string> names = {"friction=0.4", "mass.foot-5%"};
+  // friction=0.4 left the nominal optimum infeasible at h/16 .. h/64 (model
+  // version 4), which makes the comparison below vacuous.
+  const std::vector<std::string> names = {"friction=0.8", "mass.foot-5%"};
   const nlohmann::json base = {{"robot", "conventional"}, {"search.evaluations", 1200},
                                {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20}};
   std::vector<nlohmann::json> cases = {base, base};

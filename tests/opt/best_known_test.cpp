@@ -1,9 +1,9 @@
 // The best-known values of the search-quality benchmark
 // (reports/best_known.json, written by jumpsweep_search_bench best-known)
-// are real motions: each one's free points, judged now on the step ladder
-// h, h/2, h/4, h/8 (MODEL.md §7), are feasible for its cell and jump
-// exactly the recorded height, and stay feasible when the run's own step
-// is h/8 (a ladder down to h/64). A physics change that alters them fails
+// are real motions: each one's free points, judged now by the final judge
+// of a stored row (the ladder h, h/2, ..., h/64, MODEL.md §7), are feasible
+// for its cell and jump exactly the recorded height, and stay feasible
+// when the run's own step is h/8 (a replay judged on h/8 .. h/64). A physics change that alters them fails
 // here, and the values must then be established again.
 #include <doctest/doctest.h>
 
@@ -26,10 +26,11 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
     const nlohmann::json& c = *it;
     const RunSpec spec = ResolveRunSpec(c.at("keys"));
     const auto x = c.at("free_points").get<std::vector<double>>();
-    const MotionVerdict v = MotionJudge(spec).Judge(x);
+    const MotionVerdict v = MotionJudge(spec, FinalLadder()).Judge(x);
     INFO(it.key());
     for (const auto& why : v.violations) MESSAGE(why);
     CHECK(v.feasible);
+    CHECK(v.nominal.steps.size() == FinalLadder().size());
     const MotionSummary& s = v.nominal.steps.at(0);
     CHECK(s.jumps == 1);
     CHECK(s.min_clearance_m >= 0);

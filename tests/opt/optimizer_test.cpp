@@ -5,6 +5,7 @@
 
 #include "engine/opt/optimizer.h"
 #include "engine/search/initial_guess.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/spec/run_motion.h"
 
 using namespace jumpsweep;
@@ -28,8 +29,8 @@ std::vector<double> PoorFeasibleStart(const std::string& robot) {
     for (double a : {0.3, 0.2, 0.15, 0.1, 0.05}) {
       std::vector<double> x(lin.size());
       for (size_t i = 0; i < x.size(); ++i) x[i] = a * (*g)[i] + (1 - a) * best[i];
-      const auto f = Summarize(s, s.Model(), SimulateMotion(s, x)).feasibility;
-      MESSAGE(std::string(g == &lin ? "linear " : "hold ") << a << ": " << (f.feasible ? "feasible" : f.violations[0]));
+      // Feasible by the final judge (h .. h/64), as the optimizer's rows are.
+      const MotionVerdict f = MotionJudge(s, FinalLadder()).Judge(x);
       if (f.feasible) return x;
     }
   }
@@ -38,14 +39,20 @@ std::vector<double> PoorFeasibleStart(const std::string& robot) {
 }  // namespace
 
 TEST_CASE("the optimizer strictly improves a poor feasible start, and the result is feasible") {
-  RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 15}});
+  // 25 LM iterations: with 15, this start's two continuation stages accept
+  // only 2 steps, and the result is the start itself (LM iterate 0, the
+  // newest the final judge accepts).
+  RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 25}});
   const auto x0 = PoorFeasibleStart("biarticular");
   REQUIRE(x0.size() == 15);
   spec.free_points = x0;
   const auto before = Summarize(spec, spec.Model(), SimulateMotion(spec, x0));
-  for (const auto& v : before.feasibility.violations) MESSAGE(v);
-  REQUIRE(before.feasibility.feasible);
+  const MotionVerdict judged = MotionJudge(spec, FinalLadder()).Judge(x0);
+  for (const auto& v : judged.violations) MESSAGE(v);
+  REQUIRE(judged.feasible);
   const RunResult r = Optimize(spec);
+  INFO(r.error);
+  INFO(r.starts[0].message);
   REQUIRE(r.status == RunStatus::kOk);
   CHECK(r.starts[0].final_cost < r.starts[0].initial_cost);
   CHECK(r.starts[0].final_cost < 0.99 * r.starts[0].initial_cost);
@@ -54,6 +61,23 @@ TEST_CASE("the optimizer strictly improves a poor feasible start, and the result
   const auto again = Summarize(spec, spec.Model(), SimulateMotion(spec, r.free_points));
   CHECK(again.feasibility.feasible);
   CHECK(again.jump_height_m == r.summary.jump_height_m);
+}
+
+TEST_CASE("an LM whose last point fails the final judge keeps the newest iterate it accepts") {
+  // The start of the case above with 15 iterations: the LM's last point
+  // breaks the trunk angle at h by 0.06 deg (measured), the start does not.
+  RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 15}});
+  spec.free_points = PoorFeasibleStart("biarticular");
+  const RunResult r = Optimize(spec);
+  INFO(r.error);
+  const StartResult& row = r.starts.at(0);
+  INFO(row.message);
+  REQUIRE(row.message.find("the row is LM iterate") != std::string::npos);
+  CHECK(row.status == RunStatus::kOk);
+  CHECK(r.status == RunStatus::kOk);
+  const MotionVerdict v = MotionJudge(spec, FinalLadder()).Judge(row.free_points);
+  CHECK(v.feasible);
+  CHECK(v.performance == row.performance);
 }
 
 TEST_CASE("exact Jacobian matches central differences at smooth points") {

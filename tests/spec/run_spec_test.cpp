@@ -78,21 +78,22 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
   CHECK(s < 5.0);  // a guard against the quadratic edit distance (~20 s), not a benchmark
 }
 
-// Run keys of model version 3 (the step-size contract, MODEL.md §7): a change
+// Run keys of model version 4 (the final ladder h .. h/64 and the search's
+// touchdown and drift margins, MODEL.md §7-§8): a change
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
-TEST_CASE("run keys are those of model version 3, bit for bit") {
+TEST_CASE("run keys are those of model version 4, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "cf10b11f95391cd1a76fdcb06ab9aeb6c5ff97000a61442d5f710a985ebad2ad"},
-    {R"({"task":"broad"})", "309cb41808d964b72d10e2950293182a57091f0600eeb94a36d29f05cbfdb749"},
-    {R"({"masses":"III","robot":"conventional"})", "aac699bad212e4727f890dd3d61b081a97220fc3e9108377a434324b262717f1"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "cfe45e676cddcd2ff6f6db7b513ba7f2875c7e3e27aa574f7a998fe054574c19"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "9f399dfc10af41dacb318d8595ffc1d4456d4478c0b80c764d982b647a379347"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "6c34e81ae7716c4f73a91eb340b4b3295db8c70d5216fc287962d44183583c70"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "ec415e7bcbdc1e13285043ca56017c63a7f304a454ba0f8183d6b17f98fd53fb"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "f63ffc19685e41619869c744081c06d3e52badd4fff3dea18ea962253eda39a8"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "96c97f5ef53bf8426f01e9f0e0777d2fde38e1c7f12ed7f6643e91693fa60c32"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "1626491da3a2a6cd1305ede38c3707a8a41b99fa3db01952cb5b702c6d6081c6"},
+    {R"({})", "f9594006ce621abd7321536b231b9da48be1388dbfe0a075b3635e998b987b65"},
+    {R"({"task":"broad"})", "8a4f075277c808b85395187ec8d29f45e108388a7ac7a4fa1281fe15b8d656f7"},
+    {R"({"masses":"III","robot":"conventional"})", "738a4e027dd7f3a2acad8de0f51bdb98fe3b4eae53b8a737bfabd6d3408f6bff"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "7491fc0bb544a5086c0d660910759a115d67693a301bcd8d455dde8403aac3ff"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "85ce5ff3552db3c1a20d63f08799d7d6007241c05d406f59e540168b121ff2e0"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "6afdde1ce4d79157e303bfe6ece260eab5a94c0d5e6da11724fab32e53781cdb"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "a245e98cdc4575a4f3948fc72466de397b065fc04b1811e5f21f623ddedb2303"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "7120d86d8ea540eaec8d6d11c13a6aa7225d1159d53039e57bf59bbdee5e3f9f"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "6faee90f0afc25b5c32c32c0a43891b91baeb11901326daac289ba8eb876496f"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "3417c3685773c3af6c0c1a16f80f708b93cd1c01cb36e49d282adc471cb3a8e7"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);

@@ -187,14 +187,16 @@ TEST_CASE("the paper's sweep files") {
   CHECK(iv_v.expanded_count == 30);
   CHECK(iv_v.runs.size() == 27);
 
-  // paper.json: 3 + 15 + 15 + 10 + 2 = 45 expanded. Shared: the 3 IV/V cells,
-  // and Table III's biarticular run (k = 10000, theta0 = -90, paper masses) is
-  // Table IV's cell (-90, 10000). Table VII uses mass sets I-V (not "paper")
-  // and Table VIII is the broad jump, so nothing else repeats: 45 - 4 = 41.
+  // paper.json: 3 + 15 + 15 + 10 + 2 = 45 expanded. Shared: the 3 IV/V cells.
+  // Table III runs at the default search.evaluations and Tables IV and V at
+  // 10000, so Table III's biarticular cell (k = 10000, theta0 = -90, paper
+  // masses) is not Table IV's run; Table VII uses mass sets I-V (not
+  // "paper") and Table VIII is the broad jump, so nothing else repeats:
+  // 45 - 3 = 42.
   const Sweep paper = load("paper.json");
   CHECK(paper.name == "paper");
   CHECK(paper.expanded_count == 45);
-  CHECK(paper.runs.size() == 41);
+  CHECK(paper.runs.size() == 42);
 
   // Conventional runs leave the spring keys at their defaults in every file.
   for (const auto& r : paper.runs) {

@@ -1,0 +1,80 @@
+// The step ladder (MODEL.md §7): the final judge of a stored row, h .. h/64,
+// holds every step that the replays at h/2, h/4 and h/8 judge on their own
+// four-step ladders, with the same J bit for bit, and its drift (the spread
+// of J over the ladder) bounds theirs.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/search/initial_guess.h"
+#include "engine/sim/step_ladder.h"
+#include "engine/spec/motion_judge.h"
+
+using namespace jumpsweep;
+
+TEST_CASE("the final ladder holds every replay's steps, and its spread bounds theirs") {
+  for (const char* task : {"vertical", "broad"}) {
+    INFO(task);
+    const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"task", task}});
+    const std::vector<double> x = MakeInitialGuess(InitialGuess::kHoldExtend, spec.sim.layout,
+                                                   spec.sim.q_start, spec.sim.q_final);
+    const MotionVerdict final_judge = MotionJudge(spec, FinalLadder()).Judge(x);
+    const LadderJudgement& f = final_judge.nominal;
+    REQUIRE(f.steps.size() == 7);
+    REQUIRE(f.simulated);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const MotionSummary& s : f.steps) lo = std::min(lo, s.performance), hi = std::max(hi, s.performance);
+    const double scale = std::max(std::abs(f.performance), 0.001);
+    CHECK(f.drift == doctest::Approx((hi - lo) / scale).epsilon(1e-12));
+    for (int d : {2, 4, 8}) {
+      INFO("replay at h/" << d);
+      RunSpec replay = spec;
+      replay.sim.dt_s = spec.sim.dt_s / d;
+      const LadderJudgement r = MotionJudge(replay).Judge(x).nominal;
+      REQUIRE(r.steps.size() == FullLadder().size());
+      int k = 0;
+      while (FinalLadder()[k] != d) ++k;
+      for (size_t i = 0; i < r.steps.size(); ++i) {
+        CHECK(r.dt_s[i] == f.dt_s[k + i]);
+        CHECK(r.steps[i].performance == f.steps[k + i].performance);
+        CHECK(r.steps[i].feasibility.feasible == f.steps[k + i].feasibility.feasible);
+      }
+      // In metres: the replay's spread is part of the final judge's.
+      CHECK(r.drift * std::max(std::abs(r.performance), 0.001) <= f.drift * scale + 1e-15);
+      if (final_judge.feasible) CHECK(r.feasible);
+    }
+  }
+}
+
+TEST_CASE("the drift is the spread of J over the ladder, not its distance from J(h)") {
+  // Table VIII's winner of the model-version-4 paper sweep (conventional,
+  // broad): J = 0.23584 m at h, 0.23640 at h/2 (the largest), 0.23557 at
+  // h/64 (the smallest), so J(h) lies inside the range and the spread (0.35 %)
+  // is larger than the largest distance from J(h) (0.24 %).
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"task", "broad"}});
+  const std::vector<double> x{-0.39602371246456525, -0.17030926651679817, 3.141592653589793,
+                              2.8859702322189693,   2.5206751010269945,   -2.167958030683167,
+                              -1.8075143197811334,  -3.1237939028221744,  -2.0547146766677726,
+                              -1.823792419082247,   1.305546276086651,    -1.2766362710838506,
+                              -1.003666270152523,   1.6878879389150592,   0.0798285179062135};
+  const MotionVerdict v = MotionJudge(spec, FinalLadder()).Judge(x);
+  for (const auto& why : v.violations) MESSAGE(why);
+  CHECK(v.feasible);
+  const LadderJudgement& f = v.nominal;
+  double lo = INFINITY, hi = -INFINITY, farthest = 0;
+  for (const MotionSummary& s : f.steps) {
+    lo = std::min(lo, s.performance), hi = std::max(hi, s.performance);
+    farthest = std::max(farthest, std::abs(s.performance - f.performance));
+  }
+  REQUIRE(lo < f.performance);
+  REQUIRE(f.performance < hi);
+  CHECK(f.drift == doctest::Approx((hi - lo) / f.performance).epsilon(1e-12));
+  CHECK(f.drift > 1.2 * farthest / f.performance);
+  // A step drift limit between the two is broken by the spread alone.
+  RunSpec tight = spec;
+  tight.step_drift = 0.5 * (f.drift + farthest / f.performance);
+  const MotionVerdict t = MotionJudge(tight, FinalLadder()).Judge(x);
+  CHECK_FALSE(t.feasible);
+  CHECK(t.violation > 0);
+}
