@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <cmath>
 #include <limits>
@@ -154,6 +155,31 @@ void JudgeFinalPoint(const MotionJudge& judge, const RobotModel* model, StartRes
   s->error = JoinViolations(v.violations);
 }
 
+// When s's point fails the final judge: the first of `fallbacks` (newest
+// first) that the final judge accepts becomes the row, and `why(i)` is
+// appended to its message. Candidates are screened by a judge that stops at
+// the first step with a violation (most fail at h: one simulation instead
+// of the ladder's 127). Returns whether one was accepted.
+bool FallBack(const RunSpec& spec, const MotionJudge& judge,
+              const std::vector<const std::vector<double>*>& fallbacks,
+              const std::function<std::string(int)>& why, StartResult* s) {
+  const MotionJudge screen(spec, FinalLadder(), /*stop_above=*/0.0);
+  for (size_t i = 0; i < fallbacks.size(); ++i) {
+    std::vector<double> y = *fallbacks[i];
+    ClampToJointBox(spec, &y);
+    if (!screen.Judge(y, /*describe=*/false).feasible) continue;
+    StartResult back = *s;
+    back.free_points = y;
+    JudgeFinalPoint(judge, nullptr, &back);
+    if (back.status != RunStatus::kOk) continue;
+    back.message = (s->message.empty() ? "" : s->message + "; ") + "its last point fails the final judge (" +
+                   s->error.substr(0, 160) + "...); the row is " + why(static_cast<int>(i));
+    *s = std::move(back);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 JumpCostParams JumpCostParamsOf(const RunSpec& spec) {
@@ -226,26 +252,18 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
     // passes: the row is then the newest iterate the final judge accepts
     // (kWalkBack of them judged, spread over the path, the start last).
     if (s.status == RunStatus::kInfeasible && termination != ceres::FAILURE && path.size() > 1) {
-      // The screen stops at the first step with a violation (most iterates
-      // fail at h: 1 simulation instead of the ladder's 127).
-      const MotionJudge screen(spec, FinalLadder(), /*stop_above=*/0.0);
       const int n = static_cast<int>(path.size()) - 1;  // path[n] is the last point
       const int tries = std::min(kWalkBack, n);
+      std::vector<const std::vector<double>*> back;
+      std::vector<int> index;
       for (int t = 1; t <= tries; ++t) {
-        const int i = n - (t * n + tries - 1) / tries;  // n - 1 ... 0, evenly
-        std::vector<double> y = path[i];
-        ClampToJointBox(spec, &y);
-        if (!screen.Judge(y, /*describe=*/false).feasible) continue;
-        StartResult back = s;
-        back.free_points = y;
-        JudgeFinalPoint(judge, nullptr, &back);
-        if (back.status != RunStatus::kOk) continue;
-        back.message = s.message + "; the last point fails the final judge (" +
-                       s.error.substr(0, 160) + "...); the row is LM iterate " + std::to_string(i) + " of " +
-                       std::to_string(n) + ", the newest it accepts";
-        s = std::move(back);
-        break;
+        index.push_back(n - (t * n + tries - 1) / tries);  // n - 1 ... 0, evenly
+        back.push_back(&path[index.back()]);
       }
+      FallBack(spec, judge, back, [&](int i) {
+        return "LM iterate " + std::to_string(index[i]) + " of " + std::to_string(n) +
+               ", the newest it accepts";
+      }, &s);
     }
     if (termination == ceres::FAILURE) {
       // The functor reports a failed simulation to Ceres only as `false`;
@@ -394,6 +412,16 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
       if (spec.design.empty()) {
         s.free_points = r.best.x;
         JudgeFinalPoint(judge, nullptr, &s);
+        // The search saw h and h/8; the restart's earlier bests are the
+        // fallbacks when its best fails at a step it did not see.
+        if (s.status == RunStatus::kInfeasible && !r.history.empty()) {
+          std::vector<const std::vector<double>*> back;
+          for (auto it = r.history.rbegin(); it != r.history.rend(); ++it) back.push_back(&it->x);
+          FallBack(spec, judge, back, [&](int i) {
+            return "the restart's best " + std::to_string(i + 1) + " improvement(s) before its last, "
+                   "the newest it accepts";
+          }, &s);
+        }
       } else {  // judged at the candidate's own design
         const search::SplitPoint p = search::Split(context, r.best.x);
         const RunSpec designed = DesignedSpec(spec, p.design);

@@ -101,6 +101,10 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
         }
         fitness[k] = scores[k].fitness;
         if (Better(scores[k], rec.best.score)) {
+          if (rec.best.score.feasible) {
+            rec.history.push_back(rec.best);
+            if (static_cast<int>(rec.history.size()) > kHistory) rec.history.erase(rec.history.begin());
+          }
           rec.best.score = scores[k];
           rec.best.x = ClampToLimits(ctx, xs[k]);
         }

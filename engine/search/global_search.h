@@ -33,6 +33,8 @@ struct Candidate {
   MotionScore score;
 };
 
+inline constexpr int kHistory = 8;
+
 struct RestartRecord {
   int restart = 0;
   int lambda = 0;
@@ -41,6 +43,10 @@ struct RestartRecord {
   std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
   std::string stop;   // Cmaes::stop(), or "budget"
   Candidate best;     // best candidate of this restart
+  // The restart's earlier bests that were feasible at the search's ladder,
+  // oldest first, the last kHistory of them: the final judge's fallbacks
+  // when `best` fails at a step the search does not see.
+  std::vector<Candidate> history;
   double wall_time_s = 0;
 };
 

@@ -156,3 +156,23 @@ TEST_CASE("with a penalty the search still keeps only feasible motions as its be
   REQUIRE_FALSE(r.progress.empty());
   CHECK(r.progress.back().performance == r.best.score.performance);
 }
+
+TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, improving") {
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
+  const ScoreContext ctx(spec);
+  const GlobalSearchResult r = GlobalSearch(spec, ctx, 5);
+  int with_history = 0;
+  for (const RestartRecord& rec : r.restarts) {
+    CHECK(static_cast<int>(rec.history.size()) <= kHistory);
+    with_history += !rec.history.empty();
+    for (size_t i = 0; i < rec.history.size(); ++i) {
+      const Candidate& c = rec.history[i];
+      CHECK(c.score.feasible);
+      CHECK(ScoreMotion(ctx, c.x).performance == c.score.performance);  // its stored point
+      const double next = i + 1 < rec.history.size() ? rec.history[i + 1].score.performance
+                                                     : rec.best.score.performance;
+      CHECK(next > c.score.performance);
+    }
+  }
+  CHECK(with_history > 0);  // not vacuous
+}
