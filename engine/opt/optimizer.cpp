@@ -128,8 +128,9 @@ uint64_t StartSeed(const RunSpec& spec) {
 
 namespace {
 
-// Judges s->free_points (already clamped) by the §7 judge on the full step
-// ladder (MODEL.md §7; for a robust run, under every scenario too). `model`
+// Judges s->free_points (already clamped) by the §7 judge on the judge's
+// ladder, the final one h .. h/64 for every row (MODEL.md §7; for a robust
+// run, under every scenario too). `model`
 // overrides the judge's nominal model (co-design: the row's designed model).
 // A row whose simulation at h fails is `failed`; one that fails only at a
 // finer step is infeasible by the rule "every LCP solved".
