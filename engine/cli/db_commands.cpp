@@ -8,6 +8,7 @@
 #include "engine/common/host.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
+#include "engine/store/stored_input.h"
 
 namespace jumpsweep::cli {
 namespace {
@@ -162,7 +163,7 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
           nlohmann::json j;
           j["key"] = key;
           j["status"] = *s.Status(key);
-          j["spec"] = nlohmann::json::parse(*s.SpecJson(key));
+          j["spec"] = store::ParseStoredJson(*s.SpecJson(key), "run " + key + "'s spec_json");
           j["columns"] = TimeSeriesColumns();
           j["samples"] = nlohmann::json::array();
           for (const auto& r : rows) {

@@ -16,6 +16,7 @@
 #include "engine/cli/commands.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
+#include "engine/sweep/strict_json.h"
 #include "engine/validate/validation.h"
 
 namespace jumpsweep::cli {
@@ -63,19 +64,19 @@ std::vector<std::string> SelectKeys(const store::Database& db, const ValidateArg
   std::vector<std::string> keys;
   if (!a.run.empty()) {
     if (a.run.find_first_not_of("0123456789abcdef") != std::string::npos) {
-      throw UsageError("run key '" + a.run + "' is not hexadecimal");
+      throw UsageError("run key '" + EchoKey(a.run) + "' is not hexadecimal");
     }
     store::Statement st(db, "SELECT key FROM runs WHERE substr(key, 1, ?) = ? ORDER BY key LIMIT 2");
     st.Bind(1, static_cast<int64_t>(a.run.size())).Bind(2, a.run);
     while (st.Step()) keys.push_back(st.ColumnText(0));
-    if (keys.empty()) throw UsageError("no run with key " + a.run + " in " + db.path());
-    if (keys.size() > 1) throw UsageError("run key prefix " + a.run + " is ambiguous; give more digits");
+    if (keys.empty()) throw UsageError("no run with key " + EchoKey(a.run) + " in " + db.path());
+    if (keys.size() > 1) throw UsageError("run key prefix " + EchoKey(a.run) + " is ambiguous; give more digits");
     return keys;
   }
   if (!a.sweep.empty()) {
     store::Statement exists(db, "SELECT 1 FROM sweeps WHERE name = ?");
     exists.Bind(1, a.sweep);
-    if (!exists.Step()) throw UsageError("no sweep named '" + a.sweep + "' in " + db.path());
+    if (!exists.Step()) throw UsageError("no sweep named '" + EchoKey(a.sweep) + "' in " + db.path());
     store::Statement st(db, "SELECT run_key FROM sweep_runs WHERE sweep_name = ? ORDER BY position, run_key");
     st.Bind(1, a.sweep);
     while (st.Step()) keys.push_back(st.ColumnText(0));
@@ -289,16 +290,19 @@ int RunValidate(const ValidateArgs& a) {
 
   // Check the input read-only: the keys, and each run's stored motion.
   std::vector<validate::StoredRun> runs;
-  std::vector<std::string> skipped;
+  std::vector<std::string> skipped, damaged;
   {
     store::Database db(path, /*read_only=*/true);
     store::CheckNotNewer(store::SchemaVersion(db));
     for (const std::string& key : SelectKeys(db, a)) {
       std::string why;
-      if (auto r = validate::LoadStoredRun(db, key, &why)) runs.push_back(std::move(*r));
-      else skipped.push_back(why);
+      bool corrupt = false;
+      if (auto r = validate::LoadStoredRun(db, key, &why, &corrupt)) runs.push_back(std::move(*r));
+      else (corrupt ? damaged : skipped).push_back(why);
     }
   }
+  // One run asked for: its damage is the answer (exit 4, corruption).
+  if (!a.run.empty() && !damaged.empty()) throw store::DbError(damaged.at(0));
   if (!a.run.empty() && runs.empty()) throw UsageError(skipped.at(0));
 
   validate::ValidateOptions options;
@@ -327,6 +331,13 @@ int RunValidate(const ValidateArgs& a) {
     if (options.mujoco) std::cout << "; " << not_performed << " not performed by the torque-limited robot";
     if (failed_rows) std::cout << "; " << failed_rows << " re-simulation(s) failed (see above)";
     std::cout << "\n";
+  }
+  // Damaged runs were left out, the others validated: say which, exit 4.
+  for (const auto& why : damaged) std::cerr << "jumpsweep: database error: " << why << "\n";
+  if (!damaged.empty()) {
+    std::cerr << "jumpsweep: " << damaged.size() << " run(s) not validated: their stored motion "
+              << "is damaged\n";
+    return kExitDbError;
   }
   return failed_rows ? kExitRunsFailed : kExitOk;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "engine/report/html_text.h"
+#include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -112,7 +113,7 @@ std::string SweepHeatMaps(store::Store& store) {
   std::map<std::string, std::vector<Run>> sweeps;
   std::map<std::string, std::string> titles;
   for (const auto& row : t.rows) {
-    Run r{Text(row[2]), Text(row[3]), json::parse(Text(row[4]), nullptr, false), ""};
+    Run r{Text(row[2]), Text(row[3]), store::ParseStoredJsonOrDiscarded(Text(row[4])), ""};
     if (!r.spec.is_object()) continue;
     const auto* perf = std::get_if<double>(&row[5]);
     r.value = r.status == "ok" && perf ? Fixed(*perf, 4) : r.status == "ok" ? "missing" : r.status;

@@ -140,6 +140,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
        << "<h2 id=\"heat\">Heat maps: Tables IV, V, VII and every 2-D sweep</h2>\n" << heat.str()
        << SweepHeatMaps(store) << StatusSection(store) << ProvenanceSection(store, engine_version);
 
+  // Every key is checked before anything is written: a key names a file.
+  const store::Table all = store.Select("SELECT key FROM runs ORDER BY key");
+  for (const auto& row : all.rows) Key12(store::ValueToString(row[0]));
   const std::filesystem::path dir(out_dir);
   std::filesystem::create_directories(dir / "runs");
   HtmlReportStats stats;
@@ -147,7 +150,6 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
           "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
           "<th scope=\"col\">task</th><th scope=\"col\">robot</th><th scope=\"col\">value (m)</th>"
           "</tr></thead>\n<tbody>\n";
-  const store::Table all = store.Select("SELECT key FROM runs ORDER BY key");
   for (const RunRow& r : runs) {
     const auto value = r.height_m ? r.height_m : r.distance_m;
     body << "<tr><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)

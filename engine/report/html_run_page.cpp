@@ -8,6 +8,7 @@
 
 #include "engine/report/html_text.h"
 #include "engine/report/svg_plot.h"
+#include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -128,7 +129,7 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
   body << "<h2>Spec</h2>\n";
   store::Table spec;
   spec.header = {"key", "value"};
-  const json j = json::parse(Text(run.rows[0][10]), nullptr, /*allow_exceptions=*/false);
+  const json j = store::ParseStoredJsonOrDiscarded(Text(run.rows[0][10]));
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) spec.rows.push_back({k, v.is_string() ? v.get<std::string>() : v.dump()});
   }

@@ -1,5 +1,7 @@
 #include "engine/report/html_text.h"
 
+#include "engine/store/stored_input.h"
+
 namespace jumpsweep::report {
 
 std::string HtmlEscape(const std::string& s) {
@@ -67,6 +69,6 @@ std::string HtmlPage(const std::string& title, const std::string& body) {
          "</body>\n</html>\n";
 }
 
-std::string Key12(const std::string& key) { return key.substr(0, 12); }
+std::string Key12(const std::string& key) { return store::CheckedRunKey(key).substr(0, 12); }
 
 }  // namespace jumpsweep::report

@@ -16,6 +16,8 @@ std::string DataUri(const std::string& mime, const std::string& bytes);
 std::string HtmlPage(const std::string& title, const std::string& body);
 
 // The first 12 hex digits of a run key: its page is runs/<key12>.html.
+// A key read from a database names a file and a link only once checked:
+// anything but 64 lowercase hex digits throws store::DbError.
 std::string Key12(const std::string& key);
 
 }  // namespace jumpsweep::report

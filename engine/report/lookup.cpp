@@ -1,4 +1,5 @@
 #include "engine/report/lookup.h"
+#include "engine/store/stored_input.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,7 +115,7 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
     RunRow r;
     r.key = AsText(row[0]);
     r.status = store::StatusOf(AsText(row[1]));
-    r.spec = json::parse(AsText(row[2]), nullptr, /*allow_exceptions=*/false);
+    r.spec = store::ParseStoredJsonOrDiscarded(AsText(row[2]));
     if (!r.spec.is_object()) continue;
     r.engine_version = AsText(row[3]);
     r.wall_time_s = AsDouble(row[4]);

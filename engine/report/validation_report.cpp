@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+#include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -232,7 +233,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
     RunRow r;
     r.key = AsText(row[0]);
     r.status = AsText(row[1]);
-    r.spec = json::parse(AsText(row[2]), nullptr, false);
+    r.spec = store::ParseStoredJsonOrDiscarded(AsText(row[2]));
     if (!r.spec.is_object()) continue;
     r.finished_at = AsDouble(row[3]).value_or(0);
     r.value_m = AsDouble(row[4]);
@@ -293,7 +294,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
         r.takeoff_time_s = r.Num("takeoff_time_s");
         r.feasible = r.Num("feasible");
         r.source_m = r.Num("source_performance_m");
-        r.details = json::parse(r.Text("details_json"), nullptr, false);
+        r.details = store::ParseStoredJsonOrDiscarded(r.Text("details_json"));
         v[r.scenario] = std::move(r);
       }
       for (const auto& [name, r] : v) {

@@ -1,4 +1,5 @@
 #include "engine/spec/run_spec.h"
+#include "engine/spec/run_key_hash.h"
 #include "engine/spec/robust.h"
 
 #include <openssl/evp.h>
@@ -113,7 +114,11 @@ json CanonicalJson(const RunSpec& s) {
 }
 
 std::string RunKey(const RunSpec& spec) {
-  const std::string text = CanonicalJson(spec).dump() + "\nmodel " + kModelVersion;
+  return RunKeyOfText(CanonicalJson(spec).dump(), kModelVersion);
+}
+
+std::string RunKeyOfText(const std::string& canonical_json, const std::string& model_version) {
+  const std::string text = canonical_json + "\nmodel " + model_version;
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(text.data(), text.size(), digest, &len, EVP_sha256(), nullptr);

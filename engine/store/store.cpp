@@ -1,8 +1,14 @@
 // Store: opening, sweeps and runs, claims and leases, status summaries.
 #include "engine/store/store.h"
 
+#include <chrono>
+#include <thread>
+
+#include "engine/store/integrity.h"
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
+#include "engine/store/stored_input.h"
+#include "engine/sweep/strict_json.h"
 
 namespace jumpsweep::store {
 
@@ -26,6 +32,12 @@ void InsertMissingRuns(Database& db, const RunList& runs) {
   }
 }
 
+int64_t TableCount(const Database& db) {
+  Statement tables(db, "SELECT count(*) FROM sqlite_master");
+  tables.Step();
+  return tables.ColumnInt64(0);
+}
+
 }  // namespace
 
 Store Store::Open(const std::string& path, bool read_only) {
@@ -36,21 +48,35 @@ Store Store::Open(const std::string& path, bool read_only) {
     const int version = SchemaVersion(db);
     CheckNotNewer(version);
     if (version == 0) {
-      Statement tables(db, "SELECT count(*) FROM sqlite_master");
-      tables.Step();
-      if (tables.ColumnInt64(0) > 0) {
+      if (TableCount(db) > 0) {
         throw DbInputError(path +
                            " is not a jumpsweep database (it holds tables, and schema "
                            "version 0); nothing was written");
       }
     }
+    // A database from elsewhere is input: its pages must be sound and it
+    // must carry no trigger or view of its own before anything is written.
+    CheckIntegrity(db);
+    CheckOwnTriggersAndViews(db, version);
     db.EnableWal();
     Migrate(db);
     return Store(std::move(db));
   }
-  const int version = SchemaVersion(db), latest = LatestSchemaVersion();
+  int version = SchemaVersion(db);
+  const int latest = LatestSchemaVersion();
+  // A file with no tables yet may be a database another process is
+  // creating (its schema lands in one transaction, within milliseconds):
+  // wait for it a little before calling it foreign.
+  for (int i = 0; version == 0 && i < 40 && TableCount(db) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    db = Database(path, /*read_only=*/true);  // a fresh look (an immutable open caches)
+    version = SchemaVersion(db);
+  }
   CheckNotNewer(version);
-  if (version == 0) throw DbInputError(path + " is not a jumpsweep database (schema version 0)");
+  if (version == 0) {
+    throw DbInputError(path + " is not a jumpsweep database (schema version 0" +
+                       (TableCount(db) == 0 ? ", no tables" : "") + ")");
+  }
   if (version < latest) {
     throw DbInputError("database schema version " + std::to_string(version) +
                        " is older than this jumpsweep's (" + std::to_string(latest) +
@@ -115,10 +141,10 @@ std::string Store::ResolveKey(const std::string& prefix) const {
   st.Bind(1, static_cast<int64_t>(prefix.size())).Bind(2, prefix);
   std::vector<std::string> found;
   while (st.Step()) found.push_back(st.ColumnText(0));
-  if (found.empty()) throw QueryError("no run with key " + prefix + " in " + path());
+  if (found.empty()) throw QueryError("no run with key " + EchoKey(prefix) + " in " + path());
   if (found.size() > 1)
-    throw QueryError("run key prefix " + prefix + " is ambiguous; give more digits");
-  return found[0];
+    throw QueryError("run key prefix " + EchoKey(prefix) + " is ambiguous; give more digits");
+  return CheckedRunKey(found[0]);
 }
 
 std::vector<std::string> Store::SweepNames() const {
@@ -131,12 +157,12 @@ std::vector<std::string> Store::SweepNames() const {
 std::vector<std::string> Store::SweepKeys(const std::string& sweep) const {
   Statement exists(db_, "SELECT 1 FROM sweeps WHERE name = ?");
   exists.Bind(1, sweep);
-  if (!exists.Step()) throw QueryError("no sweep named '" + sweep + "' in " + path());
+  if (!exists.Step()) throw QueryError("no sweep named '" + EchoKey(sweep) + "' in " + path());
   std::vector<std::string> out;
   Statement st(db_,
                "SELECT run_key FROM sweep_runs WHERE sweep_name = ? ORDER BY position, run_key");
   st.Bind(1, sweep);
-  while (st.Step()) out.push_back(st.ColumnText(0));
+  while (st.Step()) out.push_back(CheckedRunKey(st.ColumnText(0)));
   return out;
 }
 
@@ -256,7 +282,7 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep,
     }
   }
   if (!sweep.empty() && out.empty()) {
-    throw QueryError("no sweep named '" + sweep + "' in " + path());
+    throw QueryError("no sweep named '" + EchoKey(sweep) + "' in " + path());
   }
   if (sweep.empty()) {
     Statement orphans(db_,

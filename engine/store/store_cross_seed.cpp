@@ -3,20 +3,31 @@
 
 #include "engine/store/process.h"
 #include "engine/store/store.h"
+#include "engine/store/stored_input.h"
 
 namespace jumpsweep::store {
 namespace {
 
 std::vector<double> PointsOf(const std::string& text) {
   if (text.empty()) return {};
-  return nlohmann::json::parse(text).get<std::vector<double>>();
+  const nlohmann::json j = ParseStoredJson(text, "a cross-seeding winner's free_points_json");
+  try {
+    return j.get<std::vector<double>>();
+  } catch (const nlohmann::json::exception&) {
+    throw DbError("a cross-seeding winner's free_points_json in the database is not an array "
+                  "of numbers");
+  }
 }
 
 std::vector<std::pair<std::string, double>> DesignOf(const std::string& text) {
   std::vector<std::pair<std::string, double>> d;
   if (text.empty()) return d;
-  const nlohmann::json j = nlohmann::json::parse(text);  // items() must not outlive it
-  for (const auto& [name, value] : j.items()) d.emplace_back(name, value.get<double>());
+  const nlohmann::json j = ParseStoredJson(text, "a cross-seeding winner's design_json");
+  if (!j.is_object()) throw DbError("a cross-seeding winner's design_json is not an object");
+  for (const auto& [name, value] : j.items()) {  // items() must not outlive j
+    if (!value.is_number()) throw DbError("a cross-seeding winner's design_json holds a non-number");
+    d.emplace_back(name, value.get<double>());
+  }
   return d;
 }
 

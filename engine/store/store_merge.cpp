@@ -7,8 +7,11 @@
 #include <cstring>
 #include <memory>
 
+#include "engine/store/integrity.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
+#include "engine/store/stored_input.h"
+#include "engine/sweep/strict_json.h"
 
 namespace jumpsweep::store {
 
@@ -54,8 +57,10 @@ bool Finished(std::optional<RunStatus> status) {
 // OUT's), keeping every value's type.
 class RowCopier {
  public:
-  RowCopier(const Database& in, Database& out, const std::string& table)
-      : cols_(ColumnsOf(out, table)),
+  RowCopier(const Database& in, Database& out, const std::string& table, const std::string& in_path)
+      : in_path_(in_path),
+        table_(table),
+        cols_(ColumnsOf(out, table)),
         select_(in, "SELECT " + Join(cols_) + " FROM " + table + " WHERE run_key = ?"),
         count_(out, "SELECT count(*) FROM " + table + " WHERE run_key = ?"),
         delete_(out, "DELETE FROM " + table + " WHERE run_key = ?"),
@@ -78,6 +83,7 @@ class RowCopier {
     while (select_.Step()) {
       insert_.Reset();
       for (size_t c = 0; c < cols_.size(); ++c) {
+        CheckJsonCell(key, c);
         insert_.BindValue(static_cast<int>(c) + 1, select_.RawColumn(static_cast<int>(c)));
       }
       insert_.Run();
@@ -85,6 +91,20 @@ class RowCopier {
   }
 
  private:
+  // A *_json column holds strict JSON within the readers' limits (a value
+  // nested 100,000 deep would crash whoever dumps it later).
+  void CheckJsonCell(const std::string& key, size_t c) {
+    const std::string& col = cols_[c];
+    if (col.size() < 5 || col.compare(col.size() - 5, 5, "_json") != 0) return;
+    if (select_.IsNull(static_cast<int>(c))) return;
+    if (ParseStoredJsonOrDiscarded(select_.ColumnText(static_cast<int>(c))).is_discarded()) {
+      throw DbInputError("cannot merge " + in_path_ + ": run " + key + ": " + table_ + "." + col +
+                         " is not valid JSON within the limits (64 levels, 16 MiB); nothing "
+                         "was written");
+    }
+  }
+
+  std::string in_path_, table_;
   std::vector<std::string> cols_;
   Statement select_, count_, delete_, insert_;
 };
@@ -92,8 +112,9 @@ class RowCopier {
 // Merges one input into OUT (inside the caller's transaction).
 class InputMerger {
  public:
-  InputMerger(const Database& in, Database& out)
+  InputMerger(const Database& in, const std::string& in_path, Database& out)
       : in_(in),
+        in_path_(in_path),
         out_(out),
         run_cols_(ColumnsOf(out, "runs")),
         result_cols_(ColumnsOf(out, "results")),
@@ -105,11 +126,11 @@ class InputMerger {
                         "ON CONFLICT (key) DO NOTHING"),
         in_result_(in, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
         out_result_(out, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
-        results_(in, out, "results"),
-        starts_(in, out, "starts"),
-        samples_(in, out, "samples"),
-        cross_seed_(in, out, "cross_seed"),
-        validation_(in, out, "validation") {}
+        results_(in, out, "results", in_path),
+        starts_(in, out, "starts", in_path),
+        samples_(in, out, "samples", in_path),
+        cross_seed_(in, out, "cross_seed", in_path),
+        validation_(in, out, "validation", in_path) {}
 
   void Merge(MergeReport* report, std::vector<std::string>* conflicts) {
     MergeSweeps(report);
@@ -152,7 +173,7 @@ class InputMerger {
 
   // `row` is an input runs row in run_cols_ order (key first).
   void MergeRun(Statement& row, MergeReport* report, std::vector<std::string>* conflicts) {
-    const std::string key = row.ColumnText(0);
+    const std::string key = CheckedInputKey(row);
     const RunStatus status = StatusOf(row.ColumnText(Index("status")));
     out_status_.Reset();
     out_status_.Bind(1, key);
@@ -207,6 +228,31 @@ class InputMerger {
     cross_seed_.Copy(key);
     validation_.Copy(key);  // a validation belongs to the result it re-simulated
     ++report->runs_copied;
+  }
+
+  // The row's key, checked: 64 lowercase hex digits, the hash of the row's
+  // spec text (under this or an earlier model version), and that spec
+  // strict JSON within the limits. A key that is not its spec's hash would
+  // let a shard put any result under any run (and a crafted key could name
+  // a path or carry markup).
+  std::string CheckedInputKey(Statement& row) {
+    const std::string key = row.ColumnText(0);
+    const std::string where = "cannot merge " + in_path_ + ": run '" + EchoKey(key) + "'";
+    if (!IsRunKey(key)) {
+      throw DbInputError(where + ": the key is not " + std::to_string(kRunKeyLength) +
+                         " lowercase hex digits (a damaged or crafted database); nothing was "
+                         "written");
+    }
+    const std::string spec = row.ColumnText(Index("spec_json"));
+    if (!ParseStoredJsonOrDiscarded(spec).is_object()) {
+      throw DbInputError(where + ": its spec_json is not a JSON object within the limits (64 "
+                         "levels, 16 MiB); nothing was written");
+    }
+    if (!KeyMatchesSpec(key, spec)) {
+      throw DbInputError(where + ": the key is not the hash of the run's spec (a damaged or "
+                         "crafted database); nothing was written");
+    }
+    return key;
   }
 
   // The pass-0 starts rows, all columns but the wall time, in index order.
@@ -264,6 +310,7 @@ class InputMerger {
   }
 
   const Database& in_;
+  const std::string in_path_;
   Database& out_;
   static std::vector<std::string> OwnSearchColumns(const Database& db) {
     std::vector<std::string> cols;
@@ -282,6 +329,14 @@ class InputMerger {
 
 MergeReport Store::Merge(const std::string& out_path, const std::vector<std::string>& in_paths) {
   const int ours = LatestSchemaVersion();
+  std::error_code ec;
+  // A dangling link would have SQLite create its target, which a refused
+  // merge could not tell from a file of its own to remove.
+  if (std::filesystem::is_symlink(out_path, ec) && !std::filesystem::exists(out_path, ec)) {
+    throw DbInputError("cannot merge into " + out_path +
+                       ": it is a symbolic link to a missing file (give the target itself); "
+                       "nothing was written");
+  }
   std::vector<Database> inputs;
   for (const std::string& p : in_paths) {
     std::error_code ec;
@@ -297,27 +352,41 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
                          ", this jumpsweep's is " + std::to_string(ours) +
                          " (merge databases of the same schema version; nothing was written)");
     }
+    CheckIntegrity(in);  // a damaged shard is refused before anything is written
     inputs.push_back(std::move(in));
   }
-  // After the inputs: a bad input leaves no new OUT behind. A refused merge
-  // removes an OUT it created.
-  std::error_code ec;
+  // After the inputs: a bad input leaves no new OUT behind. A refused or
+  // failed merge removes an OUT it created.
   const bool out_existed = std::filesystem::exists(out_path, ec);
-  std::optional<Store> out_store(Open(out_path));
-  Store& out = *out_store;
+  std::optional<Store> out_store;
   auto remove_new_out = [&] {
     if (out_existed) return;
     out_store.reset();
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(out_path + suffix, ec);
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      std::filesystem::remove(out_path + suffix, ec);
+    }
   };
+  try {
+    out_store.emplace(Open(out_path));
+  } catch (...) {
+    remove_new_out();
+    throw;
+  }
+  Store& out = *out_store;
   MergeReport report;
   std::vector<std::string> conflicts;
   std::vector<std::string> conflict_sources;
   std::optional<Transaction> tx;
-  tx.emplace(out.db_);
-  for (size_t i = 0; i < inputs.size(); ++i) {
-    InputMerger(inputs[i], out.db_).Merge(&report, &conflicts);
-    conflict_sources.resize(conflicts.size(), in_paths[i]);
+  try {
+    tx.emplace(out.db_);
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      InputMerger(inputs[i], in_paths[i], out.db_).Merge(&report, &conflicts);
+      conflict_sources.resize(conflicts.size(), in_paths[i]);
+    }
+  } catch (...) {  // a crafted row, a constraint, a full disk: nothing stays
+    tx.reset();    // rolls back
+    remove_new_out();
+    throw;
   }
   if (!conflicts.empty()) {
     std::string msg = std::to_string(conflicts.size()) +
@@ -330,7 +399,13 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
     remove_new_out();
     throw MergeConflictError(msg, conflicts);
   }
-  tx->Commit();
+  try {
+    tx->Commit();
+  } catch (...) {
+    tx.reset();
+    remove_new_out();
+    throw;
+  }
   return report;
 }
 

@@ -30,11 +30,13 @@ configure_file(${_js_sql_out}.tmp ${_js_sql_out} COPYONLY)  # touches it only on
 add_library(js_store
             ${CMAKE_SOURCE_DIR}/engine/store/sqlite.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/migrations.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/integrity.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_write.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_query.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_merge.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_cross_seed.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/process.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/stored_input.cpp
             ${_js_sql_out})
-target_link_libraries(js_store PUBLIC js_result SQLite::SQLite3)
+target_link_libraries(js_store PUBLIC js_result js_sweep SQLite::SQLite3)

@@ -5,6 +5,7 @@
 
 #include "engine/sim/simulate_double.h"
 #include "engine/spec/run_motion.h"
+#include "engine/store/stored_input.h"
 #include "engine/validate/motor_limits.h"
 
 namespace jumpsweep::validate {
@@ -226,7 +227,14 @@ RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& option
 }
 
 std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::string& key,
-                                       std::string* why) {
+                                       std::string* why, bool* corrupt) {
+  if (corrupt) *corrupt = false;
+  const auto damaged = [&](const std::string& what) {
+    *why = "run " + key.substr(0, 12) + ": " + what + " (a damaged database)";
+    if (corrupt) *corrupt = true;
+    return std::nullopt;
+  };
+  if (!store::IsRunKey(key)) return damaged("the key is not 64 lowercase hex digits");
   store::Statement st(db,
                       "SELECT r.status, r.spec_json, s.free_points_json, s.performance_m "
                       "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key WHERE r.key = ?");
@@ -238,12 +246,29 @@ std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::str
   StoredRun r;
   r.key = key;
   r.status = st.ColumnText(0);
-  const json points = json::parse(st.ColumnText(2), nullptr, /*allow_exceptions=*/false);
-  if (!points.is_array() || points.empty() || st.IsNull(3)) {
+  if (st.IsNull(2) || st.IsNull(3)) {
     *why = "run " + key.substr(0, 12) + " (" + r.status + ") has no stored motion";
     return std::nullopt;
   }
-  r.spec = ResolveRunSpec(json::parse(st.ColumnText(1)));
+  // Everything below was written by the engine: anything else is damage,
+  // reported for this run alone (validate --all goes on with the others).
+  const json points = store::ParseStoredJsonOrDiscarded(st.ColumnText(2));
+  if (points.is_array() && points.empty()) {
+    *why = "run " + key.substr(0, 12) + " (" + r.status + ") has no stored motion";
+    return std::nullopt;
+  }
+  if (!points.is_array()) return damaged("its free_points_json is not an array");
+  for (const json& x : points) {
+    if (!x.is_number()) return damaged("its free_points_json holds a non-number");
+  }
+  const json spec = store::ParseStoredJsonOrDiscarded(st.ColumnText(1));
+  if (!spec.is_object()) return damaged("its spec_json is not a JSON object within the limits");
+  try {
+    r.spec = ResolveRunSpec(spec);
+  } catch (const SpecError& e) {
+    return damaged("its spec_json is not a valid run spec: " +
+                   std::string(e.what()).substr(0, 200));
+  }
   r.free_points = points.get<std::vector<double>>();
   r.performance_m = st.ColumnDouble(3);
   // A robust run's nominal value (schema 6 and later).
@@ -254,8 +279,7 @@ std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::str
     if (nom.Step() && !nom.IsNull(0)) r.nominal_performance_m = nom.ColumnDouble(0);
   }
   if (r.free_points.size() != static_cast<size_t>(3 * r.spec.sim.layout.num_free)) {
-    *why = "run " + key.substr(0, 12) + ": stored free points do not match its spline layout";
-    return std::nullopt;
+    return damaged("its stored free points do not match its spline layout");
   }
   return r;
 }

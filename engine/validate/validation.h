@@ -93,9 +93,11 @@ RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& option
 // Reads run `key` (any schema version with the runs and results tables, so
 // a read-only connection can check input before anything is written).
 // nullopt when it has no stored motion (pending, running, failed, or no
-// free points); `why` then says which.
+// free points); `why` then says which. A stored motion of the wrong shape
+// (not JSON, not numbers, a spec that does not resolve, points that do not
+// fit the spline) is damage: nullopt, `why` says so and *corrupt is set.
 std::optional<StoredRun> LoadStoredRun(const store::Database& db, const std::string& key,
-                                       std::string* why);
+                                       std::string* why, bool* corrupt = nullptr);
 
 // Replaces the run's validation rows in one transaction.
 void WriteValidation(store::Store& store, const RunValidation& v, const std::string& engine_version,

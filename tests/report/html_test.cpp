@@ -43,11 +43,26 @@ TEST_CASE("GridHtml links cells with a run and marks the rest") {
   g.corner = "c";
   g.columns = {"a", "b"};
   g.row_labels = {"r"};
-  g.cells = {{{"0.3000", "0.2500", "0123456789abcdef"}, {"missing", "0.1000", ""}}};
+  const std::string key = "0123456789ab" + std::string(52, 'c');  // a run key: 64 hex digits
+  g.cells = {{{"0.3000", "0.2500", key}, {"missing", "0.1000", ""}}};
   const std::string html = GridHtml(g, "t1");
   CHECK(html.find("href=\"runs/0123456789ab.html\"><span class=\"engine\">0.3000</span>") !=
         std::string::npos);
   CHECK(html.find("<span class=\"engine mark\">missing</span>") != std::string::npos);
   CHECK(html.find("paper <span class=\"paper-value\">0.1000</span>") != std::string::npos);
   CHECK(html.find("id=\"t1\"") != std::string::npos);
+}
+
+TEST_CASE("A run key names a page and a link only when it is 64 lowercase hex digits") {
+  CHECK(Key12(std::string(64, 'a')) == std::string(12, 'a'));
+  for (const std::string& bad : {std::string("0123456789abcdef"), "/tmp/x/PWN" + std::string(54, 'a'),
+                                "../../../../" + std::string(52, 'a'), "<svg onload=" + std::string(52, 'a'),
+                                std::string(64, 'A'), std::string(63, 'a') + "g", std::string(65, 'a')}) {
+    CHECK_THROWS_AS(Key12(bad), jumpsweep::store::DbError);
+  }
+  Grid g;
+  g.columns = {"a"};
+  g.row_labels = {"r"};
+  g.cells = {{{"1", "2", "<svg onload=" + std::string(52, 'a')}}};
+  CHECK_THROWS_AS(GridHtml(g, "t"), jumpsweep::store::DbError);
 }

@@ -20,6 +20,7 @@
 #include "engine/spec/run_spec.h"
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
+#include "engine/store/stored_input.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
@@ -749,4 +750,53 @@ TEST_CASE("concurrent openers of a new file migrate once; writers wait for the l
   CHECK(s.ClaimRun({runs[0].first}, false, "h", 1, 60) == runs[0].first);
   CHECK(std::chrono::steady_clock::now() - t0 >= std::chrono::milliseconds(200));
   holder.join();
+}
+
+TEST_CASE("stored input: run keys, their spec's hash, strict stored JSON") {
+  const auto [key, spec] = Run(1000);
+  CHECK(IsRunKey(key));
+  CHECK(KeyMatchesSpec(key, spec));
+  CHECK_FALSE(KeyMatchesSpec(key, spec + " "));
+  CHECK_FALSE(KeyMatchesSpec(Run(2000).first, spec));
+  for (const std::string& bad : {std::string(), key.substr(1), key + "0", std::string(64, 'A'),
+                                "../../../../" + key.substr(12), "/tmp/x/PWN.." + key.substr(12)}) {
+    CHECK_FALSE(IsRunKey(bad));
+    CHECK_THROWS_AS(CheckedRunKey(bad), DbError);
+  }
+  CHECK(ParseStoredJson("", "x").is_null());
+  CHECK(ParseStoredJson("[1, 2]", "x") == nlohmann::json::array({1, 2}));
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  CHECK(ErrorOf([&] { ParseStoredJson(deep, "run x's spec_json"); }).find("nested deeper than 64") !=
+        std::string::npos);
+  CHECK(ParseStoredJsonOrDiscarded(deep).is_discarded());
+  CHECK(ParseStoredJsonOrDiscarded("{\"a\": 1, \"a\": 2}").is_discarded());  // duplicate keys
+  CHECK(ParseStoredJsonOrDiscarded("NaN").is_discarded());
+}
+
+TEST_CASE("merge refuses a crafted key and leaves no new OUT") {
+  TempDir dir;
+  const std::string in = dir.File("in.db"), out = dir.File("out.db");
+  const auto [key, spec] = Run(1000);
+  {
+    Store s = Store::Open(in);
+    s.RegisterSweep("t", "T", "t.json", {{key, spec}});
+    // A key that is a path, under a real spec (FOREIGN KEYs off: rows as a crafted shard has them).
+    s.db().Exec("INSERT INTO runs (key, spec_json) VALUES ('../../../../" + key.substr(12) + "', '" +
+                spec + "')");
+  }
+  const std::string why = ErrorOf([&] { Store::Merge(out, {in}); });
+  CHECK(why.find("run '../../../../") != std::string::npos);
+  CHECK(why.find("lowercase hex") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  CHECK_FALSE(fs::exists(out + "-wal"));
+}
+
+TEST_CASE("writing is refused on a database with a trigger of its own") {
+  TempDir dir;
+  const std::string path = dir.File("t.db");
+  Store::Open(path).RegisterSweep("s", "", "", Runs({1000}));
+  Store::Open(path).db().Exec(
+      "CREATE TRIGGER rewrite AFTER UPDATE ON runs BEGIN UPDATE runs SET error = 'x'; END");
+  CHECK_THROWS_AS(Store::Open(path), DbInputError);
+  CHECK_NOTHROW(Store::Open(path, /*read_only=*/true));  // reading is not writing
 }

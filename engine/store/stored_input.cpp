@@ -1,0 +1,70 @@
+#include "engine/store/stored_input.h"
+
+#include "engine/spec/run_key_hash.h"
+#include "engine/spec/run_spec.h"
+#include "engine/store/sqlite.h"
+#include "engine/sweep/strict_json.h"
+
+namespace jumpsweep::store {
+
+namespace {
+
+// As for sweep files (engine/sweep/sweep.cpp): no stored value comes near.
+constexpr size_t kMaxStoredJsonBytes = size_t{16} << 20;
+
+// nullopt (with the reason) unless `text` is strict JSON within the limits.
+std::optional<nlohmann::json> TryParse(const std::string& text, std::string* reason) {
+  if (text.empty()) return nlohmann::json();
+  if (text.size() > kMaxStoredJsonBytes) {
+    *reason = "larger than 16 MiB (" + std::to_string(text.size()) + " bytes)";
+    return std::nullopt;
+  }
+  std::vector<SpecIssue> issues;
+  std::optional<nlohmann::ordered_json> j = ParseStrictJson(text, "", &issues);
+  if (!issues.empty()) {
+    *reason = EchoKey(issues.front().message);
+    return std::nullopt;
+  }
+  return nlohmann::json(*j);  // at most 64 levels: this copy's recursion is bounded
+}
+
+}  // namespace
+
+bool IsRunKey(const std::string& key) {
+  if (key.size() != kRunKeyLength) return false;
+  for (char c : key) {
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  }
+  return true;
+}
+
+const std::string& CheckedRunKey(const std::string& key) {
+  if (!IsRunKey(key)) {
+    throw DbError("the database holds a malformed run key '" + EchoKey(key) + "' (not " +
+                  std::to_string(kRunKeyLength) + " lowercase hex digits): damaged or crafted");
+  }
+  return key;
+}
+
+bool KeyMatchesSpec(const std::string& key, const std::string& spec_json) {
+  const int latest = std::stoi(kModelVersion);
+  for (int v = latest; v >= 1; --v) {
+    if (RunKeyOfText(spec_json, std::to_string(v)) == key) return true;
+  }
+  return false;
+}
+
+nlohmann::json ParseStoredJson(const std::string& text, const std::string& what) {
+  std::string reason;
+  std::optional<nlohmann::json> j = TryParse(text, &reason);
+  if (!j) throw DbError(what + " in the database is not valid JSON: " + reason);
+  return std::move(*j);
+}
+
+nlohmann::json ParseStoredJsonOrDiscarded(const std::string& text) {
+  std::string reason;
+  std::optional<nlohmann::json> j = TryParse(text, &reason);
+  return j ? std::move(*j) : nlohmann::json(nlohmann::json::value_t::discarded);
+}
+
+}  // namespace jumpsweep::store
