@@ -36,7 +36,7 @@ if(JUMPSWEEP_FUZZ)
 endif()
 
 # One target per concept folder under engine/.
-add_library(js_common engine/common/host.cpp)
+add_library(js_common engine/common/host.cpp engine/common/output_file.cpp)
 target_include_directories(js_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(js_common PUBLIC Eigen3::Eigen)
 # ceres/jet.h only (header): the Jet type for code templated on the scalar.
@@ -109,7 +109,7 @@ add_custom_target(js_git_commit
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
             engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
-            engine/cli/keys_command.cpp engine/cli/validate_command.cpp)
+            engine/cli/keys_command.cpp engine/cli/validate_command.cpp engine/cli/checked_stdout.cpp)
 add_dependencies(js_cli js_git_commit)
 target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")

@@ -187,9 +187,18 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     cmd->add_option("sql", a->sql, "The SELECT statement")->required();
     cmd->add_option("--db", a->db, "Database file");
     cmd->add_option("--format", a->format, "table, csv or json");
+    // CLI::Range lets NaN through (every comparison with it is false).
     cmd->add_option("--timeout", a->limits.timeout_s,
                     "Stop the statement after this many seconds (default 60)")
-        ->check(CLI::Range(0.001, 1e6));
+        ->check(CLI::Validator(
+            [](std::string& text) {
+              double s = 0;
+              if (!CLI::detail::lexical_cast(text, s) || !(s >= 0.001 && s <= 1e6)) {
+                return std::string("--timeout must be a number of seconds from 0.001 to 1e6");
+              }
+              return std::string();
+            },
+            "SECONDS in [0.001, 1e6]"));
     cmd->add_option("--max-rows", a->limits.max_rows,
                     "Refuse a result of more rows (default 1000000)")
         ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));

@@ -2,10 +2,10 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <thread>
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
 #include "engine/common/host.h"
+#include "engine/common/output_file.h"
 #include "engine/opt/optimizer.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
@@ -80,6 +81,7 @@ int RunOptimize(const OptimizeArgs& args) {
   nlohmann::json keys = ParseSetArguments(args.sets);
   for (const std::string& d : args.designs) ApplyDesignArgument(d, &keys);
   RunSpec spec = ResolveRunSpec(keys);
+  if (!args.csv.empty()) CheckOutputPath(args.csv, "--csv file");  // before the search, not after
   spec.solver.print_ceres_report = args.ceres_report;
   const std::string key = RunKey(spec);
   std::optional<store::Store> db;
@@ -104,9 +106,9 @@ int RunOptimize(const OptimizeArgs& args) {
   });
   if (db) db->WriteResult(key, r, EngineVersion(), GitCommit(), "");
   if (!args.csv.empty() && !r.samples.empty()) {
-    std::ofstream os(args.csv);
-    if (!os) throw UsageError("cannot write --csv file '" + args.csv + "'");
+    std::ostringstream os;
     WriteTimeSeriesCsv(os, r.samples);
+    WriteFileAtomically(args.csv, os.str(), "--csv file");
   }
   nlohmann::json grad;
   if (args.check_gradient && !r.free_points.empty()) {

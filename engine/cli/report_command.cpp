@@ -8,11 +8,13 @@
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
+#include "engine/common/output_file.h"
 #include "engine/report/embedded.h"
 #include "engine/report/html_page.h"
 #include "engine/report/report.h"
 #include "engine/report/validation_report.h"
 #include "engine/store/store.h"
+#include "engine/sweep/strict_json.h"
 
 
 namespace jumpsweep::cli {
@@ -33,6 +35,29 @@ bool Contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// Every value under a table must be a number (the paper's) or an object of
+// them; only "source" is text. A string where a number belongs would show
+// as a missing paper value, silently.
+void CheckPaperValueTypes(const nlohmann::json& j, const std::string& path,
+                          const std::string& where) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string at = where.empty() ? k : where + "." + k;
+    if (where.empty() && k == "source") {
+      if (!v.is_string()) throw UsageError("paper values '" + path + "': source must be a string");
+      continue;
+    }
+    if (v.is_object()) {
+      CheckPaperValueTypes(v, path, at);
+    } else if (where.empty()) {
+      throw UsageError("paper values '" + path + "': " + EchoKey(at) +
+                       " must be an object of the table's values");
+    } else if (!v.is_number()) {
+      throw UsageError("paper values '" + path + "': " + EchoKey(at) +
+                       " must be a number (the paper's value)");
+    }
+  }
+}
+
 nlohmann::json ReadPaperValues(const std::string& path) {
   if (path.empty()) {
     nlohmann::json j = nlohmann::json::parse(report::BuiltInPaperValues());
@@ -43,10 +68,21 @@ nlohmann::json ReadPaperValues(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw UsageError("cannot read paper values '" + path + "' (not a regular file)");
   }
-  std::ifstream in(path);
+  if (std::filesystem::file_size(path, ec) > (uintmax_t{16} << 20)) {
+    throw UsageError("paper values '" + path + "' is larger than 16 MiB");
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("cannot read paper values '" + path + "'");
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The sweep files' strict reader: duplicate keys, NaN and deep nesting refused.
+  std::vector<SpecIssue> issues;
+  const std::optional<nlohmann::ordered_json> parsed = ParseStrictJson(text, path, &issues);
+  if (!issues.empty()) {
+    throw UsageError("paper values " + issues.front().key + ": " + issues.front().message);
+  }
+  nlohmann::json j(*parsed);
   if (!j.is_object()) throw UsageError("paper values '" + path + "' is not a JSON object");
+  CheckPaperValueTypes(j, path, "");
   return j;
 }
 
@@ -70,11 +106,9 @@ int RunValidationReport(const ReportArgs& a) {
       std::cout << (i ? "\n" : "") << text;
       continue;
     }
-    std::filesystem::create_directories(a.out_dir);
+    CreateOutputDirectory(a.out_dir, "the report");
     const std::filesystem::path file = std::filesystem::path(a.out_dir) / (chosen[i] + "." + a.format);
-    std::ofstream out(file);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+    WriteFileAtomically(file.string(), text, "report file");
     std::cout << "wrote " << file.string() << "\n";
   }
   return kExitOk;
@@ -98,7 +132,17 @@ int RunHtmlReport(const ReportArgs& a) {
   return kExitOk;
 }
 
+// --out must name a folder (or nothing yet): a file there is bad input,
+// found before the database is read.
+void CheckOutDir(const std::string& dir) {
+  std::error_code ec;
+  if (!dir.empty() && std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw UsageError("--out '" + dir + "' is not a directory");
+  }
+}
+
 int RunReport(const ReportArgs& a) {
+  CheckOutDir(a.out_dir);
   if (a.table == "validation" || Contains(report::ValidationTableNames(), a.table)) {
     return RunValidationReport(a);
   }
@@ -125,12 +169,12 @@ int RunReport(const ReportArgs& a) {
     }
     return kExitOk;
   }
-  std::filesystem::create_directories(a.out_dir);
+  CreateOutputDirectory(a.out_dir, "the report");
   for (const auto& t : chosen) {
     const std::filesystem::path file = std::filesystem::path(a.out_dir) / (t + "." + a.format);
-    std::ofstream out(file);
-    out << report::RenderReport(store, t, a.format, paper, a.sweeps_dir, EngineVersion());
-    if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+    WriteFileAtomically(file.string(),
+                        report::RenderReport(store, t, a.format, paper, a.sweeps_dir, EngineVersion()),
+                        "report file");
     std::cout << "wrote " << file.string() << "\n";
   }
   return kExitOk;

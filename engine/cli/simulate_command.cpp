@@ -1,11 +1,12 @@
 // jumpsweep simulate: one motion, no optimization.
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
+#include "engine/common/output_file.h"
 #include "engine/search/initial_guess.h"
 #include "engine/result/run_result.h"
 #include "engine/spec/motion_judge.h"
@@ -68,6 +69,7 @@ int RunSimulate(const SimulateArgs& args) {
     }
   }
   const RunSpec spec = ResolveRunSpec(keys);
+  if (!args.csv.empty()) CheckOutputPath(args.csv, "--csv file");
   const std::vector<double> free =
       spec.free_points ? *spec.free_points
                        : MakeInitialGuess(InitialGuessByName(init), spec.sim.layout,
@@ -77,9 +79,9 @@ int RunSimulate(const SimulateArgs& args) {
   const MotionVerdict verdict = MotionJudge(spec).Judge(free);
   const MotionSummary& s = verdict.nominal.steps.front();
   if (!args.csv.empty()) {
-    std::ofstream os(args.csv);
-    if (!os) throw UsageError("cannot write --csv file '" + args.csv + "'");
+    std::ostringstream os;
     WriteTimeSeriesCsv(os, TimeSeriesRows(tr));
+    WriteFileAtomically(args.csv, os.str(), "--csv file");
   }
   if (args.json) {
     std::cout << SummaryJson(s, verdict, init).dump(2) << "\n";

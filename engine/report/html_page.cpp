@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/common/output_file.h"
 #include "engine/report/html_heat_map.h"
 #include "engine/report/html_run_page.h"
 #include "engine/report/html_text.h"
@@ -85,10 +85,10 @@ std::string ProvenanceSection(store::Store& store, const std::string& engine_ver
   return out.str() + "</tbody>\n</table>\n";
 }
 
+// Through a temporary file and a rename: a failed write (a full disk)
+// leaves the previous page whole and throws OutputError naming the file.
 void WriteFile(const std::filesystem::path& path, const std::string& text, size_t* bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  WriteFileAtomically(path.string(), text, "report file");
   *bytes += text.size();
 }
 
@@ -144,7 +144,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   const store::Table all = store.Select("SELECT key FROM runs ORDER BY key");
   for (const auto& row : all.rows) Key12(store::ValueToString(row[0]));
   const std::filesystem::path dir(out_dir);
-  std::filesystem::create_directories(dir / "runs");
+  CreateOutputDirectory((dir / "runs").string(), "the report");
   HtmlReportStats stats;
   body << "<h2 id=\"runs\">All runs</h2>\n<table>\n<caption>Every run in the database</caption>\n"
           "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"

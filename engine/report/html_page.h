@@ -26,7 +26,8 @@ struct HtmlReportStats {
 
 // Writes index.html and runs/*.html into `out_dir` (created). The arguments
 // are RenderReport's (report.h). Throws as RenderReport does, and
-// std::runtime_error when a file cannot be written.
+// OutputError / OutputPathError (engine/common/output_file.h) when a file
+// cannot be written; each file is written whole or not at all.
 HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
                                 const nlohmann::json& paper_values, const std::string& sweeps_dir,
                                 const std::string& engine_version);

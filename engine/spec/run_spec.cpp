@@ -135,6 +135,10 @@ void ApplyDesignArgument(const std::string& arg, json* keys) {
     throw SpecError("--design " + arg, "expected KEY=LO:HI, e.g. spring.stiffness=1000:30000");
   }
   const std::string key = arg.substr(0, eq);
+  // As in sweep files, a key given twice is a mistake, not "the last wins".
+  if (keys->contains("design") && (*keys)["design"].is_object() && (*keys)["design"].contains(key)) {
+    throw SpecError("design." + key, "--design given more than once for this key");
+  }
   json bounds = json::array();
   for (const std::string& text : {arg.substr(eq + 1, colon - eq - 1), arg.substr(colon + 1)}) {
     json x = json::parse(text, nullptr, /*allow_exceptions=*/false);

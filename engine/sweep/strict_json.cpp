@@ -101,6 +101,11 @@ std::optional<OJson> ParseStrictJson(const std::string& text, const std::string&
     if (msg.rfind("[json.exception", 0) == 0 && start != std::string::npos) {
       msg = msg.substr(start + 2);
     }
+    // nlohmann quotes what it read: a number of 10 million digits, whole.
+    constexpr size_t kMaxMessage = 200;
+    if (msg.size() > kMaxMessage) {
+      msg = msg.substr(0, kMaxMessage) + "... (" + std::to_string(msg.size()) + " characters)";
+    }
     issues->push_back({where, msg});
     return std::nullopt;
   }

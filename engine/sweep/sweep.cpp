@@ -39,8 +39,11 @@ std::string ClosestTopKey(const std::string& key) {
   });
 }
 
+// A sweep name: a few words, at most kMaxNameLength characters.
+constexpr size_t kMaxNameLength = 128;
+
 bool IsValidName(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+  return !s.empty() && s.size() <= kMaxNameLength && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
   });
 }
@@ -423,7 +426,12 @@ void LoadFile(const std::string& path, const std::string& origin, Context* ctx, 
     ctx->Add(path, "missing required key 'name'");
   } else if (!doc["name"].is_string() || !IsValidName(doc["name"].get<std::string>())) {
     ctx->Add(JoinLocation(path, "name"),
-             "must be a string of letters, digits, '_', '.' or '-', got " + Describe(doc["name"]));
+             "must be a string of letters, digits, '_', '.' or '-' (at most " +
+                 std::to_string(kMaxNameLength) + "), got " + Describe(doc["name"]) +
+                 (doc["name"].is_string() && doc["name"].get_ref<const std::string&>().size() > kMaxNameLength
+                      ? " (" + std::to_string(doc["name"].get_ref<const std::string&>().size()) +
+                            " characters)"
+                      : ""));
   } else {
     *name = doc["name"].get<std::string>();
   }
