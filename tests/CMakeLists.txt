@@ -82,6 +82,9 @@ add_test(NAME moved_binary_test
 add_test(NAME hostile_input_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(hostile_input_test PROPERTIES TIMEOUT 600)
+add_test(NAME database_input_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/database_input_test.sh $<TARGET_FILE:jumpsweep>)
+set_tests_properties(database_input_test PROPERTIES TIMEOUT 600)
 add_test(NAME kill_soak_test
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill_soak.sh $<TARGET_FILE:jumpsweep> --runs 30 --kills 5 --cross-seed)
 set_tests_properties(kill_soak_test PROPERTIES TIMEOUT 300)
