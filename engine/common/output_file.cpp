@@ -45,7 +45,9 @@ void WriteFileAtomically(const std::string& path, const std::string& text, const
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) {
     const int err = errno;
-    throw OutputError("cannot write " + what + " '" + path + "': " + Reason(err));
+    const std::string msg = "cannot write " + what + " '" + path + "': " + Reason(err);
+    if (err == ENOENT || err == ENOTDIR) throw OutputPathError(msg);  // no such folder: the path given
+    throw OutputError(msg);  // no permission, read-only, no space: the storage
   }
   size_t done = 0;
   while (done < text.size()) {

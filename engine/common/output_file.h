@@ -29,7 +29,8 @@ class OutputError : public std::runtime_error {
 void CheckOutputPath(const std::string& path, const std::string& what);
 
 // Writes `text` to `path` (CheckOutputPath first) through a temporary file
-// in the same folder and rename(2). Throws OutputError naming `path`.
+// in the same folder and rename(2). Throws OutputError naming `path`
+// (OutputPathError when its folder does not exist).
 void WriteFileAtomically(const std::string& path, const std::string& text,
                          const std::string& what = "file");
 

@@ -12,6 +12,10 @@ namespace {
 // As for sweep files (engine/sweep/sweep.cpp): no stored value comes near.
 constexpr size_t kMaxStoredJsonBytes = size_t{16} << 20;
 
+// The model versions a stored key may be hashed with (run_spec.h's
+// kModelVersion is 3 as this is written).
+constexpr int kMaxModelVersion = 99;
+
 // nullopt (with the reason) unless `text` is strict JSON within the limits.
 std::optional<nlohmann::json> TryParse(const std::string& text, std::string* reason) {
   if (text.empty()) return nlohmann::json();
@@ -47,8 +51,11 @@ const std::string& CheckedRunKey(const std::string& key) {
 }
 
 bool KeyMatchesSpec(const std::string& key, const std::string& spec_json) {
-  const int latest = std::stoi(kModelVersion);
-  for (int v = latest; v >= 1; --v) {
+  if (RunKeyOfText(spec_json, kModelVersion) == key) return true;
+  // A database keeps the runs of earlier models, and a shard may come from
+  // a newer binary of the same schema: any model version 1..kMaxModelVersion.
+  // The key still has to be the hash of the row's own spec.
+  for (int v = 1; v <= kMaxModelVersion; ++v) {
     if (RunKeyOfText(spec_json, std::to_string(v)) == key) return true;
   }
   return false;

@@ -19,9 +19,10 @@ bool IsRunKey(const std::string& key);
 // damaged or crafted: exit 4) naming the key as messages echo it.
 const std::string& CheckedRunKey(const std::string& key);
 
-// The key a runs row must have: SHA-256 of its spec_json text and a model
-// version (engine/spec/run_spec.h), for this binary's model version or any
-// earlier one (a database keeps the runs of older models).
+// True when `key` is the SHA-256 of the row's spec_json text and a model
+// version (engine/spec/run_key_hash.h): this binary's, an earlier one (a
+// database keeps the runs of older models) or a later one (a shard from a
+// newer binary of the same schema), up to model version 99.
 bool KeyMatchesSpec(const std::string& key, const std::string& spec_json);
 
 // JSON stored in a database (spec_json, free_points_json, ...), read with

@@ -97,6 +97,11 @@ POST='[ ! -e merged_up2.db ]'
 dcase keys "merge: an upper-case copy of a real key" 2 "lowercase hex" merge merged_up2.db upper.db
 POST='[ "$(sqlite3 merged_good.db "select count(*) from runs")" = 2 ]'
 dcase keys "merge: a good shard (still merges)" 0 "merged 1 database" merge merged_good.db good.db
+sqlite3 good.db "select writefile('spec1.txt', spec_json) from runs where key = '$key'" >/dev/null
+later_key=$({ cat spec1.txt; printf '\nmodel 4'; } | sha256sum | cut -c1-64)
+craft later.db "INSERT INTO runs (key, spec_json, status) SELECT '$later_key', spec_json, 'pending' FROM runs WHERE key = '$key'"
+POST='[ "$(sqlite3 merged_later.db "select count(*) from runs")" = 3 ]'
+dcase keys "merge: a run keyed by a later model version" 0 "merged 1 database" merge merged_later.db later.db
 mkdir -p html_abs
 POST='[ -z "$(ls -A "$pwn")" ] && [ ! -e html_abs/index.html ]'
 dcase keys "report html: a key that is an absolute path" 4 "malformed run key '/tmp/" report --format html --out html_abs --db abs.db
@@ -147,6 +152,7 @@ dcase output "simulate --csv /dev/full (a device)" 2 "--csv file '/dev/full'.*no
 mkfifo out.fifo
 LIMIT_S=15 dcase output "simulate --csv FIFO" 2 "out.fifo'.*not a regular file" simulate --csv out.fifo
 LIMIT_S=15 dcase output "optimize --csv FIFO (refused before the search)" 2 "out.fifo'.*not a regular file" optimize $TINY --csv out.fifo
+dcase output "simulate --csv into a missing folder (refused before too)" 2 "--csv file 'nodir/x.csv'" simulate --csv nodir/x.csv
 printf 'x' >a_file
 dcase output "report --out naming a file" 2 "--out 'a_file' is not a directory" report table3 --out a_file --db good.db
 dcase output "report html --out naming a file" 2 "--out 'a_file' is not a directory" report --format html --out a_file --db good.db

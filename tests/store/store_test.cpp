@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "engine/sim/timeseries.h"
+#include "engine/spec/run_key_hash.h"
 #include "engine/spec/run_spec.h"
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
@@ -758,6 +759,8 @@ TEST_CASE("stored input: run keys, their spec's hash, strict stored JSON") {
   CHECK(KeyMatchesSpec(key, spec));
   CHECK_FALSE(KeyMatchesSpec(key, spec + " "));
   CHECK_FALSE(KeyMatchesSpec(Run(2000).first, spec));
+  CHECK(KeyMatchesSpec(RunKeyOfText(spec, "1"), spec));  // an earlier model's run
+  CHECK(KeyMatchesSpec(RunKeyOfText(spec, "4"), spec));  // a newer binary's shard
   for (const std::string& bad : {std::string(), key.substr(1), key + "0", std::string(64, 'A'),
                                 "../../../../" + key.substr(12), "/tmp/x/PWN.." + key.substr(12)}) {
     CHECK_FALSE(IsRunKey(bad));
