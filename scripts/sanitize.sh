@@ -4,7 +4,8 @@
 # runs the tests that exercise the database's failure paths: a commit that
 # fails mid-sweep (scheduler_test, disk_full_test), the store, the database
 # commands on hostile files and read-only storage, and dead lease holders;
-# the sweep loader and the hostile-input corpus; cross-seeding, co-design
+# the sweep loader, the hostile-input corpus and the crafted databases and
+# unwritable outputs of database_input_test; cross-seeding, co-design
 # and the robust objective (cross_seed_test, robust_test).
 # Any sanitizer report fails the script.
 # A full build takes ~2x a Release build (about 12 minutes on 2 cores).
@@ -27,7 +28,7 @@ for t in scheduler_test store_test sweep_test cross_seed_test robust_test; do
 done
 for t in tests/store/store_cli_test.sh tests/store/readonly_storage_test.sh \
          tests/integration/dead_worker_test.sh tests/integration/disk_full_test.sh \
-         tests/cli/hostile_input_test.sh; do
+         tests/cli/hostile_input_test.sh tests/cli/database_input_test.sh; do
   echo "== $t"
   rc=0
   bash "$t" "$BUILD_DIR/jumpsweep" || rc=$?

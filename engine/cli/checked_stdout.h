@@ -3,6 +3,8 @@
 // is gone by the time the command ends; this buffer writes fd 1 itself and
 // keeps the first failure, so `jumpsweep` can exit 4 saying why. Like C's
 // stdout it is line-buffered on a terminal and fully buffered otherwise.
+// Not thread-safe (std::cout on C's stdout was): only the CLI's main thread
+// writes standard output; progress and engine messages go to std::cerr.
 #pragma once
 
 #include <streambuf>
