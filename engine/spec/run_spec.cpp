@@ -1,4 +1,5 @@
 #include "engine/spec/run_spec.h"
+#include "engine/spec/run_key_hash.h"
 #include "engine/spec/robust.h"
 
 #include <openssl/evp.h>
@@ -113,7 +114,11 @@ json CanonicalJson(const RunSpec& s) {
 }
 
 std::string RunKey(const RunSpec& spec) {
-  const std::string text = CanonicalJson(spec).dump() + "\nmodel " + kModelVersion;
+  return RunKeyOfText(CanonicalJson(spec).dump(), kModelVersion);
+}
+
+std::string RunKeyOfText(const std::string& canonical_json, const std::string& model_version) {
+  const std::string text = canonical_json + "\nmodel " + model_version;
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(text.data(), text.size(), digest, &len, EVP_sha256(), nullptr);
@@ -130,6 +135,10 @@ void ApplyDesignArgument(const std::string& arg, json* keys) {
     throw SpecError("--design " + arg, "expected KEY=LO:HI, e.g. spring.stiffness=1000:30000");
   }
   const std::string key = arg.substr(0, eq);
+  // As in sweep files, a key given twice is a mistake, not "the last wins".
+  if (keys->contains("design") && (*keys)["design"].is_object() && (*keys)["design"].contains(key)) {
+    throw SpecError("design." + key, "--design given more than once for this key");
+  }
   json bounds = json::array();
   for (const std::string& text : {arg.substr(eq + 1, colon - eq - 1), arg.substr(colon + 1)}) {
     json x = json::parse(text, nullptr, /*allow_exceptions=*/false);
