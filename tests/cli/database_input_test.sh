@@ -98,7 +98,9 @@ dcase keys "merge: an upper-case copy of a real key" 2 "lowercase hex" merge mer
 POST='[ "$(sqlite3 merged_good.db "select count(*) from runs")" = 2 ]'
 dcase keys "merge: a good shard (still merges)" 0 "merged 1 database" merge merged_good.db good.db
 sqlite3 good.db "select writefile('spec1.txt', spec_json) from runs where key = '$key'" >/dev/null
-later_key=$({ cat spec1.txt; printf '\nmodel 4'; } | sha256sum | cut -c1-64)
+# One model version later than the binary's own (a shard from a newer build).
+model_now=$("$JS" --version | sed -n 's/.*(model \([0-9]*\),.*/\1/p')
+later_key=$({ cat spec1.txt; printf '\nmodel %d' $((model_now + 1)); } | sha256sum | cut -c1-64)
 craft later.db "INSERT INTO runs (key, spec_json, status) SELECT '$later_key', spec_json, 'pending' FROM runs WHERE key = '$key'"
 POST='[ "$(sqlite3 merged_later.db "select count(*) from runs")" = 3 ]'
 dcase keys "merge: a run keyed by a later model version" 0 "merged 1 database" merge merged_later.db later.db
