@@ -1,9 +1,9 @@
 // The robust objective (README "Robust objective"): a run judged by its
 // worst case over the nominal model and named scenarios.
 //   - the key: scenario names are checked, "all" expands per robot, sorted;
-//   - the judge agrees with an independent worst case computed by
-//     `validate`'s re-simulations (engine/validate/resimulate.h), for the
-//     final judge (ReplayCandidate) and the search's ranking (ScoreMotion);
+//   - the judge agrees with an independent worst case (each scenario's model
+//     judged on its own, on the final ladder), for the final judge
+//     (ReplayCandidate) and the search's ranking (ScoreMotion);
 //   - after cross-seeding, a robust run's value is at least the worst case
 //     of the nominal optimum of the same cell (the issue's "never worse in
 //     its worst case than the nominal optimum"), on a real SQLite file.
@@ -18,7 +18,6 @@
 #include "engine/search/initial_guess.h"
 #include "engine/search/motion_score.h"
 #include "engine/spec/robust.h"
-#include "engine/validate/resimulate.h"
 #include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
 
@@ -31,7 +30,8 @@ using jumpsweep::testing::TestCrossSeedOptions;
 namespace {
 
 // The worst case of `free` over the nominal model of `plain` and the named
-// scenarios, from validate's re-simulations: (value, feasible in each).
+// scenarios, each model judged on its own by the final judge (the run's
+// MotionJudge combines them through RobustSpecs): (value, feasible in each).
 std::pair<double, bool> IndependentWorstCase(const RunSpec& plain, const std::vector<double>& free,
                                              const std::vector<std::string>& names) {
   // Each model judged on its own, on the final judge's ladder h .. h/64 (a
