@@ -45,7 +45,7 @@ void PrintLadder(std::ostream& os, const LadderJudgement& l) {
     os << "  " << std::setw(4) << StepName(l.divisors[i]) << " (" << std::setprecision(6) << l.dt_s[i]
        << std::setprecision(4) << " s): J " << m.performance << " m, torques " << std::setprecision(1)
        << m.peak_torque_Nm[0] << "/" << m.peak_torque_Nm[1] << "/" << m.peak_torque_Nm[2]
-       << " N m, fastest touchdown " << std::setprecision(3) << m.max_touchdown_speed_mps << " m/s, "
+       << " N m, fastest touchdown " << std::setprecision(3) << m.max_touchdown_speed_mps * 1000 << " mm/s, "
        << (m.feasibility.feasible ? "feasible" : "infeasible") << std::setprecision(4) << "\n";
   }
   os << "  drift of J_perf: " << l.drift * 100 << " % (at " << StepName(l.drift_divisor) << ")\n";

@@ -30,7 +30,10 @@ struct SearchSettings {
   // them than a fine one (MODEL.md §8): an approach speed (a toe's return
   // from a 1 um lift reads 6e-5 m/s at h/8 and 1.7e-4 m/s at h/64), and the
   // spread of J over the ladder (the search sees h..h/8, the final judge
-  // h..h/64). The search judges them against (1 - margin) x the limit.
+  // h..h/64). The search judges them against (1 - margin) x the limit, and
+  // near misses within touchdown_zone_m / (1 - touchdown_margin) of the
+  // ground: a heel swinging past at its closest sampled gap reads 0.13 mm at
+  // h, 0.1005 mm at h/8 and 0.093 mm at h/4.
   double touchdown_margin = 0.75;
   double drift_margin = 0.5;
 };

@@ -12,8 +12,8 @@ FeasibilityLimits Tightened(FeasibilityLimits l, const JudgeMargins& m) {
   l.velocity_radps *= f;
   l.trunk_angle_deg *= f;
   l.penetration_m *= f;
-  l.touchdown_zone_m /= f;
   l.touchdown_speed_mps *= 1.0 - m.touchdown;
+  l.touchdown_zone_m /= f * (1.0 - m.touchdown);
   l.step_drift *= 1.0 - m.drift;
   return l;
 }

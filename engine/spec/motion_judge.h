@@ -38,7 +38,8 @@ struct MotionVerdict {
 // A search's means (MODEL.md §8): the fractions by which it tightens the
 // limits. `limits`: the torque, velocity, trunk-angle and penetration
 // limits x (1 - limits), the touchdown zone / (1 - limits); `touchdown`:
-// the approach-speed limit x (1 - touchdown); `drift`: the step drift
+// the approach-speed limit x (1 - touchdown) and the touchdown zone
+// / (1 - touchdown) besides; `drift`: the step drift
 // limit x (1 - drift). The final judge has none.
 struct JudgeMargins {
   double limits = 0;

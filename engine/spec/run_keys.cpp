@@ -255,7 +255,8 @@ std::vector<RunKeyDef> MakeTable() {
                      [](auto& s) -> auto& { return s.search.margin; }));
   t.push_back(Number("search.touchdown_margin", "", {0.0, 0.99},
                      "the global search judges approach speeds against (1 - this) x "
-                     "limits.touchdown_speed",
+                     "limits.touchdown_speed, and near misses within limits.touchdown_zone_m / "
+                     "(1 - this) of the ground",
                      [](auto& s) -> auto& { return s.search.touchdown_margin; }));
   t.push_back(Number("search.drift_margin", "", {0.0, 0.99},
                      "the search judges the spread of J over its ladder against (1 - this) x "

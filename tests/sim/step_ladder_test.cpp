@@ -78,3 +78,36 @@ TEST_CASE("the drift is the spread of J over the ladder, not its distance from J
   CHECK_FALSE(t.feasible);
   CHECK(t.violation > 0);
 }
+
+TEST_CASE("the search's deeper touchdown zone sees a near miss that only h/2 and h/4 sample") {
+  // A global winner of the default biarticular cell (0.270 m): its heel
+  // swings past the ground at 12 mm/s, sampled 0.133 mm above it at h and
+  // 0.1005 mm at h/8, but 0.099 mm at h/2 and 0.093 mm at h/4, inside the
+  // 0.1 mm zone. Judged at the search's steps {h, h/8} with the limits
+  // themselves it passes, and the final judge rejects it; with the search's
+  // margins (the zone / (1 - search.touchdown_margin) = 0.4 mm) the search
+  // sees the near miss at its own steps.
+  const RunSpec spec = ResolveRunSpec(nlohmann::json::object());
+  const std::vector<double> x{2.8426946494201872, 1.9629707853084277,  1.1155148640702035,
+                              -1.0795335609055707, 0.7435250565811169, -2.2573880241187756,
+                              -2.648454035422391,  0.0,                -5.010625858305891e-08,
+                              0.0,                 0.3420484240339187, 1.4717695946713223,
+                              -0.3767220707287188, -2.8125567455775315, 1.972595627360181};
+  const std::vector<int> search_steps{1, 8};
+  const MotionVerdict plain = MotionJudge(spec, search_steps).Judge(x);
+  CHECK(plain.feasible);
+  const MotionVerdict final_judge = MotionJudge(spec, FinalLadder()).Judge(x);
+  CHECK_FALSE(final_judge.feasible);
+  bool near_miss = false;
+  for (const std::string& v : final_judge.violations) {
+    near_miss = near_miss || (v.rfind("at h/4: heel passes within 0.1 mm", 0) == 0);
+  }
+  CHECK(near_miss);
+  const MotionVerdict searched = MotionJudge(spec, search_steps, INFINITY, SearchMargins(spec)).Judge(x);
+  CHECK_FALSE(searched.feasible);
+  bool seen = false;
+  for (const std::string& v : searched.violations) {
+    seen = seen || (v.find("heel passes within 0.4") != std::string::npos);
+  }
+  CHECK(seen);
+}
