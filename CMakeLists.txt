@@ -86,7 +86,7 @@ include(engine/validate/targets.cmake)
 add_library(js_sched engine/sched/scheduler.cpp)
 target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
 
-add_library(js_crossseed engine/crossseed/cross_seed.cpp)
+add_library(js_crossseed engine/crossseed/cross_seed.cpp engine/crossseed/stored_starts.cpp)
 target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 
 include(engine/report/embedded.cmake)  # JS_REPORT_EMBEDDED_CPP: paper values, tables' sweeps

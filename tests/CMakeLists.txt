@@ -30,6 +30,8 @@ jumpsweep_test(step_ladder_test sim/step_ladder_test.cpp js_search)
 jumpsweep_test(spec_test spec/run_spec_test.cpp js_spec)
 jumpsweep_test(design_test spec/design_test.cpp js_spec)
 
+add_test(NAME reuse_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reuse_cli_test.sh $<TARGET_FILE:jumpsweep>)
 add_test(NAME simulate_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.sh $<TARGET_FILE:jumpsweep>)
 add_test(NAME git_commit_test
@@ -68,6 +70,7 @@ add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sl
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 jumpsweep_test(search_test search/search_test.cpp js_search)
 jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sched)
+jumpsweep_test(stored_starts_test crossseed/stored_starts_test.cpp js_crossseed js_sched)
 jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_validate)
 
 # Search quality per unit of time (run by hand; see its header).

@@ -14,6 +14,7 @@
 #include "engine/cli/motion_print.h"
 #include "engine/common/host.h"
 #include "engine/common/output_file.h"
+#include "engine/crossseed/stored_starts.h"
 #include "engine/opt/optimizer.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
@@ -30,6 +31,7 @@ struct OptimizeArgs {
   bool check_gradient = false;
   bool ceres_report = false;
   std::string db;  // also store the run (as a run in no sweep)
+  bool no_reuse = false;  // do not start from the database's stored motions
 };
 
 void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& args) {
@@ -85,8 +87,16 @@ int RunOptimize(const OptimizeArgs& args) {
   spec.solver.print_ceres_report = args.ceres_report;
   const std::string key = RunKey(spec);
   std::optional<store::Store> db;
+  std::vector<StoredStart> stored;
   if (!args.db.empty()) {
     db = store::Store::Open(args.db);
+    if (!args.no_reuse) {  // the database as it is now, before this run is added
+      stored = crossseed::StoredStartsFor(db->OkWinners(), CanonicalJson(spec), key);
+      if (!stored.empty()) {
+        std::cerr << "note: starting also from " << stored.size() << " stored motion(s) of compatible runs in "
+                  << args.db << "\n";
+      }
+    }
     db->AddRuns({{key, CanonicalJson(spec).dump()}});
     if (!db->ClaimRun({key}, /*retry_failed=*/true, HostName(), getpid(), 3600)) {
       const std::optional<RunStatus> st = db->Status(key);
@@ -103,7 +113,7 @@ int RunOptimize(const OptimizeArgs& args) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(jobs, 1));
   const RunResult r = Optimize(spec, [](int n, const std::function<void(int)>& fn) {
     tbb::parallel_for(0, n, [&](int i) { fn(i); });
-  });
+  }, stored);
   if (db) db->WriteResult(key, r, EngineVersion(), GitCommit(), "");
   if (!args.csv.empty() && !r.samples.empty()) {
     std::ostringstream os;
@@ -143,7 +153,11 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run) {
   cmd->add_flag("--json", args->json, "Print the result as one JSON document");
   cmd->add_option("--jobs", args->jobs, "Threads, 1..1024 (default: all cores)")
       ->check(CLI::Range(0, 1024));
-  cmd->add_option("--db", args->db, "Also store the run in this database (a run in no sweep)");
+  cmd->add_option("--db", args->db,
+                  "Also store the run in this database (a run in no sweep), and start also from "
+                  "the winners of its compatible runs there");
+  cmd->add_flag("--no-reuse", args->no_reuse,
+                "With --db: do not start from the database's stored motions");
   cmd->add_flag("--ceres-report", args->ceres_report,
                  "Print Ceres' full report for every LM start and continuation stage (stderr)");
   cmd->add_flag("--check-gradient", args->check_gradient,

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "engine/cli/progress.h"
 #include "engine/common/host.h"
 #include "engine/crossseed/cross_seed.h"
+#include "engine/crossseed/stored_starts.h"
 #include "engine/sched/scheduler.h"
 
 namespace jumpsweep::cli {
@@ -26,7 +28,7 @@ extern "C" void OnSignal(int) { g_stop.store(true); }
 struct RunArgs {
   std::string sweep, db, shard;
   int jobs = 0;
-  bool dry_run = false, retry_failed = false, allow_large = false, no_cross_seed = false;
+  bool dry_run = false, retry_failed = false, allow_large = false, no_cross_seed = false, no_reuse = false;
   int cross_seed_passes = 8;
 };
 
@@ -112,6 +114,23 @@ int RunRun(const RunArgs& args) {
   opt.shard = shard_label;
   opt.engine_version = EngineVersion();
   opt.git_commit = GitCommit();
+  if (!args.no_reuse) {
+    // The database's stored motions as they were when the sweep started,
+    // never the sweep's own runs (cross-seeding replays those).
+    const std::vector<store::StoredWinner> winners = db.OkWinners();
+    std::set<std::string> own;
+    for (const auto& r : sweep.runs) own.insert(r.key);
+    size_t offered = 0;
+    for (const auto& r : sweep.runs) {
+      std::vector<StoredStart> s = crossseed::StoredStartsFor(winners, r.canonical, r.key, own);
+      offered += !s.empty();
+      if (!s.empty()) opt.stored[r.key] = std::move(s);
+    }
+    if (offered > 0) {
+      std::cerr << "sweep " << sweep.name << ": " << offered << " run(s) start also from stored motions of "
+                << "compatible runs outside the sweep\n";
+    }
+  }
   ProgressDisplay display(&std::cerr, isatty(STDERR_FILENO));
   opt.on_progress = [&display](const sched::SchedulerProgress& p) { display.Update(p); };
   std::cerr << "sweep " << sweep.name << ": " << sweep.runs.size() << " unique runs, database "
@@ -202,6 +221,8 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   cmd->add_flag("--dry-run", a->dry_run, "List what would run and what is cached; write nothing");
   cmd->add_flag("--retry-failed", a->retry_failed, "Rerun failed runs");
   cmd->add_flag("--allow-large", a->allow_large, "Allow sweeps beyond the run limit");
+  cmd->add_flag("--no-reuse", a->no_reuse,
+                "Do not start runs from the winners of compatible runs already in the database");
   cmd->add_flag("--no-cross-seed", a->no_cross_seed,
                 "Skip cross-seeding (replaying every run's winner on the others of its group)");
   cmd->add_option("--cross-seed-passes", a->cross_seed_passes, "Most cross-seeding passes (default 8)")

@@ -384,7 +384,8 @@ void FillWinner(const RunSpec& spec, RunResult* r) {
   r->samples = TimeSeriesRows(SimulateMotion(winner, best.free_points));
 }
 
-RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
+RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
+                   const std::vector<StoredStart>& stored) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto run = [&](int n, const std::function<void(int)>& fn) {
     if (for_each_start) {
@@ -459,6 +460,45 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start) {
   }
   starts.resize(first_local + jobs.size());
   run(static_cast<int>(jobs.size()), [&](int j) { starts[first_local + j] = jobs[j](first_local + j); });
+  // 3. Stored motions, after the run's own search (whose rows are a function
+  // of its spec alone, whatever the database held): each replayed as it
+  // is and judged by this run's final judge, the best feasible polished.
+  std::vector<StartResult> replays(stored.size());
+  run(static_cast<int>(stored.size()), [&](int i) {
+    const int layout_size = 3 * spec.sim.layout.num_free;
+    StartResult& s = replays[i];
+    if (static_cast<int>(stored[i].free_points.size()) != layout_size) {
+      s.status = RunStatus::kFailed;
+      s.error = "stored motion has " + std::to_string(stored[i].free_points.size()) +
+                " control points, the run's layout " + std::to_string(layout_size);
+    } else {
+      s = ReplayCandidate(spec, stored[i].free_points, 0);
+    }
+  });
+  std::vector<int> feasible_replays;
+  for (size_t i = 0; i < stored.size(); ++i) {
+    StartResult& s = replays[i];
+    s.index = static_cast<int>(starts.size());
+    s.origin = "stored";
+    s.guess = "replay of " + stored[i].run_key.substr(0, 12);
+    s.donor_key = stored[i].run_key;
+    if (s.status == RunStatus::kOk) feasible_replays.push_back(static_cast<int>(i));
+    starts.push_back(s);
+  }
+  // Best first; ties by the order they were offered in: deterministic.
+  std::stable_sort(feasible_replays.begin(), feasible_replays.end(), [&](int a, int b) {
+    return replays[a].performance > replays[b].performance;
+  });
+  if (static_cast<int>(feasible_replays.size()) > kStoredPolish) feasible_replays.resize(kStoredPolish);
+  const int first_polish = static_cast<int>(starts.size());
+  starts.resize(first_polish + feasible_replays.size());
+  run(static_cast<int>(feasible_replays.size()), [&](int j) {
+    const StoredStart& d = stored[feasible_replays[j]];
+    StartResult s = PolishCandidate(spec, d.free_points, first_polish + j, "replay of " + d.run_key.substr(0, 12));
+    s.origin = "stored";
+    s.donor_key = d.run_key;
+    starts[first_polish + j] = std::move(s);
+  });
   RunResult r = CombineStarts(spec, std::move(starts));
   for (const auto& p : global.progress) {
     r.search_progress.push_back({static_cast<double>(p.evaluations), p.wall_time_s, p.performance});

@@ -70,7 +70,21 @@ void FillWinner(const RunSpec& spec, RunResult* r);
 // All starts. `for_each_start(n, fn)` runs fn(0..n-1), e.g. in parallel; by
 // default sequentially. The result does not depend on how they are run.
 using StartRunner = std::function<void(int, const std::function<void(int)>&)>;
-RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start = {});
+
+// A stored motion offered to a run as a start (MODEL.md §8, "Stored
+// motions"): the winner of a compatible run of the database (same group:
+// engine/crossseed/stored_starts.h).
+struct StoredStart {
+  std::string run_key;              // the donor run
+  std::vector<double> free_points;  // its winning control points, rad
+};
+// At most this many best feasible stored replays are LM-polished.
+inline constexpr int kStoredPolish = 2;
+
+// `stored`: replayed as rows of origin "stored" (judged by the run's own
+// final judge), and the kStoredPolish best feasible ones polished.
+RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start = {},
+                   const std::vector<StoredStart>& stored = {});
 
 // Exact (Jet) Jacobian of the residuals against central differences at x.
 struct GradientCheck {

@@ -22,11 +22,11 @@ namespace jumpsweep {
 // winner, with where it came from.
 struct StartResult {
   int index = 0;
-  std::string origin = "local"; // global | local | polish | cross-seed
+  std::string origin = "local"; // global | local | polish | stored | cross-seed
   std::string guess;            // what it started from: linear, hold-extend, sequenced,
                                 // perturbed:<base>, cmaes restart r, polish of start i, ...
   int64_t evaluations = 0;      // double simulations (global) or Ceres iterations + 1 (LM)
-  std::string donor_key;        // cross-seed: the run whose winner was replayed
+  std::string donor_key;        // stored, cross-seed: the run whose winner was replayed
   int pass = 0;                 // cross-seed pass (0: the run's own search)
   double violation = 0;         // graded §7 violation of the final point (0: feasible)
   RunStatus status = RunStatus::kPending;  // kOk | kInfeasible | kFailed once judged

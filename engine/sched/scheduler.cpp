@@ -122,7 +122,9 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
       if (claimed.empty()) exhausted = true;
       for (const auto& key : claimed) {
         in_flight.insert(key);
-        arena->execute([&, key] { tasks->run([spec = *spec_of.at(key), key, state] {
+        const auto it = opt.stored.find(key);
+        std::vector<StoredStart> stored = it == opt.stored.end() ? std::vector<StoredStart>{} : it->second;
+        arena->execute([&, key] { tasks->run([spec = *spec_of.at(key), key, state, stored] {
           store::FinishedRun f;
           f.key = key;
           try {
@@ -132,7 +134,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
                 if (!state->cancel) fn(i);
               });
               if (state->cancel) throw Cancelled();  // some starts skipped: not a result
-            });
+            }, stored);
           } catch (const Cancelled&) {
             return;
           } catch (const std::exception& e) {

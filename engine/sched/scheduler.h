@@ -11,9 +11,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "engine/opt/optimizer.h"
 #include "engine/store/store.h"
 #include "engine/sweep/sweep.h"
 
@@ -38,6 +40,9 @@ struct SchedulerOptions {
   // Called from RunAll's thread after every turn of its loop (about every
   // 50 ms, and whenever runs finish), and once with `final` at the end.
   std::function<void(const SchedulerProgress&)> on_progress;
+  // Stored motions each run also starts from, by run key (none if absent):
+  // engine/crossseed/stored_starts.h.
+  std::map<std::string, std::vector<StoredStart>> stored;
 };
 
 struct SchedulerReport {

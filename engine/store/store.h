@@ -46,6 +46,14 @@ struct Winner {
   std::vector<std::pair<std::string, double>> design;
 };
 
+// An ok run's winner as stored (OkWinners).
+struct StoredWinner {
+  std::string key;
+  std::string spec_json;            // the run's canonical keys
+  double performance = 0;           // its value, m
+  std::vector<double> free_points;  // its winning control points, rad
+};
+
 // One run's outcome of one cross-seeding pass (a cross_seed row).
 struct CrossSeedRecord {
   std::string sweep, run_key;
@@ -196,6 +204,9 @@ class Store {
   // pass, i.e. each run's own search), in sweep order. Pass >= 1 needs every
   // run's cross_seed row of that pass.
   std::vector<Winner> FrozenWinners(const std::string& sweep, int pass) const;
+  // Every ok run's winner with its canonical spec JSON, by key: the stored
+  // motions a new run may start from (engine/crossseed/stored_starts.h).
+  std::vector<StoredWinner> OkWinners() const;
   // Keys of the sweep's runs that have a cross_seed row for `pass`.
   std::vector<std::string> CrossSeedDone(const std::string& sweep, int pass) const;
   // The highest finished pass of the sweep (0: none), and its max gain.

@@ -1,4 +1,5 @@
-// Store: reading the frozen winners and progress of cross-seeding.
+// Store: reading the frozen winners and progress of cross-seeding, and the
+// stored winners a new run may start from.
 #include <nlohmann/json.hpp>
 
 #include "engine/store/process.h"
@@ -72,6 +73,24 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
     w.performance = PerformanceOf(st, 2);
     w.free_points = PointsOf(st.ColumnText(3));
     w.design = DesignOf(st.IsNull(4) ? "" : st.ColumnText(4));
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::vector<StoredWinner> Store::OkWinners() const {
+  Statement st(db_,
+               "SELECT r.key, r.spec_json, s.performance_m, s.free_points_json "
+               "FROM runs AS r JOIN results AS s ON s.run_key = r.key "
+               "WHERE r.status = 'ok' AND s.performance_m IS NOT NULL "
+               "AND s.free_points_json IS NOT NULL ORDER BY r.key");
+  std::vector<StoredWinner> out;
+  while (st.Step()) {
+    StoredWinner w;
+    w.key = st.ColumnText(0);
+    w.spec_json = st.ColumnText(1);
+    w.performance = st.ColumnDouble(2);
+    w.free_points = PointsOf(st.ColumnText(3));
     out.push_back(std::move(w));
   }
   return out;

@@ -255,9 +255,12 @@ class InputMerger {
     return key;
   }
 
-  // The pass-0 starts rows, all columns but the wall time, in index order.
+  // The pass-0 starts rows of the run's own search (not the replays of stored
+  // motions, which depend on what its database held), all columns but the
+  // wall time, in index order.
   bool SameOwnSearch(const std::string& key) {
-    const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 ORDER BY idx";
+    const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
+        "AND origin <> 'stored' ORDER BY idx";
     Statement a(in_, sql), b(out_, sql);
     a.Bind(1, key);
     b.Bind(1, key);

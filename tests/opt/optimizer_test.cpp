@@ -15,26 +15,16 @@ namespace {
 // A deliberately poor feasible motion: part of the way from the basin optimum to the linear stand-up
 // (infeasible only by its 12 degree trunk tilt at t_f) and the optimum of its
 // basin (a feasible 4 cm "no jump").
-std::vector<double> PoorFeasibleStart(const std::string& robot) {
-  // A short global search at h (LM alone from the linear guess finds no jump
-  // under the touchdown rule of MODEL.md §7).
-  const RunSpec s = ResolveRunSpec({{"robot", robot}, {"starts", 1}, {"search.evaluations", 3000},
-                                    {"search.ladder", "h"}, {"search.polish", 0}, {"solver.max_iterations", 0}});
-  const auto best = Optimize(s).free_points;
-  const auto lin = MakeInitialGuess(InitialGuess::kLinear, s.sim.layout, s.sim.q_start, s.sim.q_final);
-  const auto hold = MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
-  // The largest share of the linear (or else the hold-extend) guess, from 30%
-  // down, that keeps it feasible.
-  for (const auto* g : {&lin, &hold}) {
-    for (double a : {0.3, 0.2, 0.15, 0.1, 0.05}) {
-      std::vector<double> x(lin.size());
-      for (size_t i = 0; i < x.size(); ++i) x[i] = a * (*g)[i] + (1 - a) * best[i];
-      // Feasible by the final judge (h .. h/64), as the optimizer's rows are.
-      const MotionVerdict f = MotionJudge(s, FinalLadder()).Judge(x);
-      if (f.feasible) return x;
-    }
-  }
-  return best;
+// A poor feasible biarticular start (0.120 m): 30 % of the linear guess
+// blended with the winner of a 3000-evaluation global search at h. It was
+// made that way by the search of the day; it is fixed here so that a change
+// to the search does not change what these cases test (the case below
+// needs an LM whose last point fails the final judge).
+std::vector<double> PoorFeasibleStart() {
+  return {2.3886912538685081,  1.8928039926068603,  0.37058801131610797, 0.4296550296233777,
+          0.21599448903396018, -2.1711690351473085, -2.3195071034211394, -0.24088533219804845,
+          -0.19649945780920128, -0.28845155745107809, 0.38620661235567971, 1.2685600171003533,
+          -0.45449759740996032, -1.5217742397675718, -1.2638444719449025};
 }
 }  // namespace
 
@@ -43,7 +33,7 @@ TEST_CASE("the optimizer strictly improves a poor feasible start, and the result
   // only 2 steps, and the result is the start itself (LM iterate 0, the
   // newest the final judge accepts).
   RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 25}});
-  const auto x0 = PoorFeasibleStart("biarticular");
+  const auto x0 = PoorFeasibleStart();
   REQUIRE(x0.size() == 15);
   spec.free_points = x0;
   const auto before = Summarize(spec, spec.Model(), SimulateMotion(spec, x0));
@@ -67,7 +57,7 @@ TEST_CASE("an LM whose last point fails the final judge keeps the newest iterate
   // The start of the case above with 15 iterations: the LM's last point
   // breaks the trunk angle at h by 0.06 deg (measured), the start does not.
   RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"starts", 1}, {"search.evaluations", 0}, {"solver.max_iterations", 15}});
-  spec.free_points = PoorFeasibleStart("biarticular");
+  spec.free_points = PoorFeasibleStart();
   const RunResult r = Optimize(spec);
   INFO(r.error);
   const StartResult& row = r.starts.at(0);
@@ -100,7 +90,7 @@ TEST_CASE("exact Jacobian matches central differences at smooth points") {
 TEST_CASE("feasibility detects planted torque, velocity and posture violations") {
   const json base = {{"robot", "conventional"}};
   const RunSpec ok = ResolveRunSpec(base);
-  const auto x = PoorFeasibleStart("conventional");
+  const auto x = PoorFeasibleStart();
   REQUIRE(Summarize(ok, ok.Model(), SimulateMotion(ok, x)).feasibility.feasible);
   auto violations = [&](json keys) {
     for (auto& [k, v] : base.items()) keys[k] = v;

@@ -1,0 +1,30 @@
+// The stored motions a run starts from (MODEL.md §8, "Stored motions").
+//
+// The joints are prescribed, so the winner of any run of the same group
+// (GroupKey: same task, masses, timing, limits and spline layout) is a
+// motion this run can replay and judge by its own rules. A run started with
+// a database offers its search the winners of that database's ok runs of
+// its group: best stored value first (ties by run key), each motion once,
+// at most kMaxStoredStarts, never its own and never those of `exclude` (a
+// sweep's own runs, which cross-seeding replays once they are all done).
+// The list is a function of the database's content when it was read.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/opt/optimizer.h"
+#include "engine/store/store.h"
+
+namespace jumpsweep::crossseed {
+
+inline constexpr int kMaxStoredStarts = 16;
+
+// `canonical`: the run's canonical keys (CanonicalJson); `self_key`: its run key.
+std::vector<StoredStart> StoredStartsFor(const std::vector<store::StoredWinner>& winners,
+                                         const nlohmann::json& canonical, const std::string& self_key,
+                                         const std::set<std::string>& exclude = {});
+
+}  // namespace jumpsweep::crossseed
