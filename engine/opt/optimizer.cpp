@@ -472,7 +472,9 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
       s.error = "stored motion has " + std::to_string(stored[i].free_points.size()) +
                 " control points, the run's layout " + std::to_string(layout_size);
     } else {
+      const auto t_replay = std::chrono::steady_clock::now();
       s = ReplayCandidate(spec, stored[i].free_points, 0);
+      s.wall_time_s = Seconds(t_replay);
     }
   });
   std::vector<int> feasible_replays;

@@ -20,10 +20,6 @@ uint64_t RestartSeed(uint64_t seed, int r) {
 
 // The candidate to keep (its clamped point is stored): feasible before
 // infeasible; among feasible ones the value, J_perf; else by fitness.
-// A restart stagnates when its best feasible J_perf gains at most this over
-// search.stagnation generations, m.
-constexpr double kStagnationGain_m = 1e-4;
-
 bool Better(const MotionScore& a, const MotionScore& b) {
   if (a.feasible != b.feasible) return a.feasible;
   if (a.feasible) return a.performance > b.performance;
@@ -85,8 +81,6 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
     std::vector<MotionScore> scores(es.lambda());
     std::vector<double> fitness(es.lambda());
-    // The restart's best feasible J_perf after each generation (stagnation).
-    std::vector<double> best_by_generation;
     while (es.stop().empty()) {
       if (result.evaluations + es.lambda() > g.evaluations) {
         rec.stop = "budget";
@@ -118,15 +112,6 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
       es.Tell(fitness);
       result.evaluations += es.lambda();
       rec.evaluations += es.lambda();
-      best_by_generation.push_back(rec.best.score.feasible ? rec.best.score.performance : -INFINITY);
-      const int w = g.stagnation;
-      if (w > 0 && static_cast<int>(best_by_generation.size()) > w) {
-        const double then = best_by_generation[best_by_generation.size() - 1 - w];
-        if (std::isfinite(then) && best_by_generation.back() - then <= kStagnationGain_m) {
-          rec.stop = "stagnation";
-          break;
-        }
-      }
     }
     if (rec.stop.empty()) rec.stop = es.stop();
     rec.generations = es.generation();

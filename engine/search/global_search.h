@@ -41,7 +41,7 @@ struct RestartRecord {
   int generations = 0;
   int64_t evaluations = 0;
   std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
-  std::string stop;   // Cmaes::stop(), "budget", or "stagnation" (search.stagnation)
+  std::string stop;   // Cmaes::stop(), or "budget"
   Candidate best;     // best candidate of this restart
   // The restart's earlier bests that were feasible at the search's ladder,
   // oldest first, the last kHistory of them: the final judge's fallbacks

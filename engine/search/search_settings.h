@@ -10,10 +10,6 @@ struct SearchSettings {
   double sigma0 = 0.5;       // initial CMA-ES step size, rad
   int popsize = 24;          // first restart's population (0: 4 + floor(3 ln n) = 12)
   int polish = 4;            // distinct CMA-ES candidates refined by LM
-  // A restart stops once its best feasible J_perf has gained no more than
-  // 0.1 mm over this many generations (0: never; it runs until CMA-ES's own
-  // criteria or the budget stop it), and the next, larger restart begins.
-  int stagnation = 0;
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
   // The steps at which the search judges a candidate (MODEL.md §7-§8): the
   // run's step h only, h and h/8, or the full ladder h, h/2, h/4, h/8. The

@@ -243,10 +243,6 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Integer("search.popsize", {0, 100000},
                       "first restart's population (0: CMA-ES's 4 + floor(3 ln n))",
                       [](auto& s) -> auto& { return s.search.popsize; }));
-  t.push_back(Integer("search.stagnation", {0, 100000},
-                      "a restart stops when its best feasible J_perf gains at most 0.1 mm over "
-                      "this many generations (0: never)",
-                      [](auto& s) -> auto& { return s.search.stagnation; }));
   t.push_back(Integer("search.polish", {0, 256}, "best distinct global candidates polished by LM",
                       [](auto& s) -> auto& { return s.search.polish; }));
   t.push_back(Number("search.penalty", "m", {0.0, 1e6},

@@ -176,25 +176,3 @@ TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, i
   }
   CHECK(with_history > 0);  // not vacuous
 }
-
-TEST_CASE("a restart whose best gains at most 0.1 mm over search.stagnation generations stops") {
-  const int w = 15;
-  const RunSpec spec = ResolveRunSpec(
-      {{"robot", "conventional"}, {"search.evaluations", 4000}, {"search.stagnation", w}});
-  const ScoreContext ctx(spec);
-  const GlobalSearchResult r = GlobalSearch(spec, ctx, 5);
-  const GlobalSearchResult never = GlobalSearch(
-      ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 4000}}), ctx, 5);
-  int stagnated = 0;
-  for (const RestartRecord& rec : r.restarts) {
-    if (rec.stop != "stagnation") continue;
-    ++stagnated;
-    REQUIRE(rec.best.score.feasible);
-    CHECK(rec.generations > w);
-  }
-  CHECK(stagnated > 0);
-  CHECK(r.restarts.size() > never.restarts.size());  // the budget went to more restarts
-  // Off (0), no restart stops so; the first restart is the same search up to where it stopped.
-  for (const RestartRecord& rec : never.restarts) CHECK(rec.stop != "stagnation");
-  CHECK(never.restarts.at(0).generations >= r.restarts.at(0).generations);
-}

@@ -79,22 +79,21 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 }
 
 // Run keys of model version 4 (the final ladder h .. h/64 and the search's
-// touchdown and drift margins, MODEL.md §7-§8; and the key search.stagnation,
-// default 0): a change
+// touchdown and drift margins, MODEL.md §7-§8): a change
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
 TEST_CASE("run keys are those of model version 4, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "c4b6658e62d82c863a3ef2399fd38f12b96dda8ffcf8add8c5dc0ffbdd03fd86"},
-    {R"({"task":"broad"})", "1e2d9dd752aed4bbb6df13e3512c2fc043c31eda4c49b903a312c0f8e8fe3cf8"},
-    {R"({"masses":"III","robot":"conventional"})", "b11deea360ba5dd3a2c6a90db35db70b3981d031fa74c1c13f8dc45b88741980"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "4d6076d6973afdb45b09a281bfd4ab1dcce001e569368b938ae91adef63ee240"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "1c0efccd2dbe36e57cae5558c0a302c8a2b536a651881dadd2a42a3c45ad0df1"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "55a26e249fd559b1c523b433fcacf5d8386776f031bffc5a83619dd71637ea86"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "2271c2a8dbbdf78f19988bb866c38737ac4f96c19d0bd99e60554b40a5ae71d3"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "3ff7d5632ad8705d12da57e446f53c0f3ab992141740ef4bd48a1abf5ba3fc2a"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "c6e7414ff086965504af569d651b3bef5b9cfc6a412062a0d79e47f15c7e44d7"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "b372dd9a8540315dec82ff204438d6668edb23c4bd344900b3177246f52ca8e5"},
+    {R"({})", "f9594006ce621abd7321536b231b9da48be1388dbfe0a075b3635e998b987b65"},
+    {R"({"task":"broad"})", "8a4f075277c808b85395187ec8d29f45e108388a7ac7a4fa1281fe15b8d656f7"},
+    {R"({"masses":"III","robot":"conventional"})", "738a4e027dd7f3a2acad8de0f51bdb98fe3b4eae53b8a737bfabd6d3408f6bff"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "7491fc0bb544a5086c0d660910759a115d67693a301bcd8d455dde8403aac3ff"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "85ce5ff3552db3c1a20d63f08799d7d6007241c05d406f59e540168b121ff2e0"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "6afdde1ce4d79157e303bfe6ece260eab5a94c0d5e6da11724fab32e53781cdb"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "a245e98cdc4575a4f3948fc72466de397b065fc04b1811e5f21f623ddedb2303"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "7120d86d8ea540eaec8d6d11c13a6aa7225d1159d53039e57bf59bbdee5e3f9f"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "6faee90f0afc25b5c32c32c0a43891b91baeb11901326daac289ba8eb876496f"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "3417c3685773c3af6c0c1a16f80f708b93cd1c01cb36e49d282adc471cb3a8e7"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);
