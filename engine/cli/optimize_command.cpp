@@ -86,18 +86,19 @@ int RunOptimize(const OptimizeArgs& args) {
   if (!args.csv.empty()) CheckOutputPath(args.csv, "--csv file");  // before the search, not after
   spec.solver.print_ceres_report = args.ceres_report;
   const std::string key = RunKey(spec);
+  const nlohmann::json canonical = CanonicalJson(spec);
   std::optional<store::Store> db;
   std::vector<StoredStart> stored;
   if (!args.db.empty()) {
     db = store::Store::Open(args.db);
     if (!args.no_reuse) {  // the database as it is now, before this run is added
-      stored = crossseed::StoredStartsFor(db->OkWinners(), CanonicalJson(spec), key);
+      stored = crossseed::StoredMotions(db->OkWinners()).For(canonical, key);
       if (!stored.empty()) {
         std::cerr << "note: starting also from " << stored.size() << " stored motion(s) of compatible runs in "
                   << args.db << "\n";
       }
     }
-    db->AddRuns({{key, CanonicalJson(spec).dump()}});
+    db->AddRuns({{key, canonical.dump()}});
     if (!db->ClaimRun({key}, /*retry_failed=*/true, HostName(), getpid(), 3600)) {
       const std::optional<RunStatus> st = db->Status(key);
       if (st == RunStatus::kOk || st == RunStatus::kInfeasible) {

@@ -117,12 +117,12 @@ int RunRun(const RunArgs& args) {
   if (!args.no_reuse) {
     // The database's stored motions as they were when the sweep started,
     // never the sweep's own runs (cross-seeding replays those).
-    const std::vector<store::StoredWinner> winners = db.OkWinners();
+    const crossseed::StoredMotions motions(db.OkWinners());
     std::set<std::string> own;
     for (const auto& r : sweep.runs) own.insert(r.key);
     size_t offered = 0;
     for (const auto& r : sweep.runs) {
-      std::vector<StoredStart> s = crossseed::StoredStartsFor(winners, r.canonical, r.key, own);
+      std::vector<StoredStart> s = motions.For(r.canonical, r.key, own);
       offered += !s.empty();
       if (!s.empty()) opt.stored[r.key] = std::move(s);
     }

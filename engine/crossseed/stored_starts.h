@@ -7,9 +7,10 @@
 // its group: best stored value first (ties by run key), each motion once,
 // at most kMaxStoredStarts, never its own and never those of `exclude` (a
 // sweep's own runs, which cross-seeding replays once they are all done).
-// The list is a function of the database's content when it was read.
+// The lists are a function of the database's content when it was read.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -22,9 +23,19 @@ namespace jumpsweep::crossseed {
 
 inline constexpr int kMaxStoredStarts = 16;
 
-// `canonical`: the run's canonical keys (CanonicalJson); `self_key`: its run key.
-std::vector<StoredStart> StoredStartsFor(const std::vector<store::StoredWinner>& winners,
-                                         const nlohmann::json& canonical, const std::string& self_key,
-                                         const std::set<std::string>& exclude = {});
+class StoredMotions {
+ public:
+  // The winners by group, each stored spec parsed once (a sweep asks for
+  // every one of its runs).
+  explicit StoredMotions(const std::vector<store::StoredWinner>& winners);
+
+  // The starts of the run with canonical keys `canonical` (CanonicalJson)
+  // and run key `self_key`.
+  std::vector<StoredStart> For(const nlohmann::json& canonical, const std::string& self_key,
+                               const std::set<std::string>& exclude = {}) const;
+
+ private:
+  std::map<std::string, std::vector<store::StoredWinner>> by_group_;  // best first, ties by key
+};
 
 }  // namespace jumpsweep::crossseed

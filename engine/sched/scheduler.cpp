@@ -124,7 +124,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
         in_flight.insert(key);
         const auto it = opt.stored.find(key);
         std::vector<StoredStart> stored = it == opt.stored.end() ? std::vector<StoredStart>{} : it->second;
-        arena->execute([&, key] { tasks->run([spec = *spec_of.at(key), key, state, stored] {
+        arena->execute([&, key] { tasks->run([spec = *spec_of.at(key), key, state, stored = std::move(stored)] {
           store::FinishedRun f;
           f.key = key;
           try {

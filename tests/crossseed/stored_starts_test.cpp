@@ -44,14 +44,15 @@ TEST_CASE("a run is offered its group's stored winners, best first, each motion 
                                         Stored(mono, 0.30, 0.2), Stored(bi2, 0.30, 0.2),
                                         Stored(broad, 0.8, 0.3), Stored(heavy, 0.7, 0.4)};
   w.push_back({"not-json", "{", 0.5, std::vector<double>(15, 0.5)});
-  const auto got = crossseed::StoredStartsFor(w, self.canonical, self.key);
+  const crossseed::StoredMotions motions(w);
+  const auto got = motions.For(self.canonical, self.key);
   // mono and bi2 tie at 0.30 with the same motion: the smaller key, once.
   REQUIRE(got.size() == 2);
   CHECK(got[0].run_key == std::min(mono.key, bi2.key));
   CHECK(got[0].free_points == std::vector<double>(15, 0.2));
   CHECK(got[1].run_key == conv.key);
   // `exclude` (a sweep's own runs) removes donors.
-  const auto without = crossseed::StoredStartsFor(w, self.canonical, self.key, {mono.key, bi2.key});
+  const auto without = motions.For(self.canonical, self.key, {mono.key, bi2.key});
   REQUIRE(without.size() == 1);
   CHECK(without[0].run_key == conv.key);
   // At most kMaxStoredStarts, the best ones.
@@ -60,7 +61,7 @@ TEST_CASE("a run is offered its group's stored winners, best first, each motion 
     const SweepRun r = MakeRun({{"robot", "conventional"}, {"seed", i}});
     many.push_back(Stored(r, 0.01 * i, 0.001 * i));
   }
-  const auto capped = crossseed::StoredStartsFor(many, self.canonical, self.key);
+  const auto capped = crossseed::StoredMotions(many).For(self.canonical, self.key);
   REQUIRE(capped.size() == crossseed::kMaxStoredStarts);
   CHECK(capped.front().free_points == many.back().free_points);
 }
@@ -76,7 +77,7 @@ TEST_CASE("a run starts from the stored winners of its group and keeps the best 
   CHECK(winners[0].key == first.key);
   // A biarticular run of the same group (another seed: another search).
   const SweepRun next = MakeRun(Cheap({{"robot", "biarticular"}, {"seed", 2}}));
-  const auto stored = crossseed::StoredStartsFor(winners, next.canonical, next.key);
+  const auto stored = crossseed::StoredMotions(winners).For(next.canonical, next.key);
   REQUIRE(stored.size() == 1);
   const RunResult alone = Optimize(next.spec);
   const RunResult reused = Optimize(next.spec, {}, stored);
@@ -98,8 +99,15 @@ TEST_CASE("a run starts from the stored winners of its group and keeps the best 
   CHECK(rows == 2);  // the replay and its polish
   REQUIRE(reused.status == RunStatus::kOk);
   CHECK(reused.summary.performance >= v.performance);
-  // Without stored starts the rows are the run's own search, the same as before.
+  // Without stored starts the rows are the run's own search; with them the
+  // own search comes first, row for row the same (merge relies on it).
   for (const StartResult& s : alone.starts) CHECK(s.origin != "stored");
+  REQUIRE(reused.starts.size() == alone.starts.size() + static_cast<size_t>(rows));
+  for (size_t i = 0; i < alone.starts.size(); ++i) {
+    CHECK(reused.starts[i].guess == alone.starts[i].guess);
+    CHECK(reused.starts[i].performance == alone.starts[i].performance);
+    CHECK(reused.starts[i].free_points == alone.starts[i].free_points);
+  }
   if (alone.status == RunStatus::kOk) {
     REQUIRE(reused.status == RunStatus::kOk);
     CHECK(reused.summary.performance >= alone.summary.performance);
