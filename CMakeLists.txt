@@ -100,22 +100,28 @@ target_link_libraries(js_report PUBLIC js_store js_sweep)
 
 # The git commit recorded with every run, read at build time into a
 # generated header (rewritten only when the commit changes).
-set(JS_GIT_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/engine/cli/git_commit.h)
+set(JS_GIT_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/engine/run/git_commit.h)
 add_custom_target(js_git_commit
                   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                           -DOUTPUT=${JS_GIT_COMMIT_HEADER}
-                          -P ${CMAKE_SOURCE_DIR}/engine/cli/git_commit.cmake
+                          -P ${CMAKE_SOURCE_DIR}/engine/run/git_commit.cmake
                   BYPRODUCTS ${JS_GIT_COMMIT_HEADER}
                   COMMENT "Reading the git commit" VERBATIM)
+
+# The run layer: one simulation, one optimization, one sweep, as the CLI and
+# the Python module call them (engine/run/).
+add_library(js_run engine/run/simulate_run.cpp engine/run/optimize_run.cpp
+            engine/run/sweep_run.cpp engine/run/versions.cpp)
+add_dependencies(js_run js_git_commit)
+target_include_directories(js_run PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(js_run PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(js_run PUBLIC js_opt js_sched js_crossseed js_store js_sweep TBB::tbb)
 
 add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
             engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
             engine/cli/keys_command.cpp engine/cli/validate_command.cpp engine/cli/checked_stdout.cpp)
-add_dependencies(js_cli js_git_commit)
-target_include_directories(js_cli PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(js_cli PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(js_cli PUBLIC js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
+target_link_libraries(js_cli PUBLIC js_run js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
                       js_validation_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)

@@ -2,12 +2,7 @@
 
 #include <cstdlib>
 
-#include "engine/cli/git_commit.h"  // generated at build time (engine/cli/git_commit.cmake)
 #include "engine/spec/run_spec.h"
-
-#ifndef JUMPSWEEP_VERSION
-#define JUMPSWEEP_VERSION "0.0.0"
-#endif
 
 namespace jumpsweep::cli {
 
@@ -21,13 +16,6 @@ std::string DatabasePath(const std::string& flag_value) {
   if (!flag_value.empty()) return flag_value;
   if (const char* env = std::getenv("JUMPSWEEP_DB"); env && *env) return env;
   return "jumpsweep.db";
-}
-
-std::string GitCommit() { return JUMPSWEEP_GIT_COMMIT; }
-
-std::string EngineVersion() {
-  return std::string(JUMPSWEEP_VERSION) + " (model " + kModelVersion + ", commit " +
-         JUMPSWEEP_GIT_COMMIT + ")";
 }
 
 }  // namespace jumpsweep::cli

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/run/versions.h"
+
 namespace jumpsweep::cli {
 
 // Exit codes (README "Exit codes").
@@ -29,7 +31,7 @@ nlohmann::json ParseSetArguments(const std::vector<std::string>& sets);
 // The database path: --db, else $JUMPSWEEP_DB, else ./jumpsweep.db.
 std::string DatabasePath(const std::string& flag_value);
 
-std::string EngineVersion();  // "0.1.0 (model 1, commit abc...)"
-std::string GitCommit();      // HEAD when the binary was built (12 hex digits), or "unknown"
+using run::EngineVersion;  // engine/run/versions.h
+using run::GitCommit;
 
 }  // namespace jumpsweep::cli

@@ -1,26 +1,23 @@
 // jumpsweep optimize: one multi-start optimization.
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-
+#include <atomic>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <sstream>
-#include <thread>
-#include <unistd.h>
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
-#include "engine/common/host.h"
 #include "engine/common/output_file.h"
-#include "engine/crossseed/stored_starts.h"
 #include "engine/opt/optimizer.h"
+#include "engine/run/optimize_run.h"
 #include "engine/sim/timeseries.h"
-#include "engine/store/store.h"
 
 namespace jumpsweep::cli {
 namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnStopSignal(int) { g_stop.store(true); }
 
 struct OptimizeArgs {
   std::vector<std::string> sets;
@@ -85,37 +82,23 @@ int RunOptimize(const OptimizeArgs& args) {
   RunSpec spec = ResolveRunSpec(keys);
   if (!args.csv.empty()) CheckOutputPath(args.csv, "--csv file");  // before the search, not after
   spec.solver.print_ceres_report = args.ceres_report;
-  const std::string key = RunKey(spec);
-  const nlohmann::json canonical = CanonicalJson(spec);
-  std::optional<store::Store> db;
-  std::vector<StoredStart> stored;
-  if (!args.db.empty()) {
-    db = store::Store::Open(args.db);
-    if (!args.no_reuse) {  // the database as it is now, before this run is added
-      stored = crossseed::StoredMotions(db->OkWinners()).For(canonical, key);
-      if (!stored.empty()) {
-        std::cerr << "note: starting also from " << stored.size() << " stored motion(s) of compatible runs in "
-                  << args.db << "\n";
-      }
-    }
-    db->AddRuns({{key, canonical.dump()}});
-    if (!db->ClaimRun({key}, /*retry_failed=*/true, HostName(), getpid(), 3600)) {
-      const std::optional<RunStatus> st = db->Status(key);
-      if (st == RunStatus::kOk || st == RunStatus::kInfeasible) {
-        std::cerr << "note: run " << key.substr(0, 12) << " is already " << StatusName(*st) << " in " << args.db
-                  << "; recomputing without storing\n";
-      } else {
-        std::cerr << "note: run " << key.substr(0, 12) << " is " << (st ? StatusName(*st) : "unknown") << " (another process); not storing\n";
-      }
-      db.reset();
-    }
+  run::OptimizeOptions opt;
+  opt.jobs = args.jobs;
+  opt.db = args.db;
+  opt.reuse = !args.no_reuse;
+  opt.log = &std::cerr;
+  opt.stop = &g_stop;
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  run::OptimizeOutput out;
+  try {
+    out = run::OptimizeRun(spec, opt);
+  } catch (const run::Interrupted&) {
+    std::cerr << "interrupted: nothing stored" << (args.db.empty() ? "" : " (the run is pending again)")
+              << "\n";
+    return kExitInterrupted;
   }
-  const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(jobs, 1));
-  const RunResult r = Optimize(spec, [](int n, const std::function<void(int)>& fn) {
-    tbb::parallel_for(0, n, [&](int i) { fn(i); });
-  }, stored);
-  if (db) db->WriteResult(key, r, EngineVersion(), GitCommit(), "");
+  const RunResult& r = out.result;
   if (!args.csv.empty() && !r.samples.empty()) {
     std::ostringstream os;
     WriteTimeSeriesCsv(os, r.samples);
@@ -129,8 +112,7 @@ int RunOptimize(const OptimizeArgs& args) {
             {"switch_parameters", g.switch_parameters}};
   }
   if (args.json) {
-    nlohmann::json j = RunResultToJson(r, spec);
-    j["run_key"] = key;
+    nlohmann::json j = run::OptimizeJson(spec, out);
     if (!grad.is_null()) j["gradient_check"] = grad;
     std::cout << j.dump(2) << "\n";
   } else {

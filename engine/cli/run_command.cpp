@@ -9,15 +9,11 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "engine/cli/args.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/progress.h"
-#include "engine/common/host.h"
-#include "engine/crossseed/cross_seed.h"
-#include "engine/crossseed/stored_starts.h"
-#include "engine/sched/scheduler.h"
+#include "engine/run/sweep_run.h"
 
 namespace jumpsweep::cli {
 namespace {
@@ -125,60 +121,31 @@ int RunRun(const RunArgs& args) {
   }
 
   store::Store db = store::Store::Open(db_path);
-  store::RunList list;
-  for (const auto& r : sweep.runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep(sweep.name, sweep.title, args.sweep, list);
-
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  sched::SchedulerOptions opt;
-  opt.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  run::SweepRunOptions opt;
+  opt.jobs = args.jobs;
   opt.retry_failed = args.retry_failed;
+  opt.reuse = !args.no_reuse;
+  opt.cross_seed = !args.no_cross_seed;
+  opt.cross_seed_passes = args.cross_seed_passes;
   opt.shard = shard_label;
-  opt.engine_version = EngineVersion();
-  opt.git_commit = GitCommit();
-  if (!args.no_reuse) {
-    // The database's stored motions as they were when the sweep started,
-    // never the sweep's own runs (cross-seeding replays those).
-    const crossseed::StoredMotions motions(db.OkWinners());
-    std::set<std::string> own;
-    for (const auto& r : sweep.runs) own.insert(r.key);
-    size_t offered = 0;
-    for (const auto& r : sweep.runs) {
-      std::vector<StoredStart> s = motions.For(r.canonical, r.key, own);
-      offered += !s.empty();
-      if (!s.empty()) opt.stored[r.key] = std::move(s);
-    }
-    if (offered > 0) {
-      std::cerr << "sweep " << sweep.name << ": " << offered << " run(s) start also from stored motions of "
-                << "compatible runs outside the sweep\n";
-    }
-  }
+  opt.log = &std::cerr;
+  opt.stop = &g_stop;
   ProgressDisplay display(&std::cerr, isatty(STDERR_FILENO));
   opt.on_progress = [&display](const sched::SchedulerProgress& p) { display.Update(p); };
-  std::cerr << "sweep " << sweep.name << ": " << sweep.runs.size() << " unique runs, database "
-            << db_path << ", " << opt.jobs << " jobs\n";
-  const sched::SchedulerReport rep = sched::RunAll(db, sweep.runs, opt, &g_stop);
+  const run::SweepRunReport rep = run::RunSweep(db, sweep, args.sweep, opt);
   if (rep.interrupted) {
-    std::cerr << "interrupted: finished runs are kept, in-flight runs returned to pending\n";
+    std::cerr << (rep.runs.interrupted
+                      ? "interrupted: finished runs are kept, in-flight runs returned to pending\n"
+                      : "interrupted during cross-seeding: finished runs of the pass are kept\n");
     std::cerr.flush();
     std::cout.flush();
     std::_Exit(kExitInterrupted);
   }
   bool cross_seed_left = false;  // to another process, or to runs not finished
-  if (!args.no_cross_seed && shard_label.empty()) {
-    crossseed::CrossSeedOptions copt;
-    copt.jobs = opt.jobs;
-    copt.max_passes = args.cross_seed_passes;
-    copt.log = &std::cerr;
-    copt.host = HostName();
-    copt.pid = getpid();
-    const crossseed::CrossSeedReport cs = crossseed::CrossSeed(db, sweep.name, sweep.runs, copt, &g_stop);
-    if (cs.interrupted) {
-      std::cerr << "interrupted during cross-seeding: finished runs of the pass are kept\n";
-      std::cerr.flush();
-      std::_Exit(kExitInterrupted);
-    }
+  if (rep.cross_seeded) {
+    const crossseed::CrossSeedReport& cs = rep.cross_seed;
     if (!cs.skipped.empty()) {
       cross_seed_left = true;
       std::cerr << "cross-seeding not done now: " << cs.skipped << "\n";
@@ -192,13 +159,12 @@ int RunRun(const RunArgs& args) {
   } else if (!shard_label.empty()) {
     std::cerr << "cross-seeding skipped for a shard: run the sweep on the merged database\n";
   }
-  int failed = 0;
-  for (const auto& [k, s] : db.Statuses(keys)) failed += s == RunStatus::kFailed;
-  std::cerr << "done in " << rep.wall_time_s << " s: ok " << rep.ok << ", infeasible "
-            << rep.infeasible << ", failed " << rep.failed << " (this process)\n";
+  const int failed = rep.failed;
+  std::cerr << "done in " << rep.runs.wall_time_s << " s: ok " << rep.runs.ok << ", infeasible "
+            << rep.runs.infeasible << ", failed " << rep.runs.failed << " (this process)\n";
   // Runs this process could not claim: the sweep is not finished. Say who
   // holds them, and exit non-zero.
-  const std::vector<store::Lease> left = db.UnfinishedRuns(keys, HostName());
+  const std::vector<store::Lease>& left = rep.unfinished;
   if (!left.empty()) {
     std::map<std::string, int> by_holder;
     const double now = store::NowUnix();

@@ -7,11 +7,7 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
 #include "engine/common/output_file.h"
-#include "engine/search/initial_guess.h"
-#include "engine/result/run_result.h"
-#include "engine/spec/motion_judge.h"
-#include "engine/spec/run_motion.h"
-#include "engine/sim/summary.h"
+#include "engine/run/simulate_run.h"
 #include "engine/sim/timeseries.h"
 
 namespace jumpsweep::cli {
@@ -23,70 +19,23 @@ struct SimulateArgs {
   bool json = false;
 };
 
-// The motion at the run's step h, and the judge's verdict on the step ladder
-// (MODEL.md §7: `feasible` and `violations` are the ladder's, the rest is at h).
-nlohmann::json SummaryJson(const MotionSummary& s, const MotionVerdict& v, const std::string& init) {
-  nlohmann::json j;
-  j["initial_guess"] = init;
-  j["feasible"] = v.feasible;
-  j["violations"] = v.violations;
-  j["feasible_at_h"] = s.feasibility.feasible;
-  j["step_drift"] = v.nominal.drift;
-  j["ladder"] = LadderJson(v.nominal);
-  j["jump_height_m"] = s.jump_height_m;
-  j["jump_distance_m"] = s.jump_distance_m;
-  j["standing_com_height_m"] = s.standing_com_height_m;
-  j["takeoff_time_s"] = s.takeoff_time_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.takeoff_time_s);
-  j["peak_torque_Nm"] = s.peak_torque_Nm;
-  j["peak_velocity_radps"] = s.peak_velocity_radps;
-  j["peak_normal_force_N"] = s.peak_normal_force_N;
-  j["final_trunk_angle_deg"] = s.feasibility.final_trunk_angle_deg;
-  j["max_penetration_m"] = s.feasibility.max_penetration_m;
-  j["torque_ratio"] = s.feasibility.torque_ratio;  // the motor scale the motion needs (MODEL.md §7)
-  j["velocity_ratio"] = s.feasibility.velocity_ratio;
-  j["spring"] = SpringSummaryJson(s);
-  j["jumps"] = s.jumps;
-  j["unweightings"] = s.unweightings;
-  j["flights"] = FlightsJson(s);
-  j["touchdowns"] = TouchdownsJson(s);
-  j["max_touchdown_speed_mps"] = s.max_touchdown_speed_mps;
-  j["min_clearance_m"] = s.min_clearance_m;
-  j["min_clearance_point"] = s.min_clearance_point;
-  j["violation"] = s.feasibility.violation;
-  return j;
-}
-
 int RunSimulate(const SimulateArgs& args) {
-  nlohmann::json keys = ParseSetArguments(args.sets);
-  // `init` selects the guess; it is a simulate option, not a run key.
-  std::string init = "linear";
-  if (keys.contains("init")) {
-    if (!keys["init"].is_string()) throw SpecError("init", "must be linear, hold-extend or sequenced");
-    init = keys["init"].get<std::string>();
-    keys.erase("init");
-    try {
-      InitialGuessByName(init);
-    } catch (const std::invalid_argument& e) {
-      throw SpecError("init", e.what());
-    }
-  }
-  const RunSpec spec = ResolveRunSpec(keys);
+  const run::SimulateInput in = run::ResolveSimulateInput(ParseSetArguments(args.sets));
+  const RunSpec& spec = in.spec;
   if (!args.csv.empty()) CheckOutputPath(args.csv, "--csv file");
-  const std::vector<double> free =
-      spec.free_points ? *spec.free_points
-                       : MakeInitialGuess(InitialGuessByName(init), spec.sim.layout,
-                                          spec.sim.q_start, spec.sim.q_final);
-  if (spec.free_points) init = "free_points";
-  const Trajectory<double> tr = SimulateMotion(spec, free);
-  const MotionVerdict verdict = MotionJudge(spec).Judge(free);
-  const MotionSummary& s = verdict.nominal.steps.front();
+  const run::ChosenMotion motion = run::ChooseMotion(spec, in.init);
+  const std::string& init = motion.origin;
+  const run::SimulateOutput out = run::SimulateRun(spec, motion.free_points);
+  const Trajectory<double>& tr = out.trajectory;
+  const MotionVerdict& verdict = out.verdict;
+  const MotionSummary& s = out.at_h();
   if (!args.csv.empty()) {
     std::ostringstream os;
     WriteTimeSeriesCsv(os, TimeSeriesRows(tr));
     WriteFileAtomically(args.csv, os.str(), "--csv file");
   }
   if (args.json) {
-    std::cout << SummaryJson(s, verdict, init).dump(2) << "\n";
+    std::cout << run::SimulateSummaryJson(out, init).dump(2) << "\n";
     return kExitOk;
   }
   std::cout << std::fixed << std::setprecision(4);

@@ -12,7 +12,7 @@ if(NOT _rc EQUAL 0 OR NOT _commit)
   set(_commit "unknown")
 endif()
 file(WRITE "${OUTPUT}.tmp"
-     "// Generated at build time by engine/cli/git_commit.cmake. Do not edit.\n"
+     "// Generated at build time by engine/run/git_commit.cmake. Do not edit.\n"
      "#pragma once\n"
      "#define JUMPSWEEP_GIT_COMMIT \"${_commit}\"\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${OUTPUT}.tmp" "${OUTPUT}")
