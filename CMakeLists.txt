@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code: the static libraries also link into the Python
+# extension module (python/targets.cmake).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # All dependencies are Debian packages (see README, "Dependencies").
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -117,7 +120,7 @@ target_include_directories(js_run PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_run PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(js_run PUBLIC js_opt js_sched js_crossseed js_store js_sweep TBB::tbb)
 
-add_library(js_cli engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
+add_library(js_cli engine/cli/command_line.cpp engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
             engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
             engine/cli/keys_command.cpp engine/cli/validate_command.cpp engine/cli/checked_stdout.cpp)
@@ -126,6 +129,11 @@ target_link_libraries(js_cli PUBLIC js_run js_sim js_opt js_sched js_crossseed j
 
 add_executable(jumpsweep engine/cli/main.cpp)
 target_link_libraries(jumpsweep PRIVATE js_cli)
+
+option(JUMPSWEEP_BUILD_PYTHON "Build the Python module (python/; docs/python.md)" ON)
+if(JUMPSWEEP_BUILD_PYTHON AND NOT JUMPSWEEP_FUZZ)
+  include(python/targets.cmake)
+endif()
 
 option(JUMPSWEEP_BUILD_TESTS "Build the doctest suites" ON)
 if(JUMPSWEEP_BUILD_TESTS)

@@ -1,35 +1,11 @@
 // jumpsweep: design-space exploration of optimal jumps for biarticular legs.
 #include <iostream>
-#include <sstream>
 
 #include "engine/cli/args.h"
 #include "engine/cli/checked_stdout.h"
-#include "engine/cli/commands.h"
-#include "engine/common/output_file.h"
-#include "engine/spec/run_spec.h"
-#include "engine/store/sqlite.h"
+#include "engine/cli/command_line.h"
 
 namespace {
-
-// A message as printed: each line at most kMaxLine characters, else its
-// first kMaxLine and its length. Messages quote what they were given (keys,
-// names, numbers, SQLite's text), and a 10 MB key must not become 10 MB of
-// stderr.
-constexpr size_t kMaxLine = 2000;
-
-std::string Cut(const std::string& message) {
-  std::istringstream in(message);
-  std::string line, out;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (line.size() > kMaxLine) {
-      line = line.substr(0, kMaxLine) + "... (" + std::to_string(line.size()) + " characters)";
-    }
-    out += (first ? "" : "\n") + line;
-    first = false;
-  }
-  return out;
-}
 
 // Never destroyed: std::cout may still be flushed after main returns.
 jumpsweep::cli::CheckedStdout& checked_stdout = *new jumpsweep::cli::CheckedStdout;
@@ -46,59 +22,9 @@ int CheckStdout(int code) {
   return code == jumpsweep::cli::kExitInterrupted ? code : jumpsweep::cli::kExitDbError;
 }
 
-int Run(const jumpsweep::cli::CommandFn& run) {
-  using namespace jumpsweep::cli;
-  try {
-    return run();
-  } catch (const jumpsweep::SpecError& e) {
-    std::cerr << "jumpsweep: invalid input:\n" << Cut(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    std::cerr << "jumpsweep: " << Cut(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const jumpsweep::OutputPathError& e) {  // nothing written
-    std::cerr << "jumpsweep: " << Cut(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const jumpsweep::OutputError& e) {  // storage: disk full, I/O error
-    std::cerr << "jumpsweep: " << Cut(e.what()) << "\n";
-    return kExitDbError;
-  } catch (const jumpsweep::store::DbInputError& e) {  // the file given: nothing written
-    std::cerr << "jumpsweep: " << Cut(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const jumpsweep::store::DbError& e) {
-    std::cerr << "jumpsweep: database error: " << Cut(e.what()) << "\n";
-    return kExitDbError;
-  } catch (const std::exception& e) {
-    std::cerr << "jumpsweep: error: " << Cut(e.what()) << "\n";
-    return 1;
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace jumpsweep::cli;
   std::cout.rdbuf(&checked_stdout);  // flushed and checked by CheckStdout
-  CLI::App app{"jumpsweep: optimal jumps for biarticular legged robots, swept and stored"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", EngineVersion());
-  CommandFn run;
-  AddSimulateCommand(app, &run);
-  AddOptimizeCommand(app, &run);
-  AddRunCommand(app, &run);
-  AddDbCommands(app, &run);
-  AddReportCommand(app, &run);
-  AddKeysCommand(app, &run);
-  AddValidateCommand(app, &run);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return CheckStdout(app.exit(e));
-  } catch (const CLI::CallForVersion& e) {
-    return CheckStdout(app.exit(e));
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
-  return CheckStdout(Run(run));
+  return CheckStdout(jumpsweep::cli::RunCommandLine(argc, argv));
 }
