@@ -13,6 +13,8 @@ PACKAGES=(
   libsiconos-numerics-dev           # test-only: reference Lemke solver
   libmujoco-dev                     # jumpsweep validate: the replay in MuJoCo
   /usr/bin/python3 python3-matplotlib python3-numpy   # figures
+  python3-dev pybind11-dev python3-pybind11 python3-pandas   # the Python module (python/)
+  python3-pytest python3-scipy                         # test-only: its tests, the optimizer example
   chromium chromium-driver python3-selenium           # test-only: the HTML report in a headless browser
   clang-14 libclang-rt-14-dev                         # test-only: the libFuzzer harnesses (scripts/fuzz.sh)
 )

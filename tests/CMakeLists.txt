@@ -106,6 +106,14 @@ add_test(NAME kill_soak_test
 set_tests_properties(kill_soak_test PROPERTIES TIMEOUT 300)
 
 # Test tiers (docs/testing.md). Every test has exactly one label:
+# The Python module (python/, docs/python.md) under Debian's pytest, against the CLI.
+if(TARGET _jumpsweep)
+  add_test(NAME python_module_test
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module_test PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;JUMPSWEEP_BIN=$<TARGET_FILE:jumpsweep>;JUMPSWEEP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+
 #   unit         one component in memory, seconds;
 #   integration  the binary, a real database file, MuJoCo, several components;
 #   slow         minutes, or a second toolchain or service: the libFuzzer run
@@ -121,7 +129,8 @@ set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_
     readonly_storage_test scheduler_test mujoco_replay_test resimulate_test validate_cli_test
     optimizer_test dead_worker_test disk_full_test figures_test
     cross_seed_test stored_starts_test robust_test run_keys_doc_test docs_links_test
-    moved_binary_test hostile_input_test database_input_test actuator_study_test)
+    moved_binary_test hostile_input_test database_input_test actuator_study_test
+    python_module_test)
 set(JS_SLOW_TESTS fuzz_short_test slurm_test html_report_test kill_soak_test sweep_resume_test)
 get_property(_js_tests DIRECTORY PROPERTY TESTS)
 foreach(_t IN LISTS _js_tests)

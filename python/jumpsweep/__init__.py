@@ -29,7 +29,8 @@ __all__ = ["keys", "spec", "simulate", "simulate_batch", "optimize", "run_sweep"
 def keys():
     """The run-key table as a pandas DataFrame (one row per key), as `jumpsweep keys`."""
     import pandas as pd
-    return pd.DataFrame(_core.keys())
+    table = pd.DataFrame(_core.keys())
+    return table[["name"] + [c for c in table.columns if c != "name"]]
 
 
 def columns():
