@@ -20,7 +20,7 @@ add_test(NAME lcp_test COMMAND lcp_test)
 # Benchmarks (Google Benchmark): built, run by hand (`build/tests/jumpsweep_bench`).
 find_package(benchmark REQUIRED)
 add_executable(jumpsweep_bench bench/lcp_bench.cpp bench/sim_bench.cpp)
-target_link_libraries(jumpsweep_bench PRIVATE js_opt js_sched benchmark::benchmark)
+target_link_libraries(jumpsweep_bench PRIVATE js_run js_opt js_sched benchmark::benchmark)
 
 jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)

@@ -81,7 +81,11 @@ class Simulation:
     def __init__(self, summary, samples):
         self.summary = summary
         self.samples = samples
-        self.series = _series(samples)
+
+    @property
+    def series(self):
+        """{column name: (steps,) array}, views of `samples` (built on use)."""
+        return _series(self.samples)
 
     @property
     def feasible(self):
@@ -140,9 +144,13 @@ class Optimization:
     def __init__(self, result, samples, notes, stored):
         self.result = result
         self.samples = samples
-        self.series = _series(samples) if len(samples) else {}
         self.notes = notes
         self.stored = stored
+
+    @property
+    def series(self):
+        """{column name: (steps,) array} of the winner's time series."""
+        return _series(self.samples)
 
     def frame(self):
         return _frame(self.samples)

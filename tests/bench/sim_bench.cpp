@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "engine/opt/optimizer.h"
+#include "engine/run/simulate_run.h"
+#include "engine/sim/timeseries.h"
 #include "engine/sched/scheduler.h"
 #include "engine/search/initial_guess.h"
 #include "engine/spec/run_motion.h"
@@ -58,6 +60,35 @@ static void BM_EvaluateDouble(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EvaluateDouble)->Unit(benchmark::kMicrosecond);
+
+// What the Python module's simulate() does in C++ (the cost to compare its
+// per-call overhead with, tests/bench/python_bench.py): the run layer's
+// simulation at h, its judgement on the step ladder, the summary JSON and
+// the time series rows. Arg 0: the default 0.5 s vertical jump (100 steps);
+// arg 1: a 0.02 s motion (4 steps), where the call's fixed costs dominate.
+static RunSpec PythonBenchSpec(int which) {
+  if (which == 0) return BenchSpec();
+  return ResolveRunSpec({{"robot", "biarticular"}, {"t_final", 0.02}});
+}
+static void BM_SimulateRun(benchmark::State& state) {
+  const RunSpec spec = PythonBenchSpec(static_cast<int>(state.range(0)));
+  const std::vector<double> x = run::ChooseMotion(spec, "hold-extend").free_points;
+  for (auto _ : state) {
+    const run::SimulateOutput out = run::SimulateRun(spec, x);
+    const nlohmann::json j = run::SimulateSummaryJson(out, "free_points");
+    const auto rows = TimeSeriesRows(out.trajectory);
+    benchmark::DoNotOptimize(j.size() + rows.size());
+  }
+}
+BENCHMARK(BM_SimulateRun)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// One motion of simulate_batch(): the judge's verdict on the step ladder.
+static void BM_JudgeRun(benchmark::State& state) {
+  const RunSpec spec = PythonBenchSpec(static_cast<int>(state.range(0)));
+  const std::vector<double> x = run::ChooseMotion(spec, "hold-extend").free_points;
+  for (auto _ : state) benchmark::DoNotOptimize(run::JudgeRun(spec, x).performance);
+}
+BENCHMARK(BM_JudgeRun)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same with 15-dimensional Jets: value and full gradient.
 static void BM_SimulateJet15(benchmark::State& state) {
