@@ -88,6 +88,8 @@ add_test(NAME run_keys_doc_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_keys_test.sh $<TARGET_FILE:jumpsweep>)
 add_test(NAME docs_links_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_test  # docs/architecture.md's layers against every #include
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/layering_test.py ${CMAKE_SOURCE_DIR})
 add_test(NAME actuator_study_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/actuator_study_test.sh $<TARGET_FILE:jumpsweep>
                  ${CMAKE_SOURCE_DIR})
@@ -124,7 +126,7 @@ endif()
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
     spec_test design_test progress_test sweep_test store_test motor_test html_test search_test
     report_test best_known_test fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
-    replay_verdict_test robot_model_test run_result_test output_file_test)
+    replay_verdict_test robot_model_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test
     readonly_storage_test scheduler_test mujoco_replay_test resimulate_test validate_cli_test
     optimizer_test dead_worker_test disk_full_test figures_test

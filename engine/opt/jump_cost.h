@@ -41,7 +41,7 @@
 #include "engine/model/robot_model.h"
 #include "engine/model/task.h"
 #include "engine/motor/motor.h"
-#include "engine/opt/cost_settings.h"
+#include "engine/spec/cost_settings.h"
 #include "engine/sim/sim_settings.h"
 #include "engine/spline/joint_splines.h"
 

@@ -22,8 +22,8 @@
 
 #include "engine/model/robot_model.h"
 #include "engine/model/task.h"
-#include "engine/opt/cost_settings.h"
-#include "engine/search/search_settings.h"
+#include "engine/spec/cost_settings.h"
+#include "engine/spec/search_settings.h"
 #include "engine/sim/sim_settings.h"
 #include "engine/sim/summary.h"
 #include "engine/spec/run_keys.h"
