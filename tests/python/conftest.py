@@ -31,6 +31,15 @@ def set_args(keys):
     return out
 
 
+def without_wall_times(doc):
+    """The document with every wall-clock time removed (the only thing that varies)."""
+    if isinstance(doc, dict):
+        return {k: without_wall_times(v) for k, v in doc.items() if "wall_time" not in k}
+    if isinstance(doc, list):
+        return [without_wall_times(v) for v in doc]
+    return doc
+
+
 @pytest.fixture
 def tiny_db(tmp_path):
     """A database with a 2 x 2 biarticular sweep named table4 (tiny searches)."""

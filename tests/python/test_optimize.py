@@ -9,16 +9,7 @@ import time
 import pytest
 
 import jumpsweep as js
-from conftest import BIN, TINY_SEARCH, run_cli, set_args
-
-
-def without_wall_times(doc):
-    """The document with every wall-clock time removed (the only thing that varies)."""
-    if isinstance(doc, dict):
-        return {k: without_wall_times(v) for k, v in doc.items() if "wall_time" not in k}
-    if isinstance(doc, list):
-        return [without_wall_times(v) for v in doc]
-    return doc
+from conftest import TINY_SEARCH, run_cli, set_args, without_wall_times
 
 
 @pytest.mark.parametrize("keys", [

@@ -2,7 +2,7 @@
 import pytest
 
 import jumpsweep as js
-from conftest import run_cli
+from conftest import run_cli, without_wall_times
 
 
 def test_frames_equal_the_cli_query(tiny_db):
@@ -73,3 +73,15 @@ def test_report_and_validate_are_the_clis(tiny_db):
         js.report(tiny_db, "table9")
     with pytest.raises(ValueError, match="run_sweep"):
         js.cli("run", "x.json")
+
+
+def test_validate_is_the_clis(tiny_db):
+    key = js.Store(tiny_db).query(where=["status = ok"], columns=["key"])["key"][0]
+    text = js.validate(tiny_db, key[:12], "--no-robust", "--json")
+    rows = __import__("json").loads(text)
+    assert rows and all(r["key"] == key for r in rows)
+    _, out, _ = run_cli("validate", key[:12], "--db", tiny_db, "--no-robust", "--json")
+    # The same re-simulations, MuJoCo's included.
+    assert without_wall_times(__import__("json").loads(out)) == without_wall_times(rows)
+    with pytest.raises(ValueError, match="no run"):
+        js.validate(tiny_db, "ffffffffffff")
