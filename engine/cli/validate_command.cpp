@@ -61,30 +61,18 @@ void CheckReplayOptions(const ValidateArgs& a) {
 // The run keys to validate, read on a read-only connection so that bad
 // input is refused before the database is opened for writing (or migrated).
 std::vector<std::string> SelectKeys(const store::Database& db, const ValidateArgs& a) {
-  std::vector<std::string> keys;
-  if (!a.run.empty()) {
-    if (a.run.find_first_not_of("0123456789abcdef") != std::string::npos) {
-      throw UsageError("run key '" + EchoKey(a.run) + "' is not hexadecimal");
+  try {
+    if (!a.run.empty()) {
+      if (a.run.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        throw UsageError("run key '" + EchoKey(a.run) + "' is not hexadecimal");
+      }
+      return {store::ResolveKeyIn(db, a.run)};
     }
-    store::Statement st(db, "SELECT key FROM runs WHERE substr(key, 1, ?) = ? ORDER BY key LIMIT 2");
-    st.Bind(1, static_cast<int64_t>(a.run.size())).Bind(2, a.run);
-    while (st.Step()) keys.push_back(st.ColumnText(0));
-    if (keys.empty()) throw UsageError("no run with key " + EchoKey(a.run) + " in " + db.path());
-    if (keys.size() > 1) throw UsageError("run key prefix " + EchoKey(a.run) + " is ambiguous; give more digits");
-    return keys;
+    if (!a.sweep.empty()) return store::SweepKeysIn(db, a.sweep);
+    return store::AllRunKeys(db);
+  } catch (const store::QueryError& e) {
+    throw UsageError(e.what());
   }
-  if (!a.sweep.empty()) {
-    store::Statement exists(db, "SELECT 1 FROM sweeps WHERE name = ?");
-    exists.Bind(1, a.sweep);
-    if (!exists.Step()) throw UsageError("no sweep named '" + EchoKey(a.sweep) + "' in " + db.path());
-    store::Statement st(db, "SELECT run_key FROM sweep_runs WHERE sweep_name = ? ORDER BY position, run_key");
-    st.Bind(1, a.sweep);
-    while (st.Step()) keys.push_back(st.ColumnText(0));
-    return keys;
-  }
-  store::Statement st(db, "SELECT key FROM runs ORDER BY key");
-  while (st.Step()) keys.push_back(st.ColumnText(0));
-  return keys;
 }
 
 std::string Percent(double value, double reference) {
@@ -297,7 +285,7 @@ int RunValidate(const ValidateArgs& a) {
     for (const std::string& key : SelectKeys(db, a)) {
       std::string why;
       bool corrupt = false;
-      if (auto r = validate::LoadStoredRun(db, key, &why, &corrupt)) runs.push_back(std::move(*r));
+      if (auto r = store::LoadStoredRun(db, key, &why, &corrupt)) runs.push_back(std::move(*r));
       else (corrupt ? damaged : skipped).push_back(why);
     }
   }
@@ -315,7 +303,7 @@ int RunValidate(const ValidateArgs& a) {
   int failed_rows = 0, not_performed = 0;
   for (const validate::StoredRun& run : runs) {
     const validate::RunValidation v = validate::ValidateMotion(run, options);
-    validate::WriteValidation(store, v, EngineVersion(), GitCommit());
+    store.WriteValidation(v, EngineVersion(), GitCommit());
     for (const auto& r : v.rows) {
       failed_rows += !r.ok;
       not_performed += r.replay && r.replay->performed && !*r.replay->performed;

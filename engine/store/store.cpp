@@ -8,6 +8,7 @@
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
 #include "engine/store/stored_input.h"
+#include "engine/store/validation_store.h"
 #include "engine/sweep/strict_json.h"
 
 namespace jumpsweep::store {
@@ -136,15 +137,7 @@ std::optional<std::string> Store::SpecJson(const std::string& key) const {
 }
 
 std::string Store::ResolveKey(const std::string& prefix) const {
-  if (prefix.empty()) throw QueryError("empty run key");
-  Statement st(db_, "SELECT key FROM runs WHERE substr(key, 1, ?) = ? ORDER BY key LIMIT 2");
-  st.Bind(1, static_cast<int64_t>(prefix.size())).Bind(2, prefix);
-  std::vector<std::string> found;
-  while (st.Step()) found.push_back(st.ColumnText(0));
-  if (found.empty()) throw QueryError("no run with key " + EchoKey(prefix) + " in " + path());
-  if (found.size() > 1)
-    throw QueryError("run key prefix " + EchoKey(prefix) + " is ambiguous; give more digits");
-  return CheckedRunKey(found[0]);
+  return CheckedRunKey(ResolveKeyIn(db_, prefix));
 }
 
 std::vector<std::string> Store::SweepNames() const {
@@ -155,14 +148,8 @@ std::vector<std::string> Store::SweepNames() const {
 }
 
 std::vector<std::string> Store::SweepKeys(const std::string& sweep) const {
-  Statement exists(db_, "SELECT 1 FROM sweeps WHERE name = ?");
-  exists.Bind(1, sweep);
-  if (!exists.Step()) throw QueryError("no sweep named '" + EchoKey(sweep) + "' in " + path());
-  std::vector<std::string> out;
-  Statement st(db_,
-               "SELECT run_key FROM sweep_runs WHERE sweep_name = ? ORDER BY position, run_key");
-  st.Bind(1, sweep);
-  while (st.Step()) out.push_back(CheckedRunKey(st.ColumnText(0)));
+  std::vector<std::string> out = SweepKeysIn(db_, sweep);
+  for (const std::string& k : out) CheckedRunKey(k);
   return out;
 }
 

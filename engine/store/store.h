@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/result/run_result.h"
+#include "engine/result/validation_rows.h"
 #include "engine/store/sqlite.h"
 
 namespace jumpsweep::store {
@@ -220,6 +221,14 @@ class Store {
   // this host); renewing is claiming again.
   bool ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid, double lease_s);
   void ReleaseCrossSeed(const std::string& sweep, const std::string& host, int64_t pid);
+
+  // ---- validation (engine/result/validation_rows.h; validation_store.cpp) ----
+  // Replaces the run's validation rows in one transaction.
+  void WriteValidation(const RunValidation& v, const std::string& engine_version,
+                       const std::string& git_commit);
+  // The run's validation rows as stored (empty: never validated).
+  std::vector<ValidationRow> ReadValidation(const std::string& key,
+                                            double* source_performance_m = nullptr) const;
 
   // The run's samples by k, in TimeSeriesColumns() order; NULL -> NaN.
   std::vector<std::vector<double>> Samples(const std::string& key) const;

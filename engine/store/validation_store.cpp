@@ -1,0 +1,241 @@
+#include "engine/store/validation_store.h"
+
+#include "engine/store/store.h"
+#include "engine/store/stored_input.h"
+#include "engine/sweep/strict_json.h"
+
+namespace jumpsweep::store {
+
+using nlohmann::json;
+
+std::string ResolveKeyIn(const Database& db, const std::string& prefix) {
+  if (prefix.empty()) throw QueryError("empty run key");
+  Statement st(db, "SELECT key FROM runs WHERE substr(key, 1, ?) = ? ORDER BY key LIMIT 2");
+  st.Bind(1, static_cast<int64_t>(prefix.size())).Bind(2, prefix);
+  std::vector<std::string> found;
+  while (st.Step()) found.push_back(st.ColumnText(0));
+  if (found.empty()) throw QueryError("no run with key " + EchoKey(prefix) + " in " + db.path());
+  if (found.size() > 1) {
+    throw QueryError("run key prefix " + EchoKey(prefix) + " is ambiguous; give more digits");
+  }
+  return found[0];
+}
+
+std::vector<std::string> SweepKeysIn(const Database& db, const std::string& sweep) {
+  Statement exists(db, "SELECT 1 FROM sweeps WHERE name = ?");
+  exists.Bind(1, sweep);
+  if (!exists.Step()) throw QueryError("no sweep named '" + EchoKey(sweep) + "' in " + db.path());
+  std::vector<std::string> out;
+  Statement st(db, "SELECT run_key FROM sweep_runs WHERE sweep_name = ? ORDER BY position, run_key");
+  st.Bind(1, sweep);
+  while (st.Step()) out.push_back(st.ColumnText(0));
+  return out;
+}
+
+std::vector<std::string> AllRunKeys(const Database& db) {
+  std::vector<std::string> out;
+  Statement st(db, "SELECT key FROM runs ORDER BY key");
+  while (st.Step()) out.push_back(st.ColumnText(0));
+  return out;
+}
+
+std::optional<StoredRun> LoadStoredRun(const Database& db, const std::string& key, std::string* why,
+                                       bool* corrupt) {
+  if (corrupt) *corrupt = false;
+  const auto damaged = [&](const std::string& what) {
+    *why = "run " + key.substr(0, 12) + ": " + what + " (a damaged database)";
+    if (corrupt) *corrupt = true;
+    return std::nullopt;
+  };
+  if (!IsRunKey(key)) return damaged("the key is not 64 lowercase hex digits");
+  Statement st(db,
+                      "SELECT r.status, r.spec_json, s.free_points_json, s.performance_m "
+                      "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key WHERE r.key = ?");
+  st.Bind(1, key);
+  if (!st.Step()) {
+    *why = "no run " + key;
+    return std::nullopt;
+  }
+  StoredRun r;
+  r.key = key;
+  r.status = st.ColumnText(0);
+  if (st.IsNull(2) || st.IsNull(3)) {
+    *why = "run " + key.substr(0, 12) + " (" + r.status + ") has no stored motion";
+    return std::nullopt;
+  }
+  // Everything below was written by the engine: anything else is damage,
+  // reported for this run alone (validate --all goes on with the others).
+  const json points = ParseStoredJsonOrDiscarded(st.ColumnText(2));
+  if (points.is_array() && points.empty()) {
+    *why = "run " + key.substr(0, 12) + " (" + r.status + ") has no stored motion";
+    return std::nullopt;
+  }
+  if (!points.is_array()) return damaged("its free_points_json is not an array");
+  for (const json& x : points) {
+    if (!x.is_number()) return damaged("its free_points_json holds a non-number");
+  }
+  const json spec = ParseStoredJsonOrDiscarded(st.ColumnText(1));
+  if (!spec.is_object()) return damaged("its spec_json is not a JSON object within the limits");
+  try {
+    r.spec = ResolveRunSpec(spec);
+  } catch (const SpecError& e) {
+    return damaged("its spec_json is not a valid run spec: " +
+                   std::string(e.what()).substr(0, 200));
+  }
+  r.free_points = points.get<std::vector<double>>();
+  r.performance_m = st.ColumnDouble(3);
+  // A robust run's nominal value (schema 6 and later).
+  Statement has(db, "SELECT 1 FROM pragma_table_info('results') WHERE name = 'nominal_performance_m'");
+  if (has.Step()) {
+    Statement nom(db, "SELECT nominal_performance_m FROM results WHERE run_key = ?");
+    nom.Bind(1, key);
+    if (nom.Step() && !nom.IsNull(0)) r.nominal_performance_m = nom.ColumnDouble(0);
+  }
+  if (r.free_points.size() != static_cast<size_t>(3 * r.spec.sim.layout.num_free)) {
+    return damaged("its stored free points do not match its spline layout");
+  }
+  return r;
+}
+
+namespace {
+
+// The MuJoCo columns of schema 10, in the order they are bound and read.
+const char* const kReplayColumns =
+    "servo_torque_limit_Nm, comparison_performance_m, performance_gap, at_limit_hip_s, "
+    "at_limit_knee_s, at_limit_ankle_s, tracking_error_hip_deg, tracking_error_knee_deg, "
+    "tracking_error_ankle_deg, peak_normal_heel_N, peak_normal_toe_N, peak_tangential_heel_N, "
+    "peak_tangential_toe_N, slip_heel_mm, slip_toe_mm, final_trunk_angle_deg, flights, jumps, "
+    "unweightings, touchdowns, mujoco_timestep_s, step_change_m, performed, verdict";
+constexpr int kNumReplayColumns = 24;
+
+// Binds `rc` to columns first .. first + 23; a replay without an outcome
+// (ok = false) keeps only its limit, comparison value, step and verdict.
+void BindReplay(Statement& st, int first, const ValidationRow& row) {
+  int i = first;
+  const auto num = [&](double x, bool known) {
+    if (known && std::isfinite(x)) st.Bind(i, x);
+    else st.BindNull(i);
+    ++i;
+  };
+  if (!row.replay) {
+    for (int k = 0; k < kNumReplayColumns; ++k) st.BindNull(first + k);
+    return;
+  }
+  const ReplayColumns& rc = *row.replay;
+  const bool out = row.ok;
+  num(rc.servo_torque_limit_Nm.value_or(NAN), rc.servo_torque_limit_Nm.has_value());
+  num(rc.comparison_performance_m, true);
+  num(rc.performance_gap, out);
+  for (double x : rc.at_limit_s) num(x, out);
+  for (double x : rc.tracking_error_deg) num(x, out);
+  for (double x : rc.peak_normal_N) num(x, out);
+  for (double x : rc.peak_tangential_N) num(x, out);
+  for (double x : rc.slip_mm) num(x, out);
+  num(rc.final_trunk_angle_deg, out);
+  for (int x : {rc.flights, rc.jumps, rc.unweightings, rc.touchdowns}) {
+    if (out) st.Bind(i, x);
+    else st.BindNull(i);
+    ++i;
+  }
+  num(rc.timestep_s, rc.timestep_s > 0);
+  num(rc.step_change_m, true);
+  if (rc.performed) st.Bind(i, *rc.performed ? 1 : 0);
+  else st.BindNull(i);
+  ++i;
+  st.BindTextOrNull(i, rc.verdict);
+}
+
+}  // namespace
+
+void Store::WriteValidation(const RunValidation& v, const std::string& engine_version,
+                            const std::string& git_commit) {
+  Database& db = db_;
+  Transaction tx(db);
+  Statement del(db, "DELETE FROM validation WHERE run_key = ?");
+  del.Bind(1, v.key).Run();
+  std::string marks;
+  for (int k = 0; k < 16 + kNumReplayColumns; ++k) marks += k ? ", ?" : "?";
+  Statement ins(
+      db,
+      std::string("INSERT INTO validation (run_key, scenario, kind, dt_s, status, error, performance_m, "
+                  "jump_height_m, takeoff_time_s, feasible, violations_json, details_json, "
+                  "source_performance_m, engine_version, git_commit, created_at, ") +
+          kReplayColumns + ") VALUES (" + marks + ")");
+  const double now = NowUnix();
+  for (const ValidationRow& r : v.rows) {
+    ins.Reset();
+    ins.Bind(1, v.key).Bind(2, r.scenario).Bind(3, r.kind).Bind(4, r.dt_s);
+    ins.Bind(5, r.ok ? "ok" : "failed").BindTextOrNull(6, r.error);
+    // A failed MuJoCo replay has no outcome; a failed jumpsweep re-simulation
+    // keeps its partial outcome but is judged infeasible (MODEL.md §7).
+    const bool has_outcome = r.ok || r.kind != "mujoco";
+    if (has_outcome) {
+      ins.Bind(7, r.performance_m).Bind(8, r.jump_height_m);
+    } else {
+      ins.BindNull(7).BindNull(8);
+    }
+    if (has_outcome && r.takeoff_time_s >= 0) ins.Bind(9, r.takeoff_time_s);
+    else ins.BindNull(9);
+    if (r.feasible) ins.Bind(10, *r.feasible ? 1 : 0);
+    else ins.BindNull(10);
+    ins.Bind(11, json(r.violations).dump()).Bind(12, r.details.dump());
+    ins.Bind(13, v.source_performance_m).BindTextOrNull(14, engine_version);
+    ins.BindTextOrNull(15, git_commit).Bind(16, now);
+    BindReplay(ins, 17, r);
+    ins.Run();
+  }
+  tx.Commit();
+}
+
+std::vector<ValidationRow> Store::ReadValidation(const std::string& key,
+                                                 double* source_performance_m) const {
+  const Table t = Select(
+      std::string("SELECT scenario, kind, dt_s, status, error, performance_m, jump_height_m, "
+                  "takeoff_time_s, feasible, violations_json, details_json, source_performance_m, ") +
+          kReplayColumns + " FROM validation WHERE run_key = ? ORDER BY rowid",
+      {Value(key)});
+  std::vector<ValidationRow> rows;
+  for (const auto& c : t.rows) {
+    ValidationRow r;
+    r.scenario = ValueToString(c[0]);
+    r.kind = ValueToString(c[1]);
+    r.dt_s = ValueToDouble(c[2]).value_or(0);
+    r.ok = ValueToString(c[3]) == "ok";
+    r.error = ValueToString(c[4]);
+    r.performance_m = ValueToDouble(c[5]).value_or(std::nan(""));
+    r.jump_height_m = ValueToDouble(c[6]).value_or(std::nan(""));
+    r.takeoff_time_s = ValueToDouble(c[7]).value_or(-1);
+    if (const auto f = ValueToDouble(c[8])) r.feasible = *f != 0;
+    const json viol = json::parse(ValueToString(c[9]), nullptr, false);
+    if (viol.is_array()) r.violations = viol.get<std::vector<std::string>>();
+    const json det = json::parse(ValueToString(c[10]), nullptr, false);
+    if (det.is_object()) r.details = det;
+    if (source_performance_m) *source_performance_m = ValueToDouble(c[11]).value_or(std::nan(""));
+    if (r.kind == "mujoco" && ValueToDouble(c[13])) {  // written with schema 10's columns
+      ReplayColumns rc;
+      size_t i = 12;
+      const auto num = [&] { return ValueToDouble(c[i++]).value_or(NAN); };
+      if (const auto lim = ValueToDouble(c[i++])) rc.servo_torque_limit_Nm = *lim;
+      rc.comparison_performance_m = num();
+      rc.performance_gap = num();
+      for (double& x : rc.at_limit_s) x = num();
+      for (double& x : rc.tracking_error_deg) x = num();
+      for (double& x : rc.peak_normal_N) x = num();
+      for (double& x : rc.peak_tangential_N) x = num();
+      for (double& x : rc.slip_mm) x = num();
+      rc.final_trunk_angle_deg = num();
+      for (int* x : {&rc.flights, &rc.jumps, &rc.unweightings, &rc.touchdowns}) {
+        *x = static_cast<int>(ValueToDouble(c[i++]).value_or(0));
+      }
+      rc.timestep_s = num();
+      rc.step_change_m = num();
+      if (const auto p = ValueToDouble(c[i++])) rc.performed = *p != 0;
+      rc.verdict = ValueToString(c[i++]);
+      r.replay = rc;
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace jumpsweep::store
