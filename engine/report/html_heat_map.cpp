@@ -100,11 +100,7 @@ std::string GridHeatMap(const Grid& g) {
 }
 
 std::string SweepHeatMaps(store::Store& store) {
-  const store::Table t = store.Select(
-      "SELECT w.sweep_name, coalesce(s.title, ''), r.key, r.status, r.spec_json, p.performance_m "
-      "FROM sweep_runs AS w JOIN runs AS r ON r.key = w.run_key "
-      "LEFT JOIN sweeps AS s ON s.name = w.sweep_name "
-      "LEFT JOIN results AS p ON p.run_key = r.key ORDER BY w.sweep_name, w.position");
+  const store::Table t = store.SweepCells();
   struct Run {
     std::string key, status;
     json spec;

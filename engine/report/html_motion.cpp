@@ -136,11 +136,9 @@ int LastCom(const std::vector<MotionSample>& samples, int i) {
 }  // namespace
 
 std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::string& key) {
-  const store::Table t = store.Select(
-      "SELECT t_s, x_m, z_m, alpha_foot_rad, q_hip_rad, q_knee_rad, q_ankle_rad, com_x_m, "
-      "com_z_m, f_heel_n_N, f_toe_n_N, spring_tension_N, spring_engaged FROM samples "
-      "WHERE run_key = ? ORDER BY k",
-      {key});
+  const store::Table t = store.SampleColumns(key, {"t_s", "x_m", "z_m", "alpha_foot_rad", "q_hip_rad", "q_knee_rad",
+                                                "q_ankle_rad", "com_x_m", "com_z_m", "f_heel_n_N", "f_toe_n_N",
+                                                "spring_tension_N", "spring_engaged"});
   std::vector<MotionSample> out;
   for (const auto& r : t.rows) {
     MotionSample s;

@@ -56,8 +56,7 @@ std::string StatusSection(store::Store& store) {
   out << "<table>\n<caption>Failures and infeasible runs, with their reasons</caption>\n"
          "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
          "<th scope=\"col\">reason</th></tr></thead>\n<tbody>\n";
-  const store::Table bad = store.Select(
-      "SELECT key, status, error FROM runs WHERE status IN ('failed', 'infeasible') ORDER BY key");
+  const store::Table bad = store.UnsuccessfulRuns();
   for (const auto& row : bad.rows) {
     const std::string key = store::ValueToString(row[0]);
     out << "<tr><td><a href=\"runs/" << Key12(key) << ".html\">" << Key12(key) << "</a></td><td>"
@@ -74,9 +73,7 @@ std::string ProvenanceSection(store::Store& store, const std::string& engine_ver
       << HtmlEscape(engine_version) << ".</p>\n<table>\n<caption>Engine versions and commits "
       << "of the finished runs</caption>\n<thead><tr><th scope=\"col\">engine version</th>"
       << "<th scope=\"col\">git commit</th><th scope=\"col\">runs</th></tr></thead>\n<tbody>\n";
-  const store::Table t = store.Select(
-      "SELECT coalesce(engine_version, ''), coalesce(git_commit, ''), count(*) FROM runs "
-      "WHERE finished_at IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
+  const store::Table t = store.RunCountsByVersion();
   for (const auto& row : t.rows) {
     out << "<tr><td>" << HtmlEscape(store::ValueToString(row[0])) << "</td><td>"
         << HtmlEscape(store::ValueToString(row[1])) << "</td><td>"
@@ -141,8 +138,8 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
        << SweepHeatMaps(store) << StatusSection(store) << ProvenanceSection(store, engine_version);
 
   // Every key is checked before anything is written: a key names a file.
-  const store::Table all = store.Select("SELECT key FROM runs ORDER BY key");
-  for (const auto& row : all.rows) Key12(store::ValueToString(row[0]));
+  const std::vector<std::string> keys = store.RunKeys();
+  for (const std::string& key : keys) Key12(key);
   const std::filesystem::path dir(out_dir);
   CreateOutputDirectory((dir / "runs").string(), "the report");
   HtmlReportStats stats;
@@ -162,8 +159,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
          << "</td></tr>\n";
   }
   body << "</tbody>\n</table>\n";
-  for (const auto& row : all.rows) {
-    const std::string key = store::ValueToString(row[0]);
+  for (const std::string& key : keys) {
     WriteFile(dir / "runs" / (Key12(key) + ".html"), RenderRunPage(store, key), &stats.bytes);
     ++stats.runs;
   }

@@ -114,12 +114,11 @@ const std::vector<PlotDef>& Plots() {
 }
 
 std::string TimeSeries(store::Store& store, const std::string& key) {
-  std::string cols = "t_s";
+  std::vector<std::string> cols = {"t_s"};
   for (const PlotDef& p : Plots()) {
-    for (const auto& c : p.columns) cols += ", " + c.second;
+    for (const auto& c : p.columns) cols.push_back(c.second);
   }
-  const store::Table t =
-      store.Select("SELECT " + cols + " FROM samples WHERE run_key = ? ORDER BY k", {key});
+  const store::Table t = store.SampleColumns(key, cols);
   if (t.rows.empty()) return "<p>No time series stored (the run has no feasible or closest motion).</p>\n";
   std::vector<double> time;
   for (const auto& row : t.rows) time.push_back(Number(row[0]));
@@ -147,16 +146,14 @@ std::string TimeSeries(store::Store& store, const std::string& key) {
 // The validation status in a sentence: not validated, or the torque-limited
 // replay's verdict (performed or not, and why), or validated without it.
 std::string ValidationStatus(store::Store& store, const std::string& key) {
-  const store::Table n = store.Select("SELECT count(*) FROM validation WHERE run_key = ?", {key});
-  if (n.rows.empty() || Number(n.rows[0][0]) == 0) {
+  const int64_t n = store.ValidationRowCount(key);
+  if (n == 0) {
     return "Not validated (no rows in the validation table).";
   }
   // The torque-limited replay's verdict: would the robot perform it?
-  const store::Table verdict = store.Select(
-      "SELECT performed, verdict FROM validation WHERE run_key = ? AND scenario = 'mujoco-limited'",
-      {key});
+  const store::Table verdict = store.LimitedReplayVerdict(key);
   if (verdict.rows.empty() || Text(verdict.rows[0][0]).empty()) {
-    return "Validated (" + Text(n.rows[0][0]) + " rows); no torque-limited replay verdict.";
+    return "Validated (" + std::to_string(n) + " rows); no torque-limited replay verdict.";
   }
   const bool performed = Number(verdict.rows[0][0]) != 0;
   std::string s = "Torque-limited robot (MuJoCo replay with force-limited servos): <strong";
@@ -186,10 +183,7 @@ std::string MotionSection(store::Store& store, const std::string& key, const jso
 }  // namespace
 
 std::string RenderRunPage(store::Store& store, const std::string& key) {
-  const store::Table run = store.Select(
-      "SELECT key, status, error, attempts, host, shard, wall_time_s, engine_version, git_commit, "
-      "datetime(finished_at, 'unixepoch') AS finished_utc, spec_json FROM runs WHERE key = ?",
-      {key});
+  const store::Table run = store.RunRecord(key);
   if (run.rows.empty()) throw std::invalid_argument("no run '" + key + "' in the database");
   const std::string status = Text(run.rows[0][1]);
   std::ostringstream body;
@@ -200,13 +194,11 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
   body << "</p>\n";
 
   const json j = store::ParseStoredJsonOrDiscarded(Text(run.rows[0][10]));
-  const store::Table result = store.Select("SELECT * FROM results WHERE run_key = ?", {key});
+  const store::Table result = store.ResultRecord(key);
   body << RunSummaryCard(j, result, status, ValidationStatus(store, key))
        << MotionSection(store, key, j, result, status);
 
-  const store::Table sweeps = store.Select(
-      "SELECT sweep_name AS sweep, position FROM sweep_runs WHERE run_key = ? ORDER BY sweep_name",
-      {key});
+  const store::Table sweeps = store.SweepMemberships(key);
   body << "<h2>Run</h2>\n";
   store::Table meta = run;
   meta.header.pop_back();
@@ -230,11 +222,7 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
   }
 
   body << "<h2>Search</h2>\n"
-       << HtmlTable(store.Select("SELECT idx, origin, guess, status, feasible, performance_m, "
-                                 "violation, evaluations, iterations, termination, donor_key, "
-                                 "pass, wall_time_s, error FROM starts WHERE run_key = ? "
-                                 "ORDER BY idx",
-                                 {key}),
+       << HtmlTable(store.StartRecords(key),
                     "Every start of the search, with its origin (global, local, polish, "
                     "cross-seed) and, for cross-seed rows, the donor run");
 
@@ -243,25 +231,14 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
                         Text(ResultColumn(result, "flights_json")))
        << TimeSeries(store, key);
 
-  const store::Table validation = store.Select(
-      "SELECT scenario, kind, dt_s, status, performance_m, jump_height_m, takeoff_time_s, "
-      "feasible, error FROM validation WHERE run_key = ? ORDER BY kind, scenario",
-      {key});
+  const store::Table validation = store.ValidationSummary(key);
   body << "<h2>Validation</h2>\n";
   if (validation.rows.empty()) {
     body << "<p>Not validated (no rows in the validation table).</p>\n";
   } else {
     body << "<p>" << ValidationStatus(store, key) << "</p>\n";
     body << HtmlTable(validation, "Re-simulations of the stored optimum (jumpsweep validate)");
-    const store::Table replays = store.Select(
-        "SELECT scenario, servo_torque_limit_Nm, performance_m, comparison_performance_m, "
-        "performance_gap, tracking_error_hip_deg, tracking_error_knee_deg, "
-        "tracking_error_ankle_deg, at_limit_hip_s, at_limit_knee_s, at_limit_ankle_s, "
-        "peak_normal_heel_N, peak_normal_toe_N, peak_tangential_heel_N, peak_tangential_toe_N, "
-        "slip_heel_mm, slip_toe_mm, final_trunk_angle_deg, flights, jumps, unweightings, "
-        "touchdowns, mujoco_timestep_s, step_change_m, performed, verdict FROM validation "
-        "WHERE run_key = ? AND kind = 'mujoco' ORDER BY scenario DESC",
-        {key});
+    const store::Table replays = store.ReplayRecords(key);
     if (!replays.rows.empty()) {
       body << TransposedTable(replays,
                         "MuJoCo replays: torque-limited (servo limit in N m) and unlimited; "

@@ -93,14 +93,7 @@ CellSpec CellSpecOf(const json& canonical) {
 }
 
 std::vector<RunRow> LoadRuns(store::Store& store) {
-  const store::Table t = store.Select(
-      "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "
-      "s.jump_height_m, s.jump_distance_m, s.jumps, s.unweightings, s.min_clearance_m, "
-      "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin, v.performed, v.verdict, "
-      "v.source_performance_m, s.performance_m "
-      "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key "
-      "LEFT JOIN validation AS v ON v.run_key = r.key AND v.scenario = 'mujoco-limited' "
-      "ORDER BY r.key");
+  const store::Table t = store.RunsWithResults();
   std::vector<RunRow> runs;
   for (const auto& row : t.rows) {
     RunRow r;

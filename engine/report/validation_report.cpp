@@ -217,10 +217,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
   }
   const TableDef def = Define(table);
   std::vector<RunRow> runs;
-  for (const auto& row : store.Select(
-                              "SELECT r.key, r.status, r.spec_json, r.finished_at, s.performance_m "
-                              "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key")
-                             .rows) {
+  for (const auto& row : store.RunValues().rows) {
     RunRow r;
     r.key = store::ValueToString(row[0]);
     r.status = store::ValueToString(row[1]);
@@ -273,7 +270,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
       col[2] = Num(run->value_m);
       std::vector<const VRow*> robust;
       const store::Table rows =
-          store.Select("SELECT * FROM validation WHERE run_key = ? ORDER BY rowid", {store::Value(run->key)});
+          store.ValidationRecords(run->key);
       for (const auto& row : rows.rows) {
         VRow r;
         for (size_t c = 0; c < rows.header.size(); ++c) r.col[rows.header[c]] = row[c];

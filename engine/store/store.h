@@ -230,6 +230,28 @@ class Store {
   std::vector<ValidationRow> ReadValidation(const std::string& key,
                                             double* source_performance_m = nullptr) const;
 
+  // ---- reads for the report (report_reads.cpp): tables of named columns ----
+  Table UnsuccessfulRuns() const;    // key, status, error of the failed and infeasible runs
+  Table RunCountsByVersion() const;  // engine_version, git_commit, finished runs
+  std::vector<std::string> RunKeys() const;  // every run key, sorted
+  // The run's samples by k, these TimeSeriesColumns() only (invalid_argument
+  // for another name).
+  Table SampleColumns(const std::string& key, const std::vector<std::string>& columns) const;
+  int64_t ValidationRowCount(const std::string& key) const;
+  Table LimitedReplayVerdict(const std::string& key) const;  // performed, verdict
+  Table RunRecord(const std::string& key) const;  // the runs row, finished_utc, spec_json last
+  Table ResultRecord(const std::string& key) const;      // the results row, every column
+  Table SweepMemberships(const std::string& key) const;  // sweep, position
+  Table StartRecords(const std::string& key) const;      // the starts rows, by idx
+  Table ValidationSummary(const std::string& key) const;  // scenario, kind, dt_s, status, ...
+  Table ReplayRecords(const std::string& key) const;      // the MuJoCo rows' replay columns
+  // Every sweep's runs in sweep order: sweep, title, key, status, spec_json, performance_m.
+  Table SweepCells() const;
+  // Every run by key with its result's and its torque-limited replay's columns.
+  Table RunsWithResults() const;
+  Table RunValues() const;  // key, status, spec_json, finished_at, performance_m
+  Table ValidationRecords(const std::string& key) const;  // the validation rows, every column
+
   // The run's samples by k, in TimeSeriesColumns() order; NULL -> NaN.
   std::vector<std::vector<double>> Samples(const std::string& key) const;
 
@@ -255,7 +277,7 @@ class Store {
               int64_t limit = -1) const;
   // The column names Query accepts besides run key names.
   std::vector<std::string> QueryColumns() const;
-  // Trusted SQL from the engine itself (e.g. reports), parameters bound.
+  // Trusted SQL from the engine's store and its tests, parameters bound.
   Table Select(const std::string& sql, const std::vector<Value>& params = {}) const;
 
   // `jumpsweep sql`: one read-only statement on a read-only connection.

@@ -39,5 +39,6 @@ add_library(js_store
             ${CMAKE_SOURCE_DIR}/engine/store/process.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/stored_input.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/validation_store.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/report_reads.cpp
             ${_js_sql_out})
 target_link_libraries(js_store PUBLIC js_result js_sweep SQLite::SQLite3)

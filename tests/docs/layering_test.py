@@ -1,7 +1,9 @@
-"""The layering rule of docs/architecture.md: a folder of engine/ (or python/)
-includes only folders of lower layers, as the doc's ```layers block lists
-them. Fails naming each include that points up or sideways, and each folder
-the block does not place.
+"""The layering rules of docs/architecture.md: a folder of engine/ (or
+python/) includes only folders of lower layers, as the doc's ```layers
+block lists them; and the store owns the schema: no SQL statement, no
+Statement and no Select() outside engine/store/. Fails naming each include
+that points up or sideways, each folder the block does not place, and each
+line of SQL elsewhere.
 
     python3 tests/docs/layering_test.py SOURCE_DIR
 """
@@ -44,8 +46,22 @@ for name, path in sorted(folders.items()):
                 if target not in layer or layer[target] >= layer[name]:
                     problems.append(f"{os.path.relpath(file, root)}:{n}: {name} (layer {layer[name]}) "
                                     f"includes {target} (layer {layer.get(target, '?')})")
+# The schema's owner: SQL text, prepared statements and Select() stay in engine/store/.
+sql = re.compile(r'"\s*(SELECT|INSERT|UPDATE|DELETE|CREATE|DROP|ALTER|PRAGMA|WITH)\s|\bStatement\b|\.Select\(')
+for name, path in sorted(folders.items()):
+    if name == "store":
+        continue
+    for dirpath, _, files in os.walk(path):
+        for f in files:
+            if not f.endswith((".h", ".cpp")):
+                continue
+            file = os.path.join(dirpath, f)
+            for n, text in enumerate(open(file, encoding="utf-8"), 1):
+                if sql.search(text) and not text.lstrip().startswith("//"):
+                    problems.append(f"{os.path.relpath(file, root)}:{n}: SQL outside engine/store/: "
+                                    f"{text.strip()[:80]}")
 for p in problems:
     print("layering_test:", p)
 if problems:
     sys.exit(1)
-print(f"layering_test: {len(folders)} folders, every include points down")
+print(f"layering_test: {len(folders)} folders, every include points down, SQL only in engine/store/")
