@@ -123,8 +123,8 @@ void ComputeKinematics(const RobotModel& model, const Vec6<T>& q, const Vec6<T>&
                                            {knee, rot(kThigh, com[kThigh][0], com[kThigh][1])});
   kin->com[kTrunk] = ChainPointFixed<T, 3>(*kin, q, {kCalf, kThigh, kTrunk},
                                            {knee, hip, rot(kTrunk, com[kTrunk][0], com[kTrunk][1])});
-  kin->heel = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, -model.e_m / 2, -model.d_m)});
-  kin->toe = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, model.e_m / 2, -model.d_m)});
+  kin->heel = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, -model.heel_m, -model.d_m)});
+  kin->toe = ChainPointFixed<T, 1>(*kin, q, {kFoot}, {rot(kFoot, model.toe_m, -model.d_m)});
 }
 
 }  // namespace jumpsweep

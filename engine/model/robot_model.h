@@ -46,13 +46,40 @@ struct SpringParams {
   double r_ankle_m = 0.030;  // pulley moment arm at the ankle
 };
 
+// How a link's rotational inertia follows its mass and length.
+//   kPaper: Table I's inertia scaled as I = I_paper (m / m_paper) (L / L_paper)^2
+//           (the paper's robot at Table I's lengths; the foot's L is heel + toe);
+//   kRod:   a uniform rod about its middle, I = m L^2 / 12 (the foot a uniform
+//           plate, I = m (L^2 + d^2) / 12 with d the ankle height).
+// Either way each link's COM is at its middle (the foot's halfway between
+// the ankle and the sole, midway between heel and toe).
+enum class InertiaRule { kPaper, kRod };
+const char* InertiaRuleName(InertiaRule r);
+
+// The leg's dimensions, m (defaults: Table I). The heel and the toe are
+// the sole's contact points, `heel_m` behind and `toe_m` ahead of the
+// point below the ankle.
+struct LegGeometry {
+  double trunk_m = 0.370, thigh_m = 0.254, calf_m = 0.255;
+  double ankle_height_m = 0.0935;
+  double heel_m = 0.100, toe_m = 0.100;
+  double spring_offset_m = 0.030;  // attachment geometry: the spring's points behind the joints
+  InertiaRule inertia = InertiaRule::kPaper;
+  bool operator==(const LegGeometry& o) const {
+    return trunk_m == o.trunk_m && thigh_m == o.thigh_m && calf_m == o.calf_m &&
+           ankle_height_m == o.ankle_height_m && heel_m == o.heel_m && toe_m == o.toe_m &&
+           spring_offset_m == o.spring_offset_m && inertia == o.inertia;
+  }
+};
+
 struct RobotModel {
-  // Dimensions (Table I), m.
+  // Dimensions (Table I by default; LegGeometry), m.
   double a_m = 0.370;    // trunk length
   double b_m = 0.254;    // thigh length
   double c_m = 0.255;    // calf length
   double d_m = 0.0935;   // ankle height above the sole
-  double e_m = 0.200;    // foot length (heel to toe)
+  double heel_m = 0.100;  // heel behind the ankle, along the sole
+  double toe_m = 0.100;   // toe ahead of the ankle (Table I: foot length heel + toe = 0.200)
   double f_m = 0.030;    // spring attachment offset behind the joints
   double gravity_mps2 = 9.81;
 
@@ -76,7 +103,14 @@ struct RobotModel {
   }
 };
 
-// Table I geometry with the given masses; inertias scale as I' = I m'/m.
-RobotModel MakeRobotModel(const MassSet& masses, Variant variant, const SpringParams& spring);
+// The leg `geometry` (default: Table I) with the given masses; inertias by
+// geometry.inertia (kPaper at Table I's lengths: I' = I m'/m).
+RobotModel MakeRobotModel(const MassSet& masses, Variant variant, const SpringParams& spring,
+                          const LegGeometry& geometry = {});
+
+// The COM's horizontal position relative to the ankle (m, positive toward
+// the toe) with the foot flat and the joints at `q` (hip, knee, ankle, rad):
+// the posture is statically stable on both contacts iff -heel_m < x < toe_m.
+double FlatFootComOffset(const RobotModel& model, const std::array<double, 3>& q);
 
 }  // namespace jumpsweep

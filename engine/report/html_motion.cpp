@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/report/format.h"
+#include "engine/spec/run_spec.h"
 #include "engine/report/html_text.h"
 
 namespace jumpsweep::report {
@@ -158,12 +159,17 @@ std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::stri
   return out;
 }
 
-RobotModel FigureModel(const std::string& robot) {
-  RobotModel m;  // Table I's lengths
-  m.variant = robot == "biarticular"     ? Variant::kBiarticular
-              : robot == "monoarticular" ? Variant::kMonoarticular
-                                         : Variant::kConventional;
-  return m;
+RobotModel FigureModel(const nlohmann::json& spec) {
+  try {
+    return ResolveRunSpec(spec).Model();  // the run's own leg
+  } catch (const std::exception&) {
+    RobotModel m;  // a spec this binary cannot resolve: Table I's lengths
+    const std::string robot = spec.is_object() ? spec.value("robot", "") : "";
+    m.variant = robot == "biarticular"     ? Variant::kBiarticular
+                : robot == "monoarticular" ? Variant::kMonoarticular
+                                           : Variant::kConventional;
+    return m;
+  }
 }
 
 std::string MotionFilmStrip(const RobotModel& m, const std::vector<MotionSample>& samples,

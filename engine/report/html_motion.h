@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/model/robot_model.h"
 #include "engine/report/stick_figure.h"
 #include "engine/store/store.h"
@@ -16,10 +18,10 @@ namespace jumpsweep::report {
 // The run's stored time series in step order (empty when none is stored).
 std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::string& key);
 
-// The figure's model for a spec's "robot" (conventional, monoarticular,
-// biarticular; otherwise conventional): Table I's lengths, which do not
-// depend on the masses or the spring.
-RobotModel FigureModel(const std::string& robot);
+// The figure's model for a run's spec: its own leg (leg.* keys) and
+// variant; for a spec this binary cannot resolve, Table I's lengths and the
+// spec's "robot" (otherwise conventional).
+RobotModel FigureModel(const nlohmann::json& spec);
 
 // Five panels (start, deepest crouch, take-off, apex, end; take-off left out
 // without a jump), each a small SVG at one scale over the whole motion's

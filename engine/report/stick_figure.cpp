@@ -18,8 +18,8 @@ StickFigure StickFigureAt(const RobotModel& m, const MotionSample& s) {
   const double a_trunk = a_thigh - s.q_hip_rad;
   StickFigure f;
   f.ankle = {s.x_m, s.z_m};
-  f.heel = Along(f.ankle, a_foot, -m.e_m / 2, -m.d_m);
-  f.toe = Along(f.ankle, a_foot, m.e_m / 2, -m.d_m);
+  f.heel = Along(f.ankle, a_foot, -m.heel_m, -m.d_m);
+  f.toe = Along(f.ankle, a_foot, m.toe_m, -m.d_m);
   f.knee = Along(f.ankle, a_calf, 0, m.c_m);
   f.hip = Along(f.knee, a_thigh, 0, m.b_m);
   f.top = Along(f.hip, a_trunk, 0, m.a_m);

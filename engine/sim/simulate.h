@@ -69,7 +69,7 @@ namespace jumpsweep {
 template <typename T>
 Vec6<T> InitialConfiguration(const RobotModel& model, const SimSettings& s) {
   Vec6<T> q;
-  q << T(model.e_m / 2), T(model.d_m + s.initial_lift_m), T(0.0), T(s.q_start[0]), T(s.q_start[1]), T(s.q_start[2]);
+  q << T(model.heel_m), T(model.d_m + s.initial_lift_m), T(0.0), T(s.q_start[0]), T(s.q_start[1]), T(s.q_start[2]);
   return q;
 }
 
@@ -211,14 +211,14 @@ Vec3<T> StepInverseDynamics(const Dynamics<T>& dyn, const Vec3<T>& dva, const Ve
 }
 
 // Heights (m) of the heel and toe at the passive coordinates (x, z, alpha)
-// of q: z + (R(alpha) r)_z for r = (-+e/2, -d) in the foot frame.
+// of q: z + (R(alpha) r)_z for r = (-heel, -d), (toe, -d) in the foot frame.
 template <typename T>
 Vec2<T> ContactHeights(const RobotModel& model, const Vec6<T>& q) {
   using std::cos;
   using std::sin;
   const T c = cos(q(2)), s = sin(q(2));
-  const double e2 = model.e_m / 2, d = model.d_m;
-  return Vec2<T>(q(1) + s * T(-e2) + c * T(-d), q(1) + s * T(e2) + c * T(-d));
+  const double d = model.d_m;
+  return Vec2<T>(q(1) + s * T(-model.heel_m) + c * T(-d), q(1) + s * T(model.toe_m) + c * T(-d));
 }
 
 // Step 6: lifts the penetrating contact points of q onto the ground along

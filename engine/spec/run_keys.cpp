@@ -174,6 +174,38 @@ std::vector<RunKeyDef> MakeTable() {
                      [](auto& s) -> auto& { return s.sim.q_start; }));
   t.push_back(Joints("q_final", "joint angles (hip, knee, ankle) at t_f",
                      [](auto& s) -> auto& { return s.sim.q_final; }));
+  // The leg's geometry (MODEL.md §1, Table I by default): added later, so
+  // each is left out of the canonical JSON at its default.
+  t.push_back(OmittedAtDefault(Number("leg.trunk", "m", {0.0, 5.0, true}, "trunk length a (hip to trunk top)",
+                                      [](auto& s) -> auto& { return s.leg.trunk_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.thigh", "m", {0.0, 5.0, true}, "thigh length b (knee to hip)",
+                                      [](auto& s) -> auto& { return s.leg.thigh_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.calf", "m", {0.0, 5.0, true}, "calf length c (ankle to knee)",
+                                      [](auto& s) -> auto& { return s.leg.calf_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.ankle_height", "m", {0.0, 1.0, true},
+                                      "ankle height d above the sole",
+                                      [](auto& s) -> auto& { return s.leg.ankle_height_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.heel", "m", {0.0, 1.0},
+                                      "heel contact point behind the ankle, along the sole",
+                                      [](auto& s) -> auto& { return s.leg.heel_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.toe", "m", {0.0, 1.0, true},
+                                      "toe contact point ahead of the ankle, along the sole (foot "
+                                      "length = leg.heel + leg.toe)",
+                                      [](auto& s) -> auto& { return s.leg.toe_m; })));
+  t.push_back(OmittedAtDefault(Number("leg.spring_offset", "m", {0.0, 0.5},
+                                      "spring.geometry = attachment: the spring's points this far "
+                                      "behind the knee (or calf top) and the ankle",
+                                      [](auto& s) -> auto& { return s.leg.spring_offset_m; })));
+  t.push_back(OmittedAtDefault(Choice<InertiaRule>(
+      "leg.inertia", {{"paper", InertiaRule::kPaper}, {"rod", InertiaRule::kRod}},
+      "link inertias: Table I's scaled as I (m / m_paper) (L / L_paper)^2, or uniform rods m L^2 / "
+      "12 (the foot a plate, m (L^2 + d^2) / 12); COMs mid-link either way",
+      [](auto& s) -> auto& { return s.leg.inertia; })));
+  t.push_back(OmittedAtDefault(Choice<bool>(
+      "leg.start", {{"given", false}, {"stable-squat", true}},
+      "the start posture: q_start as given, or q_start's knee and ankle with the hip angle that "
+      "puts the COM over the middle of the foot (a leg's own stable squat)",
+      [](auto& s) -> auto& { return s.stable_squat; })));
   t.push_back(OmittedAtDefault(Choice<MotorModel>(
       "limits.motor", {{"box", MotorModel::kBox}, {"linear", MotorModel::kLinear}},
       "the motors' torque bound: |tau| <= limits.torque at any speed (the paper's box), or the "

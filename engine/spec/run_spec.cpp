@@ -23,6 +23,40 @@ void CanonicalZeros(json* j) {
   }
 }
 
+// leg.start = stable-squat: q_start's hip angle replaced by the one that puts
+// the COM over the middle of the foot, x = (toe - heel) / 2 from the ankle.
+// Then the start posture must be statically stable on both contacts: with
+// the foot flat, the COM strictly between heel and toe (MODEL.md §1).
+void CheckStartPosture(RunSpec* s, std::vector<SpecIssue>* issues) {
+  const RobotModel m = s->Model();
+  const double target = (m.toe_m - m.heel_m) / 2;
+  if (s->stable_squat) {
+    // Only the trunk turns with the hip: x(q_hip) = rest - (m_trunk a/2 / M) sin(a_thigh - q_hip).
+    std::array<double, 3> q = s->sim.q_start;
+    q[0] = 0.0;
+    const double a_thigh = -q[2] - q[1];
+    const double lever = m.mass_kg[kTrunk] * m.com_local_m[kTrunk][1] / m.TotalMass();
+    const double rest = FlatFootComOffset(m, q) + lever * std::sin(a_thigh);
+    const double v = (rest - target) / lever;
+    if (!(std::abs(v) <= 1.0)) {
+      std::ostringstream os;
+      os << "stable-squat: no hip angle puts the COM over the foot with q_start's knee and ankle ("
+         << s->sim.q_start[1] << ", " << s->sim.q_start[2] << " rad): give another q_start";
+      issues->push_back({"leg.start", os.str()});
+      return;
+    }
+    s->sim.q_start[0] = a_thigh - std::asin(v);
+  }
+  const double x = FlatFootComOffset(m, s->sim.q_start);
+  if (!(x > -m.heel_m && x < m.toe_m)) {
+    std::ostringstream os;
+    os << "the start posture is not statically stable on this leg: its COM is " << x
+       << " m from the ankle, outside the foot (heel at " << 0.0 - m.heel_m << " m, toe at " << m.toe_m
+       << " m); give a q_start over the foot, or leg.start = stable-squat to derive the hip angle";
+    issues->push_back({"q_start", os.str()});
+  }
+}
+
 }  // namespace
 
 FeasibilityLimits LimitsOf(const RunSpec& spec) {
@@ -95,6 +129,7 @@ RunSpec ResolveRunSpec(const json& given) {
     issues.push_back({"robust", "a robust objective with design keys is not supported (each design "
                                 "would need its own scenarios); use one or the other"});
   }
+  CheckStartPosture(&s, &issues);
   if (s.starts == 0 && s.search.evaluations == 0 && !s.free_points) {
     issues.push_back({"starts", "with search.evaluations = 0 at least one start is needed"});
   }

@@ -49,6 +49,10 @@ struct RunSpec {
   std::string masses_name = "paper";  // empty when explicit
   MassSet masses;
   SimSettings sim;                    // t_final, dt, friction, q_start, q_final, spline layout
+  LegGeometry leg;                    // link lengths, foot, inertia rule (leg.* keys; Table I by default)
+  // leg.start: "given" keeps q_start; "stable-squat" replaces its hip angle by
+  // the one that puts the COM over the middle of the foot (StableSquatHip).
+  bool stable_squat = false;
   // The joint motors (engine/motor/motor.h): the torque bound's model, the
   // stall torque tau_s (the box's bound), no-load speed and peak power.
   Motors motors;
@@ -72,7 +76,7 @@ struct RunSpec {
   std::vector<std::string> robust;
 
   RobotModel Model() const {
-    RobotModel m = MakeRobotModel(masses, robot, spring);
+    RobotModel m = MakeRobotModel(masses, robot, spring, leg);
     m.rotor_inertia_kgm2 = rotor_inertia_kgm2;
     return m;
   }

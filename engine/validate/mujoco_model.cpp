@@ -93,10 +93,10 @@ std::string MakeMjcf(const RobotModel& model, double friction, double timestep_s
     << "<joint name=\"base_z\" type=\"slide\" axis=\"0 0 1\"/>\n"
     << "<joint name=\"base_rot\" type=\"hinge\" axis=\"0 -1 0\"/>\n";
   inertial(kFoot);
-  // Heel and toe: spheres whose lowest point is (-+e/2, -d) in the foot frame.
-  o << "<geom name=\"heel\" type=\"sphere\" size=\"" << r << "\" pos=\"" << -model.e_m / 2 << " 0 "
+  // Heel and toe: spheres whose lowest points are (-heel, -d), (toe, -d) in the foot frame.
+  o << "<geom name=\"heel\" type=\"sphere\" size=\"" << r << "\" pos=\"" << -model.heel_m << " 0 "
     << -model.d_m + r << "\" contype=\"1\" conaffinity=\"1\"/>\n"
-    << "<geom name=\"toe\" type=\"sphere\" size=\"" << r << "\" pos=\"" << model.e_m / 2 << " 0 "
+    << "<geom name=\"toe\" type=\"sphere\" size=\"" << r << "\" pos=\"" << model.toe_m << " 0 "
     << -model.d_m + r << "\" contype=\"1\" conaffinity=\"1\"/>\n"
     // Hinges about +y: the hinge angle is the MODEL.md joint angle.
     << "<body name=\"calf\" pos=\"0 0 0\">\n<joint name=\"ankle\" type=\"hinge\" axis=\"0 1 0\""

@@ -79,7 +79,7 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   };
 
   // Initial state (MODEL.md §4): the squat, foot flat, heel at x = 0, at rest.
-  d->qpos[0] = model.e_m / 2;
+  d->qpos[0] = model.heel_m;
   d->qpos[1] = model.d_m;
   d->qpos[2] = 0;
   for (int j = 0; j < 3; ++j) d->qpos[kMjJoint[j]] = sim.q_start[j];
@@ -98,7 +98,7 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
     update_range();
     if (!step()) return out;
   }
-  out.settle_drift_m = std::abs(d->qpos[0] - model.e_m / 2);
+  out.settle_drift_m = std::abs(d->qpos[0] - model.heel_m);
 
   const auto record_state = [&](int k) {
     mj_forward(m, d);

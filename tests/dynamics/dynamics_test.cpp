@@ -108,7 +108,7 @@ TEST_CASE("static squat: contact forces and torques of MODEL.md §4") {
   // Standing still: J_p^T lambda = g_p (passive rows), tau = g_a (contacts on the foot).
   const RobotModel m = PaperModel(Variant::kConventional);
   Vec6<double> q;
-  q << m.e_m / 2, m.d_m, 0, 1.919, -2.094, 0.873;
+  q << m.heel_m, m.d_m, 0, 1.919, -2.094, 0.873;
   Kinematics<double> kin;
   ComputeKinematics<double>(m, q, Vec6<double>::Zero(), &kin);
   const auto d = Dyn(m, q, Vec6<double>::Zero());

@@ -86,11 +86,11 @@ jumpsweep::report::MotionSample Pose(double x, double z, double alpha, double hi
 }  // namespace
 
 TEST_CASE("The stick figure standing straight: ankle at d, knee at d + c, hip at d + c + b") {
-  const jumpsweep::RobotModel m = FigureModel("biarticular");
+  const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "biarticular"}});
   const StickFigure f = StickFigureAt(m, Pose(0.1, m.d_m, 0, 0, 0, 0));
   CHECK(f.heel.x == doctest::Approx(0.0));
   CHECK(f.heel.z == doctest::Approx(0.0));
-  CHECK(f.toe.x == doctest::Approx(m.e_m));
+  CHECK(f.toe.x == doctest::Approx(m.heel_m + m.toe_m));
   CHECK(f.toe.z == doctest::Approx(0.0));
   CHECK(f.ankle.z == doctest::Approx(m.d_m));
   CHECK(f.knee.z == doctest::Approx(m.d_m + m.c_m));
@@ -104,7 +104,7 @@ TEST_CASE("The stick figure standing straight: ankle at d, knee at d + c, hip at
 }
 
 TEST_CASE("The stick figure in the squat: the calf at -50 deg, knee forward of the ankle") {
-  const jumpsweep::RobotModel m = FigureModel("conventional");
+  const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "conventional"}});
   const StickFigure f = StickFigureAt(m, Pose(0.1, m.d_m, 0, 1.919, -2.094, 0.873));
   const double calf = -0.873;  // alpha_calf = alpha_foot - q_ankle
   CHECK(f.knee.x == doctest::Approx(0.1 - m.c_m * std::sin(calf)));
@@ -151,7 +151,7 @@ TEST_CASE("Key frames: deepest crouch before take-off, apex after it") {
 }
 
 TEST_CASE("The animation: SMIL frames of the figure, the spring shown only while engaged") {
-  const jumpsweep::RobotModel m = FigureModel("biarticular");
+  const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "biarticular"}});
   std::vector<MotionSample> s;
   for (int i = 0; i < 11; ++i) {
     MotionSample p = Pose(0.1, m.d_m + 0.01 * i, 0, 0, -0.1 * i, 0);
@@ -172,7 +172,7 @@ TEST_CASE("The animation: SMIL frames of the figure, the spring shown only while
   CHECK(svg.find("calcMode=\"discrete\" values=\"0;1;0\" keyTimes=\"0;0.3;0.6\"") != std::string::npos);
   CHECK(svg.find("dur=\"0.25s\"") != std::string::npos);  // 0.05 s at 1/5 speed
   // A conventional robot has no spring to draw.
-  CHECK(MotionAnimation(FigureModel("conventional"), s).find("m-spring") == std::string::npos);
+  CHECK(MotionAnimation(FigureModel(nlohmann::json{{"robot", "conventional"}}), s).find("m-spring") == std::string::npos);
   CHECK(svg.find("m-spring") != std::string::npos);
 }
 
@@ -185,7 +185,7 @@ TEST_CASE("The timeline's torque bound: the box, or the linear motor's line when
 }
 
 TEST_CASE("The film strip: five frames with a take-off, four without") {
-  const jumpsweep::RobotModel m = FigureModel("conventional");
+  const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "conventional"}});
   std::vector<MotionSample> s;
   for (int i = 0; i < 5; ++i) {
     MotionSample p = Pose(0.1, m.d_m, 0, 0, -0.1 * i, 0);

@@ -111,6 +111,8 @@ json OtherValue(const RunKeyDef& k, const json& v) {
       // t_final must stay a multiple of dt.
       if (k.name == "dt") return 0.0025;
       if (k.name == "t_final") return 0.6;
+      // A leg length 2 % longer: the default squat stays over the foot.
+      if (k.name.rfind("leg.", 0) == 0) return v.get<double>() * 1.02;
       const double x = v.is_null() ? 0.5 : v.get<double>();
       // Inside [min, max]: step towards the larger room.
       const double up = std::isfinite(k.max) ? k.max - x : 1.0;
