@@ -48,6 +48,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
 jumpsweep_test(motor_test motor/motor_test.cpp js_opt)
 jumpsweep_test(robot_model_test model/robot_model_test.cpp js_model)
+jumpsweep_test(leg_geometry_test model/leg_geometry_test.cpp js_opt)
 jumpsweep_test(run_result_test result/run_result_test.cpp js_result)
 jumpsweep_test(output_file_test common/output_file_test.cpp js_common)
 jumpsweep_test(report_test report/report_test.cpp js_report)
@@ -126,7 +127,7 @@ endif()
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
     spec_test design_test progress_test sweep_test store_test motor_test html_test search_test
     report_test best_known_test fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
-    replay_verdict_test robot_model_test run_result_test output_file_test layering_test)
+    replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test
     readonly_storage_test scheduler_test mujoco_replay_test resimulate_test validate_cli_test
     optimizer_test dead_worker_test disk_full_test figures_test

@@ -65,6 +65,34 @@ TEST_CASE("a standing motion replayed in MuJoCo has jumpsweep's static forces an
   CHECK(mj.peak_normal_force_N[1] == doctest::Approx(37.72).epsilon(0.005));
 }
 
+// The MJCF is built from the run's own leg (leg.* keys): on a leg unlike the
+// paper's (long thigh, short calf, a long foot mostly ahead of the ankle, rod
+// inertias, its own stable squat), MuJoCo's standing forces and torques are
+// jumpsweep's, within the tolerances above.
+TEST_CASE("a standing motion on a non-default leg: MuJoCo's forces and torques are jumpsweep's") {
+  RunSpec s = ResolveRunSpec({{"robot", "biarticular"}, {"leg.thigh", 0.30}, {"leg.calf", 0.21},
+                              {"leg.heel", 0.06}, {"leg.toe", 0.16}, {"leg.inertia", "rod"},
+                              {"leg.start", "stable-squat"}});
+  const std::vector<double> free = Hold(&s);
+  const Trajectory<double> tr = SimulateMotion(s, free);
+  REQUIRE(tr.ok);
+  const MujocoReplay mj = ReplayInMujoco(s, free);
+  REQUIRE_MESSAGE(mj.ok, mj.error);
+  const double h = s.sim.dt_s;
+  for (int k = 0; k < tr.num_steps; k += 10) {
+    CAPTURE(k);
+    CHECK(std::abs(mj.normal_force[k][0] - tr.impulse[k](0) / h) < 0.1);
+    CHECK(std::abs(mj.normal_force[k][1] - tr.impulse[k](2) / h) < 0.1);
+    for (int j = 0; j < 3; ++j) CHECK(std::abs(mj.tau[k][j] - tr.tau[k](j)) < 0.02);
+  }
+  // The stable squat stands on both contacts, evenly enough to tell a heel
+  // from a toe: the COM is over the middle of the foot, 0.05 m ahead of the ankle.
+  CHECK(mj.normal_force[0][0] > 5.0);
+  CHECK(mj.normal_force[0][1] > 5.0);
+  CHECK(mj.max_tracking_error_rad < 1e-3);
+  CHECK(mj.slip_m[0] < 1e-6);
+}
+
 // A jump (the hold-extend guess): jumpsweep at h = 5 ms is 0.0897 m, and
 // converges at first order to ~0.0795 m (0.0796 m at h/64); MuJoCo's soft
 // contact gives ~0.082-0.083 m over its own step and contact stiffness. The

@@ -1,0 +1,151 @@
+// The leg as run keys (leg.*): Table I's values change nothing, a scaled leg
+// follows the scaling law of statics, and the physics invariants and the
+// exact Jacobian hold on legs other than the paper's.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/opt/optimizer.h"
+#include "engine/search/initial_guess.h"
+#include "engine/spec/run_motion.h"
+
+using namespace jumpsweep;
+using nlohmann::json;
+
+namespace {
+
+// Joints held at q_start for the whole motion (q_final = q_start).
+std::vector<double> Hold(RunSpec* s) {
+  s->sim.q_final = s->sim.q_start;
+  std::vector<double> x;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < s->sim.layout.num_free; ++i) x.push_back(s->sim.q_start[j]);
+  return x;
+}
+
+// Two legs unlike the paper's: long thighs on short calves with rod
+// inertias; a long foot mostly ahead of the ankle under a short trunk.
+const json kLegA = {{"robot", "biarticular"}, {"leg.thigh", 0.30}, {"leg.calf", 0.21},
+                    {"leg.inertia", "rod"}, {"leg.start", "stable-squat"}};
+const json kLegB = {{"robot", "monoarticular"}, {"leg.trunk", 0.30}, {"leg.heel", 0.05},
+                    {"leg.toe", 0.17}, {"leg.ankle_height", 0.07}, {"leg.start", "stable-squat"}};
+
+}  // namespace
+
+TEST_CASE("Table I's leg given key by key is the default run, to the bit") {
+  const json table1 = {{"leg.trunk", 0.370}, {"leg.thigh", 0.254}, {"leg.calf", 0.255},
+                       {"leg.ankle_height", 0.0935}, {"leg.heel", 0.100}, {"leg.toe", 0.100},
+                       {"leg.spring_offset", 0.030}, {"leg.inertia", "paper"}, {"leg.start", "given"}};
+  const RunSpec given = ResolveRunSpec(table1), plain = ResolveRunSpec(json::object());
+  CHECK(RunKey(given) == RunKey(plain));
+  CHECK(CanonicalJson(plain).dump().find("leg.") == std::string::npos);
+  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, plain.sim.layout, plain.sim.q_start,
+                                  plain.sim.q_final);
+  const auto a = SimulateMotion(given, x), b = SimulateMotion(plain, x);
+  REQUIRE(a.ok);
+  for (int k = 0; k <= a.num_steps; ++k) {
+    CHECK(a.q[k] == b.q[k]);
+    if (k < a.num_steps) CHECK(a.tau[k] == b.tau[k]);
+  }
+}
+
+TEST_CASE("a leg scaled by s with masses s^3: static contact forces scale by s^3, torques by s^4") {
+  // Statics of the squat: the normal forces carry the weight, M g (s^3),
+  // split between heel and toe by the COM's place along the foot (all lengths
+  // s, so the same split); each joint torque is a weight times a lever arm
+  // (s^3 s). With Table I's inertia rule the inertias scale by s^5 and play
+  // no part at rest.
+  const double s = 1.2, s3 = s * s * s;
+  const json masses = {{"trunk", 2.031}, {"thigh", 1.033}, {"calf", 0.963}, {"foot", 0.399}};
+  json big_masses;
+  for (const auto& [k, v] : masses.items()) big_masses[k] = v.get<double>() * s3;
+  RunSpec base = ResolveRunSpec({{"robot", "conventional"}, {"masses", masses}});
+  RunSpec big = ResolveRunSpec({{"robot", "conventional"}, {"masses", big_masses},
+                                {"leg.trunk", 0.370 * s}, {"leg.thigh", 0.254 * s}, {"leg.calf", 0.255 * s},
+                                {"leg.ankle_height", 0.0935 * s}, {"leg.heel", 0.100 * s},
+                                {"leg.toe", 0.100 * s}});
+  const auto ta = SimulateMotion(base, Hold(&base)), tb = SimulateMotion(big, Hold(&big));
+  REQUIRE(ta.ok);
+  REQUIRE(tb.ok);
+  const double h = base.sim.dt_s;
+  const double weight = base.Model().TotalMass() * 9.81;
+  // (The contact solve's regularization, 1e-6 of the Delassus trace, leaves ~2e-6 of the weight.)
+  CHECK((ta.impulse[0](0) + ta.impulse[0](2)) / h == doctest::Approx(weight).epsilon(1e-5));
+  for (int c : {0, 2}) {  // heel and toe normal forces
+    CHECK(tb.impulse[0](c) / h == doctest::Approx(s3 * ta.impulse[0](c) / h).epsilon(1e-6));
+  }
+  for (int j = 0; j < 3; ++j) {
+    CHECK(tb.tau[0](j) == doctest::Approx(s3 * s * ta.tau[0](j)).epsilon(1e-6));
+  }
+  // And the legs stand: the squat holds still.
+  CHECK((tb.q.back().head<3>() - tb.q.front().head<3>()).norm() < 1e-6);
+}
+
+TEST_CASE("physics invariants on two non-default legs: statics, and momentum in flight") {
+  for (const json& leg : {kLegA, kLegB}) {
+    CAPTURE(leg.dump());
+    // Statics: the squat holds, the normal forces carry the weight, no net friction.
+    RunSpec s = ResolveRunSpec(leg);
+    const auto tr = SimulateMotion(s, Hold(&s));
+    REQUIRE(tr.ok);
+    const double h = s.sim.dt_s, weight = s.Model().TotalMass() * 9.81;
+    for (int k = 0; k < tr.num_steps; k += 20) {
+      CHECK((tr.impulse[k](0) + tr.impulse[k](2)) / h == doctest::Approx(weight).epsilon(1e-5));
+      CHECK(tr.impulse[k](0) > 0);  // the stable squat stands on both heel and toe
+      CHECK(tr.impulse[k](2) > 0);
+      CHECK(std::abs(tr.impulse[k](1) + tr.impulse[k](3)) / h < 1e-3);
+    }
+    CHECK((tr.q.back().head<3>() - tr.q.front().head<3>()).norm() < 1e-6);
+    // Flight: thrown clear of the ground, the angular momentum about the COM
+    // is conserved to rounding and the COM falls at g.
+    RunSpec f = ResolveRunSpec(leg);
+    f.sim.initial_lift_m = 2.0;
+    f.sim.initial_vz_mps = 3.0;
+    const auto fl = SimulateMotion(f, MakeInitialGuess(InitialGuess::kLinear, f.sim.layout, f.sim.q_start,
+                                                       f.sim.q_final));
+    REQUIRE(fl.ok);
+    double drift = 0, sum_acc = 0;
+    for (int k = 0; k <= fl.num_steps; ++k) {
+      REQUIRE(fl.gap[k].minCoeff() > 0.1);
+      drift = std::max(drift, std::abs(fl.angmom[k] - fl.angmom[0]));
+    }
+    for (int k = 0; k < fl.num_steps; ++k) sum_acc += (fl.com_vel[k + 1](1) - fl.com_vel[k](1)) / h + 9.81;
+    CHECK(drift < 1e-12);
+    CHECK(std::abs(sum_acc / fl.num_steps) < 1e-3);
+  }
+}
+
+TEST_CASE("the exact Jacobian matches central differences on a non-default leg") {
+  for (const json& leg : {kLegA, kLegB}) {
+    CAPTURE(leg.dump());
+    const RunSpec spec = ResolveRunSpec(leg);
+    const auto x = MakeStart(4, 99, 0.1, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+    const GradientCheck g = CheckGradient(spec, x, 1e-6);
+    MESSAGE("max relative error " << g.max_relative_error << ", " << g.switch_parameters.size()
+                                  << " parameter(s) at switches");
+    CHECK(g.switch_parameters.size() <= 5);
+    CHECK(g.max_relative_error < 1e-4);  // the threshold of the paper leg's check (optimizer_test)
+  }
+}
+
+TEST_CASE("the stable squat puts the COM over the middle of the foot; an unstable start is refused") {
+  for (const json& leg : {kLegA, kLegB}) {
+    const RunSpec s = ResolveRunSpec(leg);
+    const RobotModel m = s.Model();
+    CHECK(FlatFootComOffset(m, s.sim.q_start) == doctest::Approx((m.toe_m - m.heel_m) / 2).epsilon(1e-12));
+    // Knee and ankle as given; the canonical keys hold the derived hip and resolve to the same run.
+    CHECK(s.sim.q_start[1] == ResolveRunSpec(json::object()).sim.q_start[1]);
+    CHECK(RunKey(ResolveRunSpec(CanonicalJson(s))) == RunKey(s));
+  }
+  json unstable = kLegB;
+  unstable.erase("leg.start");
+  unstable["leg.toe"] = 0.02;
+  try {
+    ResolveRunSpec(unstable);
+    FAIL("an unstable start posture was accepted");
+  } catch (const SpecError& e) {
+    CHECK(std::string(e.what()).find("q_start: the start posture is not statically stable") != std::string::npos);
+  }
+  CHECK_THROWS_AS(ResolveRunSpec({{"leg.thigh", -0.2}}), SpecError);
+  CHECK_THROWS_AS(ResolveRunSpec({{"leg.toe", 0.0}}), SpecError);
+}
