@@ -204,7 +204,8 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(OmittedAtDefault(Choice<bool>(
       "leg.start", {{"given", false}, {"stable-squat", true}},
       "the start posture: q_start as given, or q_start's knee and ankle with the hip angle that "
-      "puts the COM over the middle of the foot (a leg's own stable squat)",
+      "puts the COM where Table I's squat has it along the foot, 86.9 % of the way from heel to toe "
+      "(a leg's own stable squat)",
       [](auto& s) -> auto& { return s.stable_squat; })));
   t.push_back(OmittedAtDefault(Choice<MotorModel>(
       "limits.motor", {{"box", MotorModel::kBox}, {"linear", MotorModel::kLinear}},

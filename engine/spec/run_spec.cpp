@@ -23,13 +23,26 @@ void CanonicalZeros(json* j) {
   }
 }
 
+}  // namespace
+
+double SquatFootFraction() {
+  static const double p = [] {
+    const RobotModel m = MakeRobotModel(MassSet{}, Variant::kConventional, SpringParams{});
+    return (FlatFootComOffset(m, SimSettings{}.q_start) + m.heel_m) / (m.heel_m + m.toe_m);
+  }();
+  return p;
+}
+
+namespace {
+
 // leg.start = stable-squat: q_start's hip angle replaced by the one that puts
-// the COM over the middle of the foot, x = (toe - heel) / 2 from the ankle.
-// Then the start posture must be statically stable on both contacts: with
-// the foot flat, the COM strictly between heel and toe (MODEL.md §1).
+// the COM where Table I's squat has it along the foot, a fraction
+// SquatFootFraction() of the way from heel to toe. Then the start posture
+// must be statically stable on both contacts: with the foot flat, the COM
+// strictly between heel and toe (MODEL.md §1).
 void CheckStartPosture(RunSpec* s, std::vector<SpecIssue>* issues) {
   const RobotModel m = s->Model();
-  const double target = (m.toe_m - m.heel_m) / 2;
+  const double target = -m.heel_m + SquatFootFraction() * (m.heel_m + m.toe_m);
   if (s->stable_squat) {
     // Only the trunk turns with the hip: x(q_hip) = rest - (m_trunk a/2 / M) sin(a_thigh - q_hip).
     std::array<double, 3> q = s->sim.q_start;
@@ -40,7 +53,8 @@ void CheckStartPosture(RunSpec* s, std::vector<SpecIssue>* issues) {
     const double v = (rest - target) / lever;
     if (!(std::abs(v) <= 1.0)) {
       std::ostringstream os;
-      os << "stable-squat: no hip angle puts the COM over the foot with q_start's knee and ankle ("
+      os << "stable-squat: no hip angle puts the COM at its place along the foot with q_start's knee "
+            "and ankle ("
          << s->sim.q_start[1] << ", " << s->sim.q_start[2] << " rad): give another q_start";
       issues->push_back({"leg.start", os.str()});
       return;

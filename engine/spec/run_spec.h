@@ -51,7 +51,8 @@ struct RunSpec {
   SimSettings sim;                    // t_final, dt, friction, q_start, q_final, spline layout
   LegGeometry leg;                    // link lengths, foot, inertia rule (leg.* keys; Table I by default)
   // leg.start: "given" keeps q_start; "stable-squat" replaces its hip angle by
-  // the one that puts the COM over the middle of the foot (StableSquatHip).
+  // the one that puts the COM where Table I's squat has it along the foot
+  // (SquatFootFraction).
   bool stable_squat = false;
   // The joint motors (engine/motor/motor.h): the torque bound's model, the
   // stall torque tau_s (the box's bound), no-load speed and peak power.
@@ -97,6 +98,11 @@ void ApplySetArgument(const std::string& arg, nlohmann::json* keys);
 
 // Parses "KEY=LO:HI" (optimize --design) into keys["design"][KEY] = [LO, HI].
 void ApplyDesignArgument(const std::string& arg, nlohmann::json* keys);
+
+// leg.start = stable-squat's target: the fraction of the way from heel to
+// toe at which Table I's squat (q_start's default, Table I's leg) has its
+// COM (0.869); a leg's stable squat puts its COM there.
+double SquatFootFraction();
 
 // The §7 rules of this run (its limits.* keys and its task).
 FeasibilityLimits LimitsOf(const RunSpec& spec);

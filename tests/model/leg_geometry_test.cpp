@@ -23,12 +23,12 @@ std::vector<double> Hold(RunSpec* s) {
   return x;
 }
 
-// Two legs unlike the paper's: long thighs on short calves with rod
-// inertias; a long foot mostly ahead of the ankle under a short trunk.
-const json kLegA = {{"robot", "biarticular"}, {"leg.thigh", 0.30}, {"leg.calf", 0.21},
+// Two legs unlike the paper's: short thighs on long calves with rod
+// inertias; a long foot reaching far behind the ankle under a short trunk.
+const json kLegA = {{"robot", "biarticular"}, {"leg.thigh", 0.21}, {"leg.calf", 0.30},
                     {"leg.inertia", "rod"}, {"leg.start", "stable-squat"}};
-const json kLegB = {{"robot", "monoarticular"}, {"leg.trunk", 0.30}, {"leg.heel", 0.05},
-                    {"leg.toe", 0.17}, {"leg.ankle_height", 0.07}, {"leg.start", "stable-squat"}};
+const json kLegB = {{"robot", "monoarticular"}, {"leg.trunk", 0.30}, {"leg.heel", 0.12},
+                    {"leg.toe", 0.10}, {"leg.ankle_height", 0.07}, {"leg.start", "stable-squat"}};
 
 }  // namespace
 
@@ -128,11 +128,17 @@ TEST_CASE("the exact Jacobian matches central differences on a non-default leg")
   }
 }
 
-TEST_CASE("the stable squat puts the COM over the middle of the foot; an unstable start is refused") {
+TEST_CASE("the stable squat puts the COM where Table I's squat has it along the foot; an unstable start is refused") {
+  // Table I's squat stands on heel and toe with 5.70 and 37.72 N (MODEL.md §4,
+  // simulate_test): the COM is 37.72 / 43.42 = 86.9 % of the way from heel to toe.
+  CHECK(SquatFootFraction() == doctest::Approx(37.72 / (5.70 + 37.72)).epsilon(0.002));
+  const RunSpec paper = ResolveRunSpec({{"leg.start", "stable-squat"}});
+  CHECK(paper.sim.q_start[0] == doctest::Approx(1.919).epsilon(1e-12));  // it derives the given squat back
   for (const json& leg : {kLegA, kLegB}) {
     const RunSpec s = ResolveRunSpec(leg);
     const RobotModel m = s.Model();
-    CHECK(FlatFootComOffset(m, s.sim.q_start) == doctest::Approx((m.toe_m - m.heel_m) / 2).epsilon(1e-12));
+    CHECK(FlatFootComOffset(m, s.sim.q_start) ==
+          doctest::Approx(-m.heel_m + SquatFootFraction() * (m.heel_m + m.toe_m)).epsilon(1e-12));
     // Knee and ankle as given; the canonical keys hold the derived hip and resolve to the same run.
     CHECK(s.sim.q_start[1] == ResolveRunSpec(json::object()).sim.q_start[1]);
     CHECK(RunKey(ResolveRunSpec(CanonicalJson(s))) == RunKey(s));

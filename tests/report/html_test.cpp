@@ -87,14 +87,14 @@ jumpsweep::report::MotionSample Pose(double x, double z, double alpha, double hi
 
 TEST_CASE("The figure's model is the run's own leg") {
   const jumpsweep::RobotModel m = FigureModel(nlohmann::json{
-      {"robot", "monoarticular"}, {"leg.thigh", 0.30}, {"leg.calf", 0.21}, {"leg.toe", 0.16}, {"leg.heel", 0.06},
+      {"robot", "monoarticular"}, {"leg.thigh", 0.21}, {"leg.calf", 0.30}, {"leg.toe", 0.16}, {"leg.heel", 0.06},
       {"leg.start", "stable-squat"}});
   CHECK(m.variant == jumpsweep::Variant::kMonoarticular);
-  CHECK(m.b_m == 0.30);
-  CHECK(m.c_m == 0.21);
+  CHECK(m.b_m == 0.21);
+  CHECK(m.c_m == 0.30);
   const StickFigure f = StickFigureAt(m, Pose(0.06, m.d_m, 0, 0, 0, 0));
   CHECK(f.toe.x == doctest::Approx(0.22));
-  CHECK(f.hip.z == doctest::Approx(m.d_m + 0.21 + 0.30));
+  CHECK(f.hip.z == doctest::Approx(m.d_m + 0.30 + 0.21));
 }
 
 TEST_CASE("The stick figure standing straight: ankle at d, knee at d + c, hip at d + c + b") {

@@ -66,11 +66,11 @@ TEST_CASE("a standing motion replayed in MuJoCo has jumpsweep's static forces an
 }
 
 // The MJCF is built from the run's own leg (leg.* keys): on a leg unlike the
-// paper's (long thigh, short calf, a long foot mostly ahead of the ankle, rod
+// paper's (short thigh, long calf, a long foot mostly ahead of the ankle, rod
 // inertias, its own stable squat), MuJoCo's standing forces and torques are
 // jumpsweep's, within the tolerances above.
 TEST_CASE("a standing motion on a non-default leg: MuJoCo's forces and torques are jumpsweep's") {
-  RunSpec s = ResolveRunSpec({{"robot", "biarticular"}, {"leg.thigh", 0.30}, {"leg.calf", 0.21},
+  RunSpec s = ResolveRunSpec({{"robot", "biarticular"}, {"leg.thigh", 0.21}, {"leg.calf", 0.30},
                               {"leg.heel", 0.06}, {"leg.toe", 0.16}, {"leg.inertia", "rod"},
                               {"leg.start", "stable-squat"}});
   const std::vector<double> free = Hold(&s);
@@ -85,10 +85,10 @@ TEST_CASE("a standing motion on a non-default leg: MuJoCo's forces and torques a
     CHECK(std::abs(mj.normal_force[k][1] - tr.impulse[k](2) / h) < 0.1);
     for (int j = 0; j < 3; ++j) CHECK(std::abs(mj.tau[k][j] - tr.tau[k](j)) < 0.02);
   }
-  // The stable squat stands on both contacts, evenly enough to tell a heel
-  // from a toe: the COM is over the middle of the foot, 0.05 m ahead of the ankle.
-  CHECK(mj.normal_force[0][0] > 5.0);
-  CHECK(mj.normal_force[0][1] > 5.0);
+  // The stable squat stands on both contacts: its COM is 86.9 % of the way
+  // from heel to toe, as Table I's squat has it, so the heel carries ~13 %.
+  CHECK(mj.normal_force[0][0] > 2.0);
+  CHECK(mj.normal_force[0][1] > 20.0);
   CHECK(mj.max_tracking_error_rad < 1e-3);
   CHECK(mj.slip_m[0] < 1e-6);
 }
