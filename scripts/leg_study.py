@@ -1,0 +1,75 @@
+"""The leg study's tables and figure from its database (docs/leg.md), through
+the Python module: per leg, the conventional and the biarticular robot's
+value (the best feasible motion of the leg's cross-seeded runs), against
+the thigh fraction thigh / (thigh + calf) at the paper's total, and against
+the foot length.
+
+    PYTHONPATH=build/python python3 scripts/leg_study.py out/leg/leg.db --out out/leg
+"""
+import argparse
+import os
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+import jumpsweep as js
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("db")
+parser.add_argument("--out", default="out/leg")
+args = parser.parse_args()
+os.makedirs(args.out, exist_ok=True)
+
+store = js.Store(args.db)
+cols = ["key", "robot", "seed", "status", "performance_m", "leg.thigh", "leg.calf", "leg.heel", "leg.toe",
+        "q_start", "wall_time_s"]
+runs = store.query(sweep="leg_study", columns=cols)
+defaults = {"leg.thigh": 0.254, "leg.calf": 0.255, "leg.heel": 0.100, "leg.toe": 0.100}
+for k, v in defaults.items():  # a key at its default is left out of the spec: NULL here
+    runs[k] = runs[k].fillna(v).astype(float)
+runs["value_m"] = runs["performance_m"].where(runs["status"] == "ok")
+runs["thigh_fraction"] = (runs["leg.thigh"] / (runs["leg.thigh"] + runs["leg.calf"])).round(4)
+runs["foot_m"] = (runs["leg.heel"] + runs["leg.toe"]).round(4)
+runs["hip_start_deg"] = runs["q_start"].map(lambda q: __import__("json").loads(q)[0] * 57.29577951308232
+                                             if isinstance(q, str) else float("nan"))
+paper_foot = (runs["foot_m"] - 0.2).abs() < 1e-9
+paper_ratio = (runs["leg.thigh"] == 0.254) & (runs["leg.calf"] == 0.255)
+
+
+def table(df, axis, label):
+    best = df.groupby([axis, "robot"])["value_m"].max().unstack("robot")
+    hip = df.groupby(axis)["hip_start_deg"].first()
+    n_ok = df.groupby([axis, "robot"])["value_m"].count().unstack("robot")
+    lines = [f"| {label} | start hip (deg) | conventional (m) | biarticular (m) | bi / conv |",
+             "|---|---|---|---|---|"]
+    for x in best.index:
+        c, b = best.loc[x].get("conventional"), best.loc[x].get("biarticular")
+        ratio = b / c if c == c and b == b and c else float("nan")
+        lines.append(f"| {x:g} | {hip[x]:.1f} | {c:.4f} ({int(n_ok.loc[x].get('conventional', 0))}/2 ok) | "
+                     f"{b:.4f} ({int(n_ok.loc[x].get('biarticular', 0))}/2 ok) | {ratio:.3f} |")
+    return best, "\n".join(lines)
+
+
+ratio_best, ratio_md = table(runs[paper_foot], "thigh_fraction", "thigh / (thigh + calf)")
+foot_best, foot_md = table(runs[paper_ratio], "foot_m", "foot length (m)")
+text = ("## Thigh fraction at the paper's total length 0.509 m (the paper's foot)\n\n" + ratio_md +
+        "\n\n## Foot length, heel = toe (the paper's thigh and calf)\n\n" + foot_md + "\n")
+print(text)
+open(os.path.join(args.out, "leg_study.md"), "w").write(text)
+
+fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
+for ax, best, xlabel, paper_x in ((axes[0], ratio_best, "thigh / (thigh + calf)", 0.254 / 0.509),
+                                  (axes[1], foot_best, "foot length (m)", 0.2)):
+    for robot, style in (("conventional", "o-"), ("biarticular", "s-")):
+        if robot in best:
+            ax.plot(best.index, best[robot], style, label=robot)
+    ax.axvline(paper_x, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel(xlabel)
+    ax.grid(alpha=0.3)
+axes[0].set_ylabel("jump height (m)")
+axes[0].legend(fontsize=8)
+fig.suptitle("Leg study: each leg from its own stable squat (dotted: the paper's leg)", fontsize=9)
+fig.tight_layout()
+fig.savefig(os.path.join(args.out, "leg_study.png"), dpi=120)
+print("figure:", os.path.join(args.out, "leg_study.png"))
