@@ -23,7 +23,7 @@ os.makedirs(args.out, exist_ok=True)
 
 store = js.Store(args.db)
 cols = ["key", "robot", "seed", "status", "performance_m", "leg.thigh", "leg.calf", "leg.heel", "leg.toe",
-        "q_start", "wall_time_s"]
+        "q_start", "wall_time_s", "free_points_json"]
 runs = store.query(sweep="leg_study", columns=cols)
 defaults = {"leg.thigh": 0.254, "leg.calf": 0.255, "leg.heel": 0.100, "leg.toe": 0.100}
 for k, v in defaults.items():  # a key at its default is left out of the spec: NULL here
@@ -33,28 +33,61 @@ runs["thigh_fraction"] = (runs["leg.thigh"] / (runs["leg.thigh"] + runs["leg.cal
 runs["foot_m"] = (runs["leg.heel"] + runs["leg.toe"]).round(4)
 runs["hip_start_deg"] = runs["q_start"].map(lambda q: __import__("json").loads(q)[0] * 57.29577951308232
                                              if isinstance(q, str) else float("nan"))
+# Every leg's winners replayed on every leg (each judged by the target run's
+# own rules, on its own leg and from its own squat): a lower bound on what a
+# leg can do that its own search missed. The motions are the same control
+# points; on another leg they are another motion, which is why cross-seeding
+# does not do this (its groups keep legs apart).
+winners = []
+for text in runs["free_points_json"].dropna().unique():
+    points = __import__("json").loads(text)
+    if points:
+        winners.append(points)
+import numpy as np
+replayed = []
+for _, r in runs.iterrows():
+    v = js.simulate_batch(js.spec(store.spec(r["key"])), np.array(winners), jobs=0)
+    ok = v["feasible"]
+    replayed.append(float(v["performance"][ok].max()) if ok.any() else float("nan"))
+runs["replayed_m"] = replayed
+
 paper_foot = (runs["foot_m"] - 0.2).abs() < 1e-9
 paper_ratio = (runs["leg.thigh"] == 0.254) & (runs["leg.calf"] == 0.255)
 
 
 def table(df, axis, label):
     best = df.groupby([axis, "robot"])["value_m"].max().unstack("robot")
+    rep = df.groupby([axis, "robot"])["replayed_m"].max().unstack("robot")
     hip = df.groupby(axis)["hip_start_deg"].first()
     n_ok = df.groupby([axis, "robot"])["value_m"].count().unstack("robot")
-    lines = [f"| {label} | start hip (deg) | conventional (m) | biarticular (m) | bi / conv |",
-             "|---|---|---|---|---|"]
+    n_all = df.groupby([axis, "robot"])["key"].count().unstack("robot")
+    lines = [f"| {label} | start hip (deg) | conventional (m) | biarticular (m) | bi / conv "
+             "| best replay of any leg's winner: conventional, biarticular (m) |",
+             "|---|---|---|---|---|---|"]
     for x in best.index:
         c, b = best.loc[x].get("conventional"), best.loc[x].get("biarticular")
         ratio = b / c if c == c and b == b and c else float("nan")
-        lines.append(f"| {x:g} | {hip[x]:.1f} | {c:.4f} ({int(n_ok.loc[x].get('conventional', 0))}/2 ok) | "
-                     f"{b:.4f} ({int(n_ok.loc[x].get('biarticular', 0))}/2 ok) | {ratio:.3f} |")
-    return best, "\n".join(lines)
+        ok = {r: f"{int(n_ok.loc[x].get(r, 0))}/{int(n_all.loc[x].get(r, 0))} ok" for r in ("conventional", "biarticular")}
+        lines.append(f"| {x:g} | {hip[x]:.1f} | {c:.4f} ({ok['conventional']}) | "
+                     f"{b:.4f} ({ok['biarticular']}) | {ratio:.3f} | "
+                     f"{rep.loc[x].get('conventional'):.4f}, {rep.loc[x].get('biarticular'):.4f} |")
+    return best.combine(rep, np.fmax), "\n".join(lines)
 
 
 ratio_best, ratio_md = table(runs[paper_foot], "thigh_fraction", "thigh / (thigh + calf)")
 foot_best, foot_md = table(runs[paper_ratio], "foot_m", "foot length (m)")
+# Each run's own search (pass 0, before cross-seeding), from the starts table:
+# how far single runs are from their leg's best.
+own = store.sql("SELECT run_key, max(performance_m) AS own_m FROM starts WHERE pass = 0 AND status = 'ok' "
+                "GROUP BY run_key")
+runs = runs.merge(own, left_on="key", right_on="run_key", how="left")
+runs["leg_best_m"] = runs.groupby(["thigh_fraction", "foot_m"])["value_m"].transform("max")
+gap = (runs["own_m"] / runs["leg_best_m"] - 1).dropna()
+spread = (f"Single runs' own searches (before cross-seeding), against their leg's best: median "
+          f"{100 * gap.median():+.1f} %, {int((gap >= -0.01).sum())} of {len(gap)} within 1 % "
+          f"({int(runs['own_m'].isna().sum())} of {len(runs)} runs found no feasible motion).")
 text = ("## Thigh fraction at the paper's total length 0.509 m (the paper's foot)\n\n" + ratio_md +
-        "\n\n## Foot length, heel = toe (the paper's thigh and calf)\n\n" + foot_md + "\n")
+        "\n\n## Foot length, heel = toe (the paper's thigh and calf)\n\n" + foot_md + "\n\n" + spread + "\n")
 print(text)
 open(os.path.join(args.out, "leg_study.md"), "w").write(text)
 
@@ -63,7 +96,7 @@ for ax, best, xlabel, paper_x in ((axes[0], ratio_best, "thigh / (thigh + calf)"
                                   (axes[1], foot_best, "foot length (m)", 0.2)):
     for robot, style in (("conventional", "o-"), ("biarticular", "s-")):
         if robot in best:
-            ax.plot(best.index, best[robot], style, label=robot)
+            ax.plot(best.index, best[robot], style, label=robot + " (own search or a replay)")
     ax.axvline(paper_x, color="grey", lw=0.8, ls=":")
     ax.set_xlabel(xlabel)
     ax.grid(alpha=0.3)

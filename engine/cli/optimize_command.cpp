@@ -131,7 +131,8 @@ void AddOptimizeCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--design", args->designs,
                   "Design key KEY=LO:HI optimized with the motion (repeatable; the run key "
                   "'design'): spring.stiffness, spring.activation_angle_deg, spring.r_knee, "
-                  "spring.r_ankle, masses");
+                  "spring.r_ankle, masses, leg.trunk, leg.thigh, leg.calf, leg.heel, leg.toe, "
+                  "leg.thigh_fraction, leg.foot_length");
   cmd->add_option("--csv", args->csv, "Write the winning trajectory's time series to FILE");
   cmd->add_flag("--json", args->json, "Print the result as one JSON document");
   cmd->add_option("--jobs", args->jobs, "Threads, 1..1024 (default: all cores)")

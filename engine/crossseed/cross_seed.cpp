@@ -150,8 +150,19 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
   std::mutex db_mutex;
   const auto [last, last_gain] = db.LastCrossSeedPass(sweep);
   rep.passes = last;
-  // A finished pass that improved nothing: converged (in an earlier process).
-  rep.converged = last > 0 && last_gain <= 0;
+  // A finished pass that improved nothing: converged (in an earlier
+  // process), unless runs joined the sweep after it (a sweep file that grew):
+  // then every run's winner is replayed on every other once more.
+  bool everyone = last > 0;
+  if (everyone) {
+    const std::vector<std::string> done_last = db.CrossSeedDone(sweep, last);
+    const std::set<std::string> had(done_last.begin(), done_last.end());
+    for (const std::string& k : keys) everyone = everyone && had.count(k);
+  }
+  rep.converged = everyone && last_gain <= 0;
+  if (last > 0 && !everyone && opt.log) {
+    *opt.log << "cross-seeding: runs joined the sweep after pass " << last << ": cross-seeding again\n";
+  }
   for (int pass = last + 1; !rep.converged && pass <= opt.max_passes; ++pass) {
     const std::vector<store::Winner> frozen = db.FrozenWinners(sweep, pass - 1);
     std::map<std::string, std::vector<const store::Winner*>> group;

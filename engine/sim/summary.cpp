@@ -262,6 +262,20 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
       });
     }
   }
+  // The start posture stands (MODEL.md §2): with the foot flat, the COM
+  // strictly between heel and toe. A resolved run's q_start always does; a
+  // co-design candidate's leg may not.
+  {
+    const Vec6<double>& q0 = tr.q[0];
+    const double x = FlatFootComOffset(model, {q0(3), q0(4), q0(5)});
+    if (!(x > -model.heel_m && x < model.toe_m)) {
+      const double out = std::max(-model.heel_m - x, x - model.toe_m);
+      violate(out / (model.heel_m + model.toe_m) + 1e-6, [&](std::ostream& o) {
+        o << "the start posture does not stand: its COM is " << x << " m from the ankle, outside the foot ("
+          << 0.0 - model.heel_m << " to " << model.toe_m << " m)";
+      });
+    }
+  }
   if (std::abs(f.final_trunk_angle_deg) > lim.trunk_angle_deg) {
     violate(std::abs(f.final_trunk_angle_deg) / lim.trunk_angle_deg - 1, [&](std::ostream& o) {
       o << "trunk angle at t_f " << f.final_trunk_angle_deg << " deg exceeds " << lim.trunk_angle_deg;

@@ -15,10 +15,31 @@ double* LinkMass(MassSet* m, int link) {
   return links[link];
 }
 
-// Sets spring design coordinate `name` to v (its unit; the activation angle
-// in deg and, derived, rad). False when `name` is not a spring coordinate.
+// Sets spring or leg design coordinate `name` to v (its unit; the
+// activation angle in deg and, derived, rad). leg.thigh_fraction keeps
+// thigh + calf; leg.foot_length keeps heel : toe. False when `name` is
+// neither.
 bool SetSpringCoordinate(RunSpec* s, const std::string& name, double v) {
-  if (name == "spring.stiffness") {
+  LegGeometry& g = s->leg;
+  if (name == "leg.trunk") {
+    g.trunk_m = v;
+  } else if (name == "leg.thigh") {
+    g.thigh_m = v;
+  } else if (name == "leg.calf") {
+    g.calf_m = v;
+  } else if (name == "leg.heel") {
+    g.heel_m = v;
+  } else if (name == "leg.toe") {
+    g.toe_m = v;
+  } else if (name == "leg.thigh_fraction") {
+    const double total = g.thigh_m + g.calf_m;
+    g.thigh_m = total * v;
+    g.calf_m = total - g.thigh_m;
+  } else if (name == "leg.foot_length") {
+    const double scale = v / (g.heel_m + g.toe_m);
+    g.heel_m *= scale;
+    g.toe_m *= scale;
+  } else if (name == "spring.stiffness") {
     s->spring.stiffness_N_per_m = v;
   } else if (name == "spring.activation_angle_deg") {
     s->activation_angle_deg = v;
@@ -36,6 +57,14 @@ bool SetSpringCoordinate(RunSpec* s, const std::string& name, double v) {
 }  // namespace
 
 double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
+  const LegGeometry& g = s.leg;
+  if (name == "leg.trunk") return g.trunk_m;
+  if (name == "leg.thigh") return g.thigh_m;
+  if (name == "leg.calf") return g.calf_m;
+  if (name == "leg.heel") return g.heel_m;
+  if (name == "leg.toe") return g.toe_m;
+  if (name == "leg.thigh_fraction") return g.thigh_m / (g.thigh_m + g.calf_m);
+  if (name == "leg.foot_length") return g.heel_m + g.toe_m;
   if (name == "spring.stiffness") return s.spring.stiffness_N_per_m;
   if (name == "spring.activation_angle_deg") return s.activation_angle_deg;
   if (name == "spring.r_knee") return s.spring.r_knee_m;
@@ -78,8 +107,9 @@ std::vector<double> DesignOfDonor(const RunSpec& spec, const RunSpec& donor) {
 }
 
 const std::vector<std::string>& DesignKeyNames() {
-  static const std::vector<std::string> names = {"spring.stiffness", "spring.activation_angle_deg",
-                                                 "spring.r_knee", "spring.r_ankle", "masses"};
+  static const std::vector<std::string> names = {
+      "spring.stiffness", "spring.activation_angle_deg", "spring.r_knee", "spring.r_ankle", "masses",
+      "leg.trunk", "leg.thigh", "leg.calf", "leg.heel", "leg.toe", "leg.thigh_fraction", "leg.foot_length"};
   return names;
 }
 

@@ -10,7 +10,12 @@
 // and `masses` [lo, hi] (kg): the four link masses are free, each weight w_i
 // in [lo, hi], and the realized masses m_i = M w_i / sum(w) keep the run's
 // total M fixed (so a realized mass can leave [lo, hi] a little; the stored
-// values are the realized ones).
+// values are the realized ones). The leg (docs/leg.md): leg.trunk,
+// leg.thigh, leg.calf, leg.heel, leg.toe (m); leg.thigh_fraction, thigh /
+// (thigh + calf) at the run's own thigh + calf; leg.foot_length (m), heel +
+// toe at the run's own heel : toe. A designed leg starts from the run's
+// q_start, which must stand on it (a candidate whose start posture does not
+// is infeasible, MODEL.md §7).
 //
 // Scales: every design coordinate is searched in normalized units,
 // u = kDesignSpan (v - lo) / (hi - lo) in [0, kDesignSpan], so that one

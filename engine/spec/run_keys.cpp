@@ -362,7 +362,8 @@ std::vector<RunKeyDef> MakeTable() {
   design.name = "design", design.type = KeyType::kDesign;
   design.doc = "co-design: {key: [lo, hi]} optimized with the motion; keys spring.stiffness, "
                "spring.activation_angle_deg, spring.r_knee, spring.r_ankle, masses (4 links, total "
-               "fixed)";
+               "fixed), leg.trunk, leg.thigh, leg.calf, leg.heel, leg.toe, leg.thigh_fraction (at "
+               "fixed thigh + calf), leg.foot_length (at fixed heel : toe)";
   design.omit_when_default = true;
   design.get = [](const RunSpec& s) {
     json j = json::object();
@@ -542,9 +543,13 @@ void CheckDesign(const json& v, const std::string& key, std::vector<SpecIssue>* 
       issues->push_back({sub, "needs lo < hi, got " + Describe(b)});
       continue;
     }
-    RunKeyDef range;  // the masses' range: a link mass > 0 and <= 1000 kg
-    range.min = 0.0, range.max = 1000.0, range.min_exclusive = true;
-    const RunKeyDef* k = it.key() == "masses" ? &range : FindRunKey(it.key());
+    // Ranges of the coordinates that are not run keys: a link mass in (0,
+    // 1000] kg; leg.thigh_fraction in (0, 0.99]; leg.foot_length in (0, 2] m.
+    RunKeyDef range;
+    range.min = 0.0, range.min_exclusive = true;
+    range.max = it.key() == "masses" ? 1000.0 : it.key() == "leg.thigh_fraction" ? 0.99 : 2.0;
+    const bool derived = it.key() == "masses" || it.key() == "leg.thigh_fraction" || it.key() == "leg.foot_length";
+    const RunKeyDef* k = derived ? &range : FindRunKey(it.key());
     for (const double x : {lo, hi}) {
       if (x < k->min || (k->min_exclusive && x == k->min) || x > k->max) {
         std::ostringstream os;

@@ -127,8 +127,28 @@ RunSpec ResolveRunSpec(const json& given) {
     }
   }
   for (const DesignBound& d : s.design) {
-    if (d.key != "masses" && s.robot == Variant::kConventional) {
+    if (d.key.rfind("spring.", 0) == 0 && s.robot == Variant::kConventional) {
       issues.push_back({"design", "'" + d.key + "' is a spring key, and robot = conventional has no spring"});
+    }
+  }
+  {
+    bool fraction = false, foot = false, thigh_or_calf = false, heel_or_toe = false, leg = false;
+    for (const DesignBound& d : s.design) {
+      fraction |= d.key == "leg.thigh_fraction";
+      foot |= d.key == "leg.foot_length";
+      thigh_or_calf |= d.key == "leg.thigh" || d.key == "leg.calf";
+      heel_or_toe |= d.key == "leg.heel" || d.key == "leg.toe";
+      leg |= d.key.rfind("leg.", 0) == 0;
+    }
+    if (fraction && thigh_or_calf) {
+      issues.push_back({"design", "leg.thigh_fraction moves leg.thigh and leg.calf: design one or the other"});
+    }
+    if (foot && heel_or_toe) {
+      issues.push_back({"design", "leg.foot_length moves leg.heel and leg.toe: design one or the other"});
+    }
+    if (leg && s.stable_squat) {
+      issues.push_back({"design", "a designed leg starts from q_start as given (leg.start = given): each "
+                                  "candidate leg must stand on it, or its motion is infeasible"});
     }
   }
   if (!s.design.empty() && s.search.evaluations == 0) {

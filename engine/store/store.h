@@ -202,8 +202,9 @@ class Store {
   void WriteResults(const std::vector<FinishedRun>& batch);
   // ---- cross-seeding (engine/crossseed/) ----
   // The sweep's runs' winners as of the end of pass `pass` (0: before any
-  // pass, i.e. each run's own search), in sweep order. Pass >= 1 needs every
-  // run's cross_seed row of that pass.
+  // pass, i.e. each run's own search), in sweep order. A run without a row
+  // of that pass (one added to the sweep later) is as its next pass found
+  // it, or as its result is when it has no row yet.
   std::vector<Winner> FrozenWinners(const std::string& sweep, int pass) const;
   // Every ok run's winner with its canonical spec JSON, by key: the stored
   // motions a new run may start from (engine/crossseed/stored_starts.h).

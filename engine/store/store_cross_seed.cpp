@@ -40,31 +40,28 @@ std::optional<double> PerformanceOf(const Statement& st, int col) {
 }  // namespace
 
 std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) const {
-  // Pass 0: the run's value before its first pass (cross_seed row 1's
-  // `before`), else its current result; pass p >= 1: row p's `after`.
+  // A run's winner as of the end of pass p: its row p's `after`; a run
+  // without a row of pass p (pass 0, or a run added to the sweep after its
+  // passes p and before) is as its next row found it, that row's `before`;
+  // a run with no later row either is its current result.
   const std::string sql =
-      pass == 0
-          ? "SELECT r.key, r.status, "
-            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_performance_m "
-            "       WHEN r.status = 'ok' THEN s.performance_m END, "
-            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_free_points_json "
-            "       ELSE s.free_points_json END, "
-            "  CASE WHEN c.run_key IS NOT NULL THEN c.before_design_json ELSE s.design_json END "
-            "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
-            "LEFT JOIN results AS s ON s.run_key = r.key "
-            "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = 1 "
-            "WHERE m.sweep_name = ? ORDER BY m.position"
-          : "SELECT r.key, r.status, c.after_performance_m, c.after_free_points_json, "
-            "  c.after_design_json "
-            "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
-            "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = ? "
-            "WHERE m.sweep_name = ? ORDER BY m.position";
+      "SELECT r.key, r.status, "
+      "  CASE WHEN c.run_key IS NOT NULL THEN c.after_performance_m "
+      "       WHEN n.run_key IS NOT NULL THEN n.before_performance_m "
+      "       WHEN r.status = 'ok' THEN s.performance_m END, "
+      "  CASE WHEN c.run_key IS NOT NULL THEN c.after_free_points_json "
+      "       WHEN n.run_key IS NOT NULL THEN n.before_free_points_json ELSE s.free_points_json END, "
+      "  CASE WHEN c.run_key IS NOT NULL THEN c.after_design_json "
+      "       WHEN n.run_key IS NOT NULL THEN n.before_design_json ELSE s.design_json END "
+      "FROM sweep_runs AS m JOIN runs AS r ON r.key = m.run_key "
+      "LEFT JOIN results AS s ON s.run_key = r.key "
+      "LEFT JOIN cross_seed AS c ON c.sweep_name = m.sweep_name AND c.run_key = r.key AND c.pass = ?1 "
+      "LEFT JOIN cross_seed AS n ON n.sweep_name = m.sweep_name AND n.run_key = r.key AND n.pass = "
+      "  (SELECT min(x.pass) FROM cross_seed AS x "
+      "   WHERE x.sweep_name = m.sweep_name AND x.run_key = r.key AND x.pass > ?1) "
+      "WHERE m.sweep_name = ?2 ORDER BY m.position";
   Statement st(db_, sql);
-  if (pass == 0) {
-    st.Bind(1, sweep);
-  } else {
-    st.Bind(1, pass).Bind(2, sweep);
-  }
+  st.Bind(1, pass).Bind(2, sweep);
   std::vector<Winner> out;
   while (st.Step()) {
     Winner w;

@@ -133,6 +133,45 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
         snapshot.rows);
 }
 
+
+// A sweep file that grows (more seeds, more cells) after its cross-seeding
+// converged: the next run cross-seeds again, every old and new winner
+// replayed on every run of its group, so that no run, old or new, is beaten
+// by a replay (before the fix the earlier convergence was taken as final and
+// the new runs were never cross-seeded).
+TEST_CASE("runs added to a cross-seeded sweep are cross-seeded with it") {
+  TempDir dir;
+  auto runs = SmallSweep();
+  const SweepRun added = runs.back();  // held back: it joins later
+  runs.pop_back();
+  const SweepRun extra = runs.at(1);
+  runs.erase(runs.begin() + 1);
+  store::Store db = store::Store::Open(dir.File("x.db"));
+  RegisterAndRun(db, "grows", runs);
+  const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
+  const crossseed::CrossSeedReport first = crossseed::CrossSeed(db, "grows", runs, opt, nullptr);
+  REQUIRE(first.converged);
+  // The sweep grows by two runs (one in the group, one in another group).
+  runs.push_back(extra);
+  runs.push_back(added);
+  RegisterAndRun(db, "grows", runs);
+  const crossseed::CrossSeedReport again = crossseed::CrossSeed(db, "grows", runs, opt, nullptr);
+  CHECK(again.skipped.empty());
+  CHECK(again.converged);
+  CHECK(again.passes > first.passes);
+  for (const SweepRun& r : runs) {  // every run, old and new, has a row of the last pass
+    CHECK(db.Select("SELECT count(*) FROM cross_seed WHERE sweep_name = 'grows' AND run_key = ? AND pass = ?",
+                    {r.key, static_cast<int64_t>(again.passes)})
+              .rows[0][0] == store::Value(int64_t{1}));
+  }
+  int beaten = 0;
+  const double gap = WorstReplayGap(runs, db.FrozenWinners("grows", again.passes), &beaten);
+  CHECK(gap <= 1e-3);
+  CHECK(beaten == 0);
+  // And a third call is converged at once.
+  CHECK(crossseed::CrossSeed(db, "grows", runs, opt, nullptr).passes == again.passes);
+}
+
 // Co-design (engine/spec/design.h): a run whose design bounds hold another
 // run's fixed design can replay that run's winner at that design, so after
 // cross-seeding the co-design value is at least every such cell's value.

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "engine/opt/optimizer.h"
+#include "engine/spec/design.h"
+#include "engine/spec/motion_judge.h"
 #include "engine/search/initial_guess.h"
 #include "engine/spec/run_motion.h"
 
@@ -154,4 +156,61 @@ TEST_CASE("the stable squat puts the COM where Table I's squat has it along the 
   }
   CHECK_THROWS_AS(ResolveRunSpec({{"leg.thigh", -0.2}}), SpecError);
   CHECK_THROWS_AS(ResolveRunSpec({{"leg.toe", 0.0}}), SpecError);
+}
+
+TEST_CASE("leg design coordinates: the thigh fraction keeps thigh + calf, the foot length heel : toe") {
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}, {"leg.heel", 0.08}, {"leg.toe", 0.12},
+                                    {"design", {{"leg.thigh_fraction", {0.40, 0.52}},
+                                                {"leg.foot_length", {0.16, 0.24}}}}});
+  const auto coords = DesignCoordinates(s);
+  REQUIRE(coords.size() == 2);
+  const std::vector<double> nominal = NominalDesign(s);  // the spec's own leg, clamped into the bounds
+  CHECK(nominal[0] == doctest::Approx(0.20));  // foot_length (keys sorted): 0.08 + 0.12
+  CHECK(nominal[1] == doctest::Approx(0.254 / 0.509));
+  const RunSpec d = DesignedSpec(s, {0.22, 0.45});
+  CHECK(d.leg.thigh_m + d.leg.calf_m == doctest::Approx(0.509).epsilon(1e-12));
+  CHECK(d.leg.thigh_m == doctest::Approx(0.45 * 0.509).epsilon(1e-12));
+  CHECK(d.leg.heel_m + d.leg.toe_m == doctest::Approx(0.22).epsilon(1e-12));
+  CHECK(d.leg.heel_m / d.leg.toe_m == doctest::Approx(0.08 / 0.12).epsilon(1e-12));
+  const auto values = DesignValues(s, d);
+  CHECK(RunKey(ApplyDesignValues(s, values)) == RunKey(d));
+  // Bounds and combinations are checked, naming the key.
+  const auto error = [](const json& keys) {
+    try {
+      ResolveRunSpec(keys);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(error({{"design", {{"leg.thigh_fraction", {0.3, 1.2}}}}}).find("design.leg.thigh_fraction") != std::string::npos);
+  CHECK(error({{"design", {{"leg.thigh_fraction", {0.4, 0.5}}, {"leg.thigh", {0.2, 0.3}}}}}).find("one or the other") !=
+        std::string::npos);
+  CHECK(error({{"leg.start", "stable-squat"}, {"design", {{"leg.foot_length", {0.16, 0.24}}}}}).find("leg.start = given") !=
+        std::string::npos);
+  CHECK(error({{"robot", "conventional"}, {"design", {{"leg.calf", {0.2, 0.3}}}}}).empty());  // no spring needed
+}
+
+TEST_CASE("a designed leg whose start posture does not stand is infeasible; a co-design run over the leg stays in its bounds") {
+  // The paper's squat has its COM 0.074 m ahead of the ankle: on a foot whose
+  // toe is 0.05 m ahead (foot length 0.10 at heel = toe), it does not stand.
+  const RunSpec s = ResolveRunSpec({{"robot", "conventional"}, {"design", {{"leg.foot_length", {0.10, 0.26}}}},
+                                    {"search.evaluations", 600}, {"starts", 1}, {"search.polish", 1},
+                                    {"solver.max_iterations", 5}});
+  const RunSpec short_foot = DesignedSpec(s, {0.10});
+  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
+  const MotionVerdict v = MotionJudge(short_foot).Judge(x);
+  CHECK_FALSE(v.feasible);
+  bool named = false;
+  for (const auto& why : v.violations) named |= why.find("the start posture does not stand") != std::string::npos;
+  CHECK(named);
+  const RunResult r = Optimize(s);
+  REQUIRE(r.design.size() == 1);
+  CHECK(r.design[0].first == "leg.foot_length");
+  CHECK(r.design[0].second >= 0.10);
+  CHECK(r.design[0].second <= 0.26);
+  if (r.status == RunStatus::kOk) {  // the winner is feasible on its own leg
+    const RunSpec won = ApplyDesignValues(s, r.design);
+    CHECK(MotionJudge(won, FinalLadder()).Judge(r.free_points).feasible);
+  }
 }
