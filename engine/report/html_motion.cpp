@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "engine/report/format.h"
+#include "engine/spec/design.h"
 #include "engine/spec/run_spec.h"
 #include "engine/report/html_text.h"
 
@@ -159,9 +161,22 @@ std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::stri
   return out;
 }
 
-RobotModel FigureModel(const nlohmann::json& spec) {
+RobotModel FigureModel(const nlohmann::json& spec, const std::string& design_json) {
   try {
-    return ResolveRunSpec(spec).Model();  // the run's own leg
+    RunSpec s = ResolveRunSpec(spec);
+    if (!s.design.empty() && !design_json.empty()) {  // the winning design's leg and masses
+      const nlohmann::json d = nlohmann::json::parse(design_json, nullptr, false);
+      std::vector<std::pair<std::string, double>> values;
+      std::set<std::string> names;
+      for (const DesignCoordinate& c : DesignCoordinates(s)) names.insert(c.name);
+      if (d.is_object()) {
+        for (const auto& [name, value] : d.items()) {
+          if (names.count(name) && value.is_number()) values.emplace_back(name, value.get<double>());
+        }
+      }
+      if (values.size() == names.size()) s = ApplyDesignValues(s, values);
+    }
+    return s.Model();  // the run's own leg
   } catch (const std::exception&) {
     RobotModel m;  // a spec this binary cannot resolve: Table I's lengths
     const std::string robot = spec.is_object() ? spec.value("robot", "") : "";

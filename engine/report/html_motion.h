@@ -19,9 +19,10 @@ namespace jumpsweep::report {
 std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::string& key);
 
 // The figure's model for a run's spec: its own leg (leg.* keys) and
-// variant; for a spec this binary cannot resolve, Table I's lengths and the
-// spec's "robot" (otherwise conventional).
-RobotModel FigureModel(const nlohmann::json& spec);
+// variant, at its winning design for a co-design run (`design_json`, the
+// results column: {coordinate: value}); for a spec this binary cannot
+// resolve, Table I's lengths and the spec's "robot" (otherwise conventional).
+RobotModel FigureModel(const nlohmann::json& spec, const std::string& design_json = "");
 
 // Five panels (start, deepest crouch, take-off, apex, end; take-off left out
 // without a jump), each a small SVG at one scale over the whole motion's

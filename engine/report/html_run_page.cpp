@@ -168,7 +168,7 @@ std::string MotionSection(store::Store& store, const std::string& key, const jso
                           const store::Table& result, const std::string& status) {
   const std::vector<MotionSample> samples = LoadMotionSamples(store, key);
   if (samples.size() < 2) return "";
-  const RobotModel m = FigureModel(spec);
+  const RobotModel m = FigureModel(spec, Text(ResultColumn(result, "design_json")));
   const KeyFrames keys = FindKeyFrames(samples, Number(ResultColumn(result, "takeoff_time_s")));
   std::ostringstream out;
   out << "<h2 id=\"motion\">The motion</h2>\n";

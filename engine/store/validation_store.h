@@ -17,6 +17,8 @@ namespace jumpsweep::store {
 // free points); `why` then says which. A stored motion of the wrong shape
 // (not JSON, not numbers, a spec that does not resolve, points that do not
 // fit the spline) is damage: nullopt, `why` says so and *corrupt is set.
+// A co-design run is read as the run of its winning design (its spec at
+// the stored design values, design cleared).
 std::optional<StoredRun> LoadStoredRun(const Database& db, const std::string& key, std::string* why,
                                        bool* corrupt = nullptr);
 

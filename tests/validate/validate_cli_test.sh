@@ -97,4 +97,20 @@ msg=$("$JS" report validation3 --db "$tmp/v.db" --drift-threshold 0 2>&1); rc=$?
 check "--drift-threshold 0 exits 2" "[ $rc -eq 2 ]"
 "$JS" report validation3 --db "$tmp/v.db" --format csv --out "$tmp/t" > /dev/null; rc=$?
 check "report validation3 --format csv --out writes the file" "[ $rc -eq 0 ] && [ -s '$tmp/t/validation3.csv' ]"
+# A co-design run is validated at its winning design (its leg, masses and
+# spring), not at the spec's nominal values: its re-simulation at h is its
+# stored value, to the bit.
+"$JS" optimize --set robot=conventional --design leg.foot_length=0.16:0.26 --design masses=0.2:3 \
+  --set search.evaluations=600 --set starts=1 --set search.polish=1 --set solver.max_iterations=5 \
+  --db "$tmp/cd.db" > /dev/null 2>&1
+cdkey=$(sqlite3 "$tmp/cd.db" "select key from runs where status = 'ok' limit 1")
+check "the co-design run is ok" "[ -n '$cdkey' ]"
+cdout=$("$JS" validate "${cdkey:0:12}" --db "$tmp/cd.db" --no-mujoco --no-robust --json); rc=$?
+check "validate of a co-design run exits 0" "[ $rc -eq 0 ]"
+check "a co-design run re-simulates at h to its stored value (its own design)" "/usr/bin/python3 -c '
+import json, sys
+v = json.load(sys.stdin)[0]
+h = [r for r in v[\"rows\"] if r[\"kind\"] == \"step\" and r[\"dt_s\"] == 0.005]
+assert h and h[0][\"performance_m\"] == v[\"stored_performance_m\"] and h[0][\"feasible\"], (h, v[\"stored_performance_m\"])
+' <<<\"\$cdout\""
 exit $fail
