@@ -23,8 +23,11 @@ os.makedirs(args.out, exist_ok=True)
 
 store = js.Store(args.db)
 cols = ["key", "robot", "seed", "status", "performance_m", "leg.thigh", "leg.calf", "leg.heel", "leg.toe",
-        "q_start", "wall_time_s", "free_points_json"]
-runs = store.query(sweep="leg_study", columns=cols)
+        "q_start", "wall_time_s", "free_points_json", "design", "design_json"]
+everything = store.query(sweep="leg_study", columns=cols)
+codesign = everything[everything["design"].notna()].copy()  # the co-design runs (leg/codesign.json)
+codesign["value_m"] = codesign["performance_m"].where(codesign["status"] == "ok")
+runs = everything[everything["design"].isna()].copy()
 defaults = {"leg.thigh": 0.254, "leg.calf": 0.255, "leg.heel": 0.100, "leg.toe": 0.100}
 for k, v in defaults.items():  # a key at its default is left out of the spec: NULL here
     runs[k] = runs[k].fillna(v).astype(float)
@@ -86,8 +89,23 @@ gap = (runs["own_m"] / runs["leg_best_m"] - 1).dropna()
 spread = (f"Single runs' own searches (before cross-seeding), against their leg's best: median "
           f"{100 * gap.median():+.1f} %, {int((gap >= -0.01).sum())} of {len(gap)} within 1 % "
           f"({int(runs['own_m'].isna().sum())} of {len(runs)} runs found no feasible motion).")
+# The co-design runs: each run's own search and its value after cross-seeding.
+cd_own = codesign.merge(own, left_on="key", right_on="run_key", how="left")
+cd_lines = ["| robot | seed | own search (m) | after cross-seeding (m) | thigh fraction | foot (m) | "
+            "masses trunk, thigh, calf, foot (kg) | spring k (N/m), theta0 (deg) |", "|---|---|---|---|---|---|---|---|"]
+for _, r in cd_own.sort_values(["robot", "seed"]).iterrows():
+    d = __import__("json").loads(r["design_json"]) if isinstance(r["design_json"], str) else {}
+    spring = (f"{d['spring.stiffness']:.0f}, {d['spring.activation_angle_deg']:.1f}"
+              if "spring.stiffness" in d else "-")
+    cd_lines.append(f"| {r['robot']} | {int(r['seed'])} | {r['own_m']:.4f} | {r['value_m'] if r['status'] == 'ok' else float('nan'):.4f} | "
+                    f"{d.get('leg.thigh_fraction', float('nan')):.3f} | {d.get('leg.foot_length', float('nan')):.3f} | "
+                    f"{d.get('masses.trunk', 0):.3f}, {d.get('masses.thigh', 0):.3f}, {d.get('masses.calf', 0):.3f}, "
+                    f"{d.get('masses.foot', 0):.3f} | {spring} |")
+codesign_md = "\n".join(cd_lines) if len(codesign) else "(no co-design runs)"
 text = ("## Thigh fraction at the paper's total length 0.509 m (the paper's foot)\n\n" + ratio_md +
-        "\n\n## Foot length, heel = toe (the paper's thigh and calf)\n\n" + foot_md + "\n\n" + spread + "\n")
+        "\n\n## Foot length, heel = toe (the paper's thigh and calf)\n\n" + foot_md + "\n\n" + spread +
+        "\n\n## The co-design optimum: thigh fraction, foot length, masses (and the spring) free, from the "
+        "paper's squat\n\n" + codesign_md + "\n")
 print(text)
 open(os.path.join(args.out, "leg_study.md"), "w").write(text)
 
