@@ -91,6 +91,11 @@ add_test(NAME docs_links_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME layering_test  # docs/architecture.md's layers against every #include
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/layering_test.py ${CMAKE_SOURCE_DIR})
+if(TARGET _jumpsweep)
+  add_test(NAME leg_study_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/leg_study_test.sh $<TARGET_FILE:jumpsweep>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/python)
+endif()
 add_test(NAME actuator_study_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/actuator_study_test.sh $<TARGET_FILE:jumpsweep>
                  ${CMAKE_SOURCE_DIR})
@@ -133,7 +138,7 @@ set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_
     optimizer_test dead_worker_test disk_full_test figures_test
     cross_seed_test stored_starts_test robust_test run_keys_doc_test docs_links_test
     moved_binary_test hostile_input_test database_input_test actuator_study_test
-    python_module_test)
+    python_module_test leg_study_test)
 set(JS_SLOW_TESTS fuzz_short_test slurm_test html_report_test kill_soak_test sweep_resume_test)
 get_property(_js_tests DIRECTORY PROPERTY TESTS)
 foreach(_t IN LISTS _js_tests)
