@@ -27,39 +27,36 @@ folders = {f: os.path.join(root, "engine", f) for f in os.listdir(os.path.join(r
 folders["python"] = os.path.join(root, "python")
 include = re.compile(r'^\s*#\s*include\s+"(engine/([a-z_]+)|python)/')
 problems = []
+def source_lines(path):
+    """(file, line number, text) of every line of the .h and .cpp files under path."""
+    for dirpath, _, files in os.walk(path):
+        for f in sorted(files):
+            if f.endswith((".h", ".cpp")):
+                file = os.path.join(dirpath, f)
+                for n, text in enumerate(open(file, encoding="utf-8"), 1):
+                    yield file, n, text
+
+
 for name, path in sorted(folders.items()):
     if name not in layer:
         problems.append(f"{name}/: not in docs/architecture.md's layers")
         continue
-    for dirpath, _, files in os.walk(path):
-        for f in files:
-            if not f.endswith((".h", ".cpp")):
-                continue
-            file = os.path.join(dirpath, f)
-            for n, text in enumerate(open(file, encoding="utf-8"), 1):
-                m = include.match(text)
-                if not m:
-                    continue
-                target = m.group(2) or "python"
-                if target == name:
-                    continue
-                if target not in layer or layer[target] >= layer[name]:
-                    problems.append(f"{os.path.relpath(file, root)}:{n}: {name} (layer {layer[name]}) "
-                                    f"includes {target} (layer {layer.get(target, '?')})")
+    for file, n, text in source_lines(path):
+        m = include.match(text)
+        if not m:
+            continue
+        target = m.group(2) or "python"
+        if target != name and (target not in layer or layer[target] >= layer[name]):
+            problems.append(f"{os.path.relpath(file, root)}:{n}: {name} (layer {layer[name]}) "
+                            f"includes {target} (layer {layer.get(target, '?')})")
 # The schema's owner: SQL text, prepared statements and Select() stay in engine/store/.
 sql = re.compile(r'"\s*(SELECT|INSERT|UPDATE|DELETE|CREATE|DROP|ALTER|PRAGMA|WITH)\s|\bStatement\b|\.Select\(')
 for name, path in sorted(folders.items()):
     if name == "store":
         continue
-    for dirpath, _, files in os.walk(path):
-        for f in files:
-            if not f.endswith((".h", ".cpp")):
-                continue
-            file = os.path.join(dirpath, f)
-            for n, text in enumerate(open(file, encoding="utf-8"), 1):
-                if sql.search(text) and not text.lstrip().startswith("//"):
-                    problems.append(f"{os.path.relpath(file, root)}:{n}: SQL outside engine/store/: "
-                                    f"{text.strip()[:80]}")
+    for file, n, text in source_lines(path):
+        if sql.search(text) and not text.lstrip().startswith("//"):
+            problems.append(f"{os.path.relpath(file, root)}:{n}: SQL outside engine/store/: {text.strip()[:80]}")
 for p in problems:
     print("layering_test:", p)
 if problems:

@@ -11,19 +11,14 @@
 #include "engine/search/initial_guess.h"
 #include "engine/spec/run_motion.h"
 
+#include "tests/hold_motion.h"
+
 using namespace jumpsweep;
 using nlohmann::json;
 
 namespace {
 
-// Joints held at q_start for the whole motion (q_final = q_start).
-std::vector<double> Hold(RunSpec* s) {
-  s->sim.q_final = s->sim.q_start;
-  std::vector<double> x;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < s->sim.layout.num_free; ++i) x.push_back(s->sim.q_start[j]);
-  return x;
-}
+std::vector<double> Hold(RunSpec* s) { return testing::HoldMotion(s); }
 
 // Two legs unlike the paper's: short thighs on long calves with rod
 // inertias; a long foot reaching far behind the ankle under a short trunk.

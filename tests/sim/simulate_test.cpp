@@ -11,6 +11,8 @@
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
 
+#include "tests/hold_motion.h"
+
 using namespace jumpsweep;
 
 namespace {
@@ -31,11 +33,7 @@ std::vector<double> Hold(const RunSpec& s) {
 }
 
 // Free points at q_start; with q_final = q_start too, the joints never move.
-std::vector<double> Hold(RunSpec* s) {
-  s->sim.q_final = s->sim.q_start;
-  const RunSpec& spec = *s;
-  return Hold(spec);
-}
+std::vector<double> Hold(RunSpec* s) { return testing::HoldMotion(s); }
 
 // The jumping motions the contact checks run over.
 std::vector<std::vector<double>> Motions(const RunSpec& s) {

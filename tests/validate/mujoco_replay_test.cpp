@@ -13,18 +13,32 @@
 #include "engine/validate/mujoco_model.h"
 #include "engine/validate/mujoco_replay.h"
 
+#include "tests/hold_motion.h"
+
 using namespace jumpsweep;
 using namespace jumpsweep::validate;
 
 namespace {
 
-// Free points at q_start and q_final = q_start: the joints never move.
-std::vector<double> Hold(RunSpec* s) {
-  s->sim.q_final = s->sim.q_start;
-  std::vector<double> x;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < s->sim.layout.num_free; ++i) x.push_back(s->sim.q_start[j]);
-  return x;
+std::vector<double> Hold(RunSpec* s) { return testing::HoldMotion(s); }
+
+// The squat held for t_f in jumpsweep and in MuJoCo: every 10th step's heel
+// and toe normal forces within 0.1 N and joint torques within 0.02 N m (the
+// tolerances of the test below). Returns the MuJoCo replay.
+MujocoReplay StandingInBothEngines(RunSpec* s) {
+  const std::vector<double> free = Hold(s);
+  const Trajectory<double> tr = SimulateMotion(*s, free);
+  REQUIRE(tr.ok);
+  MujocoReplay mj = ReplayInMujoco(*s, free);
+  REQUIRE_MESSAGE(mj.ok, mj.error);
+  const double h = s->sim.dt_s;
+  for (int k = 0; k < tr.num_steps; k += 10) {
+    CAPTURE(k);
+    CHECK(std::abs(mj.normal_force[k][0] - tr.impulse[k](0) / h) < 0.1);
+    CHECK(std::abs(mj.normal_force[k][1] - tr.impulse[k](2) / h) < 0.1);
+    for (int j = 0; j < 3; ++j) CHECK(std::abs(mj.tau[k][j] - tr.tau[k](j)) < 0.02);
+  }
+  return mj;
 }
 
 }  // namespace
@@ -39,18 +53,7 @@ std::vector<double> Hold(RunSpec* s) {
 // and 0.02 N m (0.1 % of the 20 N m limit).
 TEST_CASE("a standing motion replayed in MuJoCo has jumpsweep's static forces and torques") {
   RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
-  const std::vector<double> free = Hold(&s);
-  const Trajectory<double> tr = SimulateMotion(s, free);
-  REQUIRE(tr.ok);
-  const MujocoReplay mj = ReplayInMujoco(s, free);
-  REQUIRE_MESSAGE(mj.ok, mj.error);
-  const double h = s.sim.dt_s;
-  for (int k = 0; k < tr.num_steps; k += 10) {
-    CAPTURE(k);
-    CHECK(std::abs(mj.normal_force[k][0] - tr.impulse[k](0) / h) < 0.1);
-    CHECK(std::abs(mj.normal_force[k][1] - tr.impulse[k](2) / h) < 0.1);
-    for (int j = 0; j < 3; ++j) CHECK(std::abs(mj.tau[k][j] - tr.tau[k](j)) < 0.02);
-  }
+  const MujocoReplay mj = StandingInBothEngines(&s);
   CHECK(mj.normal_force[0][0] == doctest::Approx(5.70).epsilon(0.02));
   CHECK(mj.normal_force[0][1] == doctest::Approx(37.72).epsilon(0.005));
   CHECK(mj.jumps == 0);
@@ -73,18 +76,7 @@ TEST_CASE("a standing motion on a non-default leg: MuJoCo's forces and torques a
   RunSpec s = ResolveRunSpec({{"robot", "biarticular"}, {"leg.thigh", 0.21}, {"leg.calf", 0.30},
                               {"leg.heel", 0.06}, {"leg.toe", 0.16}, {"leg.inertia", "rod"},
                               {"leg.start", "stable-squat"}});
-  const std::vector<double> free = Hold(&s);
-  const Trajectory<double> tr = SimulateMotion(s, free);
-  REQUIRE(tr.ok);
-  const MujocoReplay mj = ReplayInMujoco(s, free);
-  REQUIRE_MESSAGE(mj.ok, mj.error);
-  const double h = s.sim.dt_s;
-  for (int k = 0; k < tr.num_steps; k += 10) {
-    CAPTURE(k);
-    CHECK(std::abs(mj.normal_force[k][0] - tr.impulse[k](0) / h) < 0.1);
-    CHECK(std::abs(mj.normal_force[k][1] - tr.impulse[k](2) / h) < 0.1);
-    for (int j = 0; j < 3; ++j) CHECK(std::abs(mj.tau[k][j] - tr.tau[k](j)) < 0.02);
-  }
+  const MujocoReplay mj = StandingInBothEngines(&s);
   // The stable squat stands on both contacts: its COM is 86.9 % of the way
   // from heel to toe, as Table I's squat has it, so the heel carries ~13 %.
   CHECK(mj.normal_force[0][0] > 2.0);

@@ -10,18 +10,14 @@
 #include "engine/sim/simulate_double.h"
 #include "engine/validate/resimulate.h"
 
+#include "tests/hold_motion.h"
+
 using namespace jumpsweep;
 using namespace jumpsweep::validate;
 
 namespace {
 
-std::vector<double> Hold(RunSpec* s) {
-  s->sim.q_final = s->sim.q_start;
-  std::vector<double> x;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < s->sim.layout.num_free; ++i) x.push_back(s->sim.q_start[j]);
-  return x;
-}
+std::vector<double> Hold(RunSpec* s) { return testing::HoldMotion(s); }
 
 }  // namespace
 
