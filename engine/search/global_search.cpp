@@ -75,7 +75,7 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     }
     CmaesOptions opt;
     const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-    opt.lambda = lambda0 << std::min(r, 10);
+    opt.lambda = g.population_growth == 2 ? lambda0 << std::min(r, 10) : lambda0;
     Cmaes es(mean, g.sigma0, rseed, opt);
     rec.lambda = es.lambda();
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
@@ -84,6 +84,10 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     while (es.stop().empty()) {
       if (result.evaluations + es.lambda() > g.evaluations) {
         rec.stop = "budget";
+        break;
+      }
+      if (g.restart_budget > 0 && rec.evaluations + es.lambda() > g.restart_budget) {
+        rec.stop = "restart budget";
         break;
       }
       const auto& pop = es.Ask();

@@ -326,6 +326,16 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Integer("search.popsize", {0, 100000},
                       "first restart's population (0: CMA-ES's 4 + floor(3 ln n))",
                       [](auto& s) -> auto& { return s.search.popsize; }));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.population_growth", {1, 2},
+      "each restart's population is the first's times this to the restart's index (2: IPOP-CMA-ES; "
+      "1: all restarts alike)",
+      [](auto& s) -> auto& { return s.search.population_growth; })));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.restart_budget", {0, 100000000},
+      "a restart ends after at most this many evaluations, and the next one starts (0: only its "
+      "stop criteria and search.evaluations)",
+      [](auto& s) -> auto& { return s.search.restart_budget; })));
   t.push_back(Integer("search.polish", {0, 256}, "best distinct global candidates polished by LM",
                       [](auto& s) -> auto& { return s.search.polish; }));
   t.push_back(Number("search.penalty", "m", {0.0, 1e6},

@@ -9,6 +9,11 @@ struct SearchSettings {
   int evaluations = 40000;   // simulations of the global stage (0: none)
   double sigma0 = 0.5;       // initial CMA-ES step size, rad
   int popsize = 24;          // first restart's population (0: 4 + floor(3 ln n) = 12)
+  // Each restart's population is the first's times population_growth^r
+  // (2: IPOP; 1: every restart the same), and a restart ends after at most
+  // restart_budget evaluations (0: only its own stop criteria and the budget).
+  int population_growth = 2;
+  int restart_budget = 0;
   int polish = 4;            // distinct CMA-ES candidates refined by LM
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
   // The steps at which the search judges a candidate (MODEL.md §7-§8): the
