@@ -46,9 +46,12 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
                       const std::vector<std::string>& row_labels,
                       const std::vector<std::vector<Cell>>& cells) {
   double lo = INFINITY, hi = -INFINITY, v = 0;
+  const Cell* best = nullptr;  // the highest value (first in row order on a tie)
   for (const auto& row : cells) {
     for (const Cell& c : row) {
-      if (CellNumber(c, &v)) lo = std::min(lo, v), hi = std::max(hi, v);
+      if (!CellNumber(c, &v)) continue;
+      lo = std::min(lo, v);
+      if (v > hi) hi = v, best = &c;
     }
   }
   std::ostringstream out;
@@ -67,13 +70,20 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
       }
       const bool number = CellNumber(c, &v);
       const double f = number && hi > lo ? (v - lo) / (hi - lo) : 1.0;
-      out << "<td style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
+      out << "<td" << (&c == best ? " class=\"best\" title=\"the best cell\"" : "")
+          << " style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
           << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
           << "</a></td>";
     }
     out << "</tr>\n";
   }
-  return out.str() + "</tbody>\n</table>\n";
+  out << "</tbody>\n</table>\n";
+  // The colour scale, in the task's unit (m: jump height or distance).
+  if (std::isfinite(lo)) {
+    out << "<div class=\"heat-scale\"><span>" << Fixed(lo, 4) << " m</span><span class=\"bar\"></span><span>"
+        << Fixed(hi, 4) << " m</span><span>(the best cell outlined; grey: no feasible motion)</span></div>\n";
+  }
+  return out.str();
 }
 
 std::string Text(const store::Value& v) {

@@ -57,6 +57,10 @@ caption { font-weight: bold; text-align: left; padding: 0.3em 0; }
 .paper { color: #555; font-size: 90%; }
 .mark { color: #a00; font-weight: bold; }
 .heat td { min-width: 5em; text-align: center; }
+.heat td.best { outline: 3px solid #c0392b; outline-offset: -3px; font-weight: bold; }
+.heat-scale { display: flex; align-items: center; gap: 0.5em; margin: 0.2em 0 1.2em; font-size: 0.9em; }
+.heat-scale .bar { width: 12em; height: 0.9em; border: 1px solid #999;
+  background: linear-gradient(to right, #ffffff, #4187ff); }
 .heat a { color: #000; }
 ul.notes { font-size: 90%; color: #333; }
 figure { display: inline-block; margin: 0.5em; }

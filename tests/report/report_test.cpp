@@ -221,6 +221,18 @@ TEST_CASE("HTML report: cells link their runs, a page per run, marks and reasons
   CHECK(html.find("trunk angle 12 deg &gt; 10 deg") != std::string::npos);  // the reason
   CHECK(html.find("test-engine 9.9") != std::string::npos);                // provenance
   CHECK(html.find("class=\"heat\"") != std::string::npos);
+  // Each heat map with a number in it outlines its best cell and has a
+  // colour scale in m (a map with none, here one, has neither).
+  const auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("<table class=\"heat\">") >= 1);
+  CHECK(count("class=\"best\"") >= 1);
+  CHECK(count("class=\"best\"") == count("<div class=\"heat-scale\">"));
+  CHECK(count("<div class=\"heat-scale\">") == count("<table class=\"heat\">") - 1);
+  CHECK(html.find(" m</span><span class=\"bar\"></span>") != std::string::npos);
   for (const auto& e : fs::directory_iterator(out / "runs")) CHECK(fs::file_size(e.path()) > 0);
   CHECK(fs::exists(out / "runs" / (conv + ".html")));
 }
