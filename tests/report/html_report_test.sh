@@ -66,6 +66,13 @@ mkdir -p "$(dirname "$shot")"
 $check browser "$tmp/html" "$shot" "$tmp/s.db"; rc=$?
 if [ $rc -eq 77 ]; then echo "html_report_test: SKIP: no headless browser"; exit 77; fi
 [ $rc -eq 0 ] && ok "pages load in headless chromium" || bad "headless chromium"
+# The documented screenshots command (scripts/screenshots.py) on this report:
+# the best vertical and the best broad run page, whole.
+repo="$(cd "$(dirname "$0")/../.." && pwd)"
+PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 "$repo/scripts/screenshots.py" "$tmp/html" "$tmp/s.db" \
+  --out "$tmp/shots" > /dev/null; rc=$?
+[ $rc -eq 0 ] && [ -s "$tmp/shots/vertical.png" ] && [ -s "$tmp/shots/broad.png" ] \
+  && ok "screenshots.py writes the vertical and the broad run page" || bad "screenshots.py exited $rc"
 # Each browser check must fail on a broken page: a broken image, a page
 # wider than the window, a run page without its animation, a summary card
 # or an "All runs" value other than performance_m.
