@@ -53,7 +53,9 @@ RobotModel MakeRobotModel(const MassSet& masses, Variant variant, const SpringPa
   const std::array<double, kNumLinks> length{g.heel_m + g.toe_m, g.calf_m, g.thigh_m, g.trunk_m};
   model.mass_kg = {masses.foot_kg, masses.calf_kg, masses.thigh_kg, masses.trunk_kg};
   for (int i = 0; i < kNumLinks; ++i) {
-    if (g.inertia == InertiaRule::kPaper) {
+    if (g.inertia_kgm2[i] > 0) {
+      model.inertia_kgm2[i] = g.inertia_kgm2[i];
+    } else if (g.inertia == InertiaRule::kPaper) {
       const double r = length[i] / paper_length[i];  // 1 at Table I's lengths: I' = I m'/m exactly
       model.inertia_kgm2[i] = paper_inertia[i] * model.mass_kg[i] / paper_mass[i] * (r * r);
     } else {
@@ -61,12 +63,14 @@ RobotModel MakeRobotModel(const MassSet& masses, Variant variant, const SpringPa
       model.inertia_kgm2[i] = model.mass_kg[i] * (length[i] * length[i] + extra) / 12.0;
     }
   }
-  // COMs: mid-link; the foot's is halfway between the ankle and the sole,
-  // midway between heel and toe.
-  model.com_local_m[kFoot] = {(g.toe_m - g.heel_m) / 2, -model.d_m / 2};
-  model.com_local_m[kCalf] = {0.0, model.c_m / 2};
-  model.com_local_m[kThigh] = {0.0, model.b_m / 2};
-  model.com_local_m[kTrunk] = {0.0, model.a_m / 2};
+  // COMs: a fraction along the link (default mid-link); the foot's that
+  // fraction of the ankle height below the ankle, midway between heel and toe.
+  // (A fraction of 0.5 gives x / 2 exactly, the mid-link values bit for bit.)
+  const auto& f = g.com_fraction;
+  model.com_local_m[kFoot] = {(g.toe_m - g.heel_m) / 2, -model.d_m * f[kFoot]};
+  model.com_local_m[kCalf] = {0.0, model.c_m * f[kCalf]};
+  model.com_local_m[kThigh] = {0.0, model.b_m * f[kThigh]};
+  model.com_local_m[kTrunk] = {0.0, model.a_m * f[kTrunk]};
   model.variant = variant;
   model.spring = spring;
   return model;

@@ -51,8 +51,9 @@ struct SpringParams {
 //           (the paper's robot at Table I's lengths; the foot's L is heel + toe);
 //   kRod:   a uniform rod about its middle, I = m L^2 / 12 (the foot a uniform
 //           plate, I = m (L^2 + d^2) / 12 with d the ankle height).
-// Either way each link's COM is at its middle (the foot's halfway between
-// the ankle and the sole, midway between heel and toe).
+// By default each link's COM is at its middle (the foot's halfway between
+// the ankle and the sole, midway between heel and toe); LegGeometry's
+// com_fraction and inertia_kgm2 set them per link.
 enum class InertiaRule { kPaper, kRod };
 const char* InertiaRuleName(InertiaRule r);
 
@@ -65,10 +66,17 @@ struct LegGeometry {
   double heel_m = 0.100, toe_m = 0.100;
   double spring_offset_m = 0.030;  // attachment geometry: the spring's points behind the joints
   InertiaRule inertia = InertiaRule::kPaper;
+  // Per link (indexed by Link): the COM's place along the link as a
+  // fraction of its length from its lower joint (the foot's: of the ankle
+  // height, below the ankle), and the inertia about the COM, kg m^2, where
+  // 0 takes `inertia`'s rule.
+  std::array<double, kNumLinks> com_fraction{0.5, 0.5, 0.5, 0.5};
+  std::array<double, kNumLinks> inertia_kgm2{};
   bool operator==(const LegGeometry& o) const {
     return trunk_m == o.trunk_m && thigh_m == o.thigh_m && calf_m == o.calf_m &&
            ankle_height_m == o.ankle_height_m && heel_m == o.heel_m && toe_m == o.toe_m &&
-           spring_offset_m == o.spring_offset_m && inertia == o.inertia;
+           spring_offset_m == o.spring_offset_m && inertia == o.inertia && com_fraction == o.com_fraction &&
+           inertia_kgm2 == o.inertia_kgm2;
   }
 };
 

@@ -72,8 +72,11 @@ void MotorRule(const FeasibilityLimits& lim, const Trajectory<double>& tr, int l
 }  // namespace
 
 double StandingComHeight(const RobotModel& m) {
-  const double z[kNumLinks] = {m.d_m / 2, m.d_m + m.c_m / 2, m.d_m + m.c_m + m.b_m / 2,
-                               m.d_m + m.c_m + m.b_m + m.a_m / 2};
+  // Standing straight: each link's COM at its local height above its lower
+  // joint (the foot's below the ankle).
+  const auto& c = m.com_local_m;
+  const double z[kNumLinks] = {m.d_m + c[kFoot][1], m.d_m + c[kCalf][1], m.d_m + m.c_m + c[kThigh][1],
+                               m.d_m + m.c_m + m.b_m + c[kTrunk][1]};
   double sum = 0;
   for (int i = 0; i < kNumLinks; ++i) sum += m.mass_kg[i] * z[i];
   return sum / m.TotalMass();

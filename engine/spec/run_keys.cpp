@@ -201,6 +201,26 @@ std::vector<RunKeyDef> MakeTable() {
       "link inertias: Table I's scaled as I (m / m_paper) (L / L_paper)^2, or uniform rods m L^2 / "
       "12 (the foot a plate, m (L^2 + d^2) / 12); COMs mid-link either way",
       [](auto& s) -> auto& { return s.leg.inertia; })));
+  {
+    // Per link: the COM's place and the inertia (docs/leg.md). Indexed by Link.
+    static const char* const com_names[kNumLinks] = {"leg.com_foot", "leg.com_calf", "leg.com_thigh", "leg.com_trunk"};
+    static const char* const inertia_names[kNumLinks] = {"leg.inertia_foot", "leg.inertia_calf", "leg.inertia_thigh",
+                                                         "leg.inertia_trunk"};
+    static const char* const com_docs[kNumLinks] = {
+        "the foot's COM below the ankle, as a fraction of the ankle height",
+        "the calf's COM above the ankle, as a fraction of its length",
+        "the thigh's COM above the knee, as a fraction of its length",
+        "the trunk's COM above the hip, as a fraction of its length"};
+    for (int l = 0; l < kNumLinks; ++l) {
+      t.push_back(OmittedAtDefault(Number(com_names[l], "", {0.0, 1.0}, com_docs[l],
+                                          [l](auto& s) -> auto& { return s.leg.com_fraction[l]; })));
+    }
+    for (int l = 0; l < kNumLinks; ++l) {
+      t.push_back(OmittedAtDefault(Number(inertia_names[l], "kg m^2", {0.0, 100.0},
+                                          "the link's inertia about its COM (0: by leg.inertia)",
+                                          [l](auto& s) -> auto& { return s.leg.inertia_kgm2[l]; })));
+    }
+  }
   t.push_back(OmittedAtDefault(Choice<bool>(
       "leg.start", {{"given", false}, {"stable-squat", true}},
       "the start posture: q_start as given, or q_start's knee and ankle with the hip angle that "

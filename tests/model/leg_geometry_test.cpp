@@ -9,6 +9,7 @@
 #include "engine/spec/design.h"
 #include "engine/spec/motion_judge.h"
 #include "engine/search/initial_guess.h"
+#include "engine/sim/summary.h"
 #include "engine/spec/run_motion.h"
 
 #include "tests/hold_motion.h"
@@ -208,4 +209,34 @@ TEST_CASE("a designed leg whose start posture does not stand is infeasible; a co
     const RunSpec won = ApplyDesignValues(s, r.design);
     CHECK(MotionJudge(won, FinalLadder()).Judge(r.free_points).feasible);
   }
+}
+
+TEST_CASE("per-link COM and inertia keys: the defaults to the bit, and a moved trunk COM by hand") {
+  const RunSpec plain = ResolveRunSpec(json::object());
+  const RobotModel m0 = plain.Model();
+  json explicit_keys = {{"leg.com_foot", 0.5}, {"leg.com_calf", 0.5}, {"leg.com_thigh", 0.5}, {"leg.com_trunk", 0.5}};
+  const char* inertia[4] = {"leg.inertia_foot", "leg.inertia_calf", "leg.inertia_thigh", "leg.inertia_trunk"};
+  for (int l = 0; l < kNumLinks; ++l) explicit_keys[inertia[l]] = m0.inertia_kgm2[l];  // the rule's own values
+  const RunSpec given = ResolveRunSpec(explicit_keys);
+  const RobotModel m1 = given.Model();
+  for (int l = 0; l < kNumLinks; ++l) {
+    CHECK(m1.inertia_kgm2[l] == m0.inertia_kgm2[l]);
+    CHECK(m1.com_local_m[l] == m0.com_local_m[l]);
+  }
+  const auto x = MakeInitialGuess(InitialGuess::kHoldExtend, plain.sim.layout, plain.sim.q_start, plain.sim.q_final);
+  const auto a = SimulateMotion(given, x), b = SimulateMotion(plain, x);
+  for (int k = 0; k <= a.num_steps; ++k) CHECK(a.q[k] == b.q[k]);
+  // The trunk's COM at 0.6 of its length instead of 0.5: standing straight,
+  // the whole COM rises by m_trunk a 0.1 / M, and J_perf's reference with it.
+  const RunSpec moved = ResolveRunSpec({{"leg.com_trunk", 0.6}, {"leg.inertia_trunk", 0.03}});
+  const RobotModel m2 = moved.Model();
+  CHECK(m2.com_local_m[kTrunk][1] == doctest::Approx(0.6 * 0.370));
+  CHECK(m2.inertia_kgm2[kTrunk] == 0.03);
+  const double rise = m0.mass_kg[kTrunk] * 0.370 * 0.1 / m0.TotalMass();
+  const auto tr = SimulateMotion(moved, x);
+  REQUIRE(tr.ok);
+  CHECK(Summarize(moved, m2, tr).standing_com_height_m ==
+        doctest::Approx(Summarize(plain, m0, b).standing_com_height_m + rise).epsilon(1e-12));
+  CHECK_THROWS_AS(ResolveRunSpec({{"leg.com_calf", 1.5}}), SpecError);
+  CHECK_THROWS_AS(ResolveRunSpec({{"leg.inertia_foot", -1}}), SpecError);
 }

@@ -111,8 +111,9 @@ json OtherValue(const RunKeyDef& k, const json& v) {
       // t_final must stay a multiple of dt.
       if (k.name == "dt") return 0.0025;
       if (k.name == "t_final") return 0.6;
-      // A leg length 2 % longer: the default squat stays over the foot.
-      if (k.name.rfind("leg.", 0) == 0) return v.get<double>() * 1.02;
+      // A leg value 2 % larger (an inertia of 0, "by the rule", becomes
+      // 1e-3 kg m^2): the default squat stays over the foot.
+      if (k.name.rfind("leg.", 0) == 0) return v.get<double>() == 0 ? 1e-3 : v.get<double>() * 1.02;
       const double x = v.is_null() ? 0.5 : v.get<double>();
       // Inside [min, max]: step towards the larger room.
       const double up = std::isfinite(k.max) ? k.max - x : 1.0;
