@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <sstream>
 
 #include "engine/report/format.h"
@@ -164,17 +163,8 @@ std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::stri
 RobotModel FigureModel(const nlohmann::json& spec, const std::string& design_json) {
   try {
     RunSpec s = ResolveRunSpec(spec);
-    if (!s.design.empty() && !design_json.empty()) {  // the winning design's leg and masses
-      const nlohmann::json d = nlohmann::json::parse(design_json, nullptr, false);
-      std::vector<std::pair<std::string, double>> values;
-      std::set<std::string> names;
-      for (const DesignCoordinate& c : DesignCoordinates(s)) names.insert(c.name);
-      if (d.is_object()) {
-        for (const auto& [name, value] : d.items()) {
-          if (names.count(name) && value.is_number()) values.emplace_back(name, value.get<double>());
-        }
-      }
-      if (values.size() == names.size()) s = ApplyDesignValues(s, values);
+    if (!s.design.empty()) {  // the winning design's leg and masses (else the nominal design's)
+      if (const auto d = SpecAtStoredDesign(s, nlohmann::json::parse(design_json, nullptr, false))) s = *d;
     }
     return s.Model();  // the run's own leg
   } catch (const std::exception&) {

@@ -178,6 +178,19 @@ RunSpec ApplyDesignValues(const RunSpec& spec,
   return s;
 }
 
+std::optional<RunSpec> SpecAtStoredDesign(const RunSpec& spec, const nlohmann::json& design) {
+  if (!design.is_object()) return std::nullopt;
+  std::vector<std::pair<std::string, double>> values;
+  const std::vector<DesignCoordinate> coords = DesignCoordinates(spec);
+  for (const DesignCoordinate& c : coords) {
+    const auto it = design.find(c.name);
+    if (it == design.end() || !it->is_number() || !std::isfinite(it->get<double>())) return std::nullopt;
+    values.emplace_back(c.name, it->get<double>());
+  }
+  if (design.size() != coords.size()) return std::nullopt;
+  return ApplyDesignValues(spec, values);
+}
+
 std::vector<std::pair<std::string, double>> DesignValues(const RunSpec& spec,
                                                          const RunSpec& designed) {
   std::vector<std::pair<std::string, double>> out;

@@ -23,6 +23,7 @@
 // kDesignSpan = pi, about the working range of a joint's control points.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,11 @@ RunSpec DesignedSpec(const RunSpec& spec, const std::vector<double>& values);
 // design reproduced exactly (no clamping, no renormalization).
 RunSpec ApplyDesignValues(const RunSpec& spec,
                           const std::vector<std::pair<std::string, double>>& values);
+
+// A stored design (a results row's design_json: {coordinate: value}) applied
+// to its run's spec: the run of that design, when it names exactly spec's
+// coordinates with finite numbers; nullopt otherwise (a damaged row).
+std::optional<RunSpec> SpecAtStoredDesign(const RunSpec& spec, const nlohmann::json& design);
 
 // The realized values of spec.design's coordinates in `designed` (a
 // DesignedSpec of it), named: what a result stores.

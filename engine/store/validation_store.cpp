@@ -1,7 +1,6 @@
 #include "engine/store/validation_store.h"
 
 #include <cmath>
-#include <set>
 
 #include "engine/spec/design.h"
 #include "engine/store/store.h"
@@ -102,26 +101,16 @@ std::optional<StoredRun> LoadStoredRun(const Database& db, const std::string& ke
   // schema 4 and later), not to the spec's nominal values: the run it is
   // validated as is the spec at those values.
   if (!r.spec.design.empty()) {
-    std::vector<std::pair<std::string, double>> values;
+    json design;  // discarded when the column (schema 4) or the value is missing
     Statement col(db, "SELECT 1 FROM pragma_table_info('results') WHERE name = 'design_json'");
     if (col.Step()) {
       Statement d(db, "SELECT design_json FROM results WHERE run_key = ?");
       d.Bind(1, key);
-      if (d.Step() && !d.IsNull(0)) {
-        const json j = ParseStoredJsonOrDiscarded(d.ColumnText(0));
-        if (!j.is_object()) return damaged("its design_json is not a JSON object");
-        std::set<std::string> names;
-        for (const DesignCoordinate& c : DesignCoordinates(r.spec)) names.insert(c.name);
-        for (const auto& [name, value] : j.items()) {
-          if (!names.count(name) || !value.is_number() || !std::isfinite(value.get<double>())) {
-            return damaged("its design_json names '" + name.substr(0, 64) + "', not a number of its design");
-          }
-          values.emplace_back(name, value.get<double>());
-        }
-      }
+      if (d.Step() && !d.IsNull(0)) design = ParseStoredJsonOrDiscarded(d.ColumnText(0));
     }
-    if (values.empty()) return damaged("a co-design run with no stored design values");
-    r.spec = ApplyDesignValues(r.spec, values);
+    const std::optional<RunSpec> designed = SpecAtStoredDesign(r.spec, design);
+    if (!designed) return damaged("its design_json does not give a number for each of its design's coordinates");
+    r.spec = *designed;
   }
   return r;
 }

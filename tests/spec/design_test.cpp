@@ -123,3 +123,17 @@ TEST_CASE("stored (realized) design values reproduce the designed run exactly") 
   CHECK(RunKey(again) == RunKey(d));
   CHECK(again.Model().TotalMass() == d.Model().TotalMass());
 }
+
+TEST_CASE("a stored design is applied only when it gives a number for each coordinate") {
+  const RunSpec s = ResolveRunSpec({{"design", {{"spring.stiffness", {1000, 30000}}, {"leg.foot_length", {0.16, 0.26}}}}});
+  const auto d = SpecAtStoredDesign(s, {{"spring.stiffness", 2500.0}, {"leg.foot_length", 0.24}});
+  REQUIRE(d);
+  CHECK(d->design.empty());
+  CHECK(d->spring.stiffness_N_per_m == 2500.0);
+  CHECK(d->leg.heel_m + d->leg.toe_m == doctest::Approx(0.24));
+  CHECK_FALSE(SpecAtStoredDesign(s, {{"spring.stiffness", 2500.0}}));                                  // one missing
+  CHECK_FALSE(SpecAtStoredDesign(s, {{"spring.stiffness", 2500.0}, {"leg.foot_length", "x"}}));         // not a number
+  CHECK_FALSE(SpecAtStoredDesign(s, {{"spring.stiffness", 1.0}, {"leg.foot_length", 0.2}, {"masses.trunk", 2.0}}));
+  CHECK_FALSE(SpecAtStoredDesign(s, json::array()));                                                   // not an object
+  CHECK_FALSE(SpecAtStoredDesign(s, json(nullptr)));
+}
