@@ -17,7 +17,6 @@ const char* GeometryName(SpringGeometry g) {
   return g == SpringGeometry::kPulley ? "pulley" : "attachment";
 }
 const char* LawName(SpringLaw l) { return l == SpringLaw::kTension ? "tension" : "linear"; }
-const char* InertiaRuleName(InertiaRule r) { return r == InertiaRule::kPaper ? "paper" : "rod"; }
 
 MassSet MassSetByName(const std::string& name) {
   if (name == "paper") return {2.031, 1.033, 0.963, 0.399};

@@ -55,7 +55,6 @@ struct SpringParams {
 // the ankle and the sole, midway between heel and toe); LegGeometry's
 // com_fraction and inertia_kgm2 set them per link.
 enum class InertiaRule { kPaper, kRod };
-const char* InertiaRuleName(InertiaRule r);
 
 // The leg's dimensions, m (defaults: Table I). The heel and the toe are
 // the sole's contact points, `heel_m` behind and `toe_m` ahead of the
@@ -72,12 +71,6 @@ struct LegGeometry {
   // 0 takes `inertia`'s rule.
   std::array<double, kNumLinks> com_fraction{0.5, 0.5, 0.5, 0.5};
   std::array<double, kNumLinks> inertia_kgm2{};
-  bool operator==(const LegGeometry& o) const {
-    return trunk_m == o.trunk_m && thigh_m == o.thigh_m && calf_m == o.calf_m &&
-           ankle_height_m == o.ankle_height_m && heel_m == o.heel_m && toe_m == o.toe_m &&
-           spring_offset_m == o.spring_offset_m && inertia == o.inertia && com_fraction == o.com_fraction &&
-           inertia_kgm2 == o.inertia_kgm2;
-  }
 };
 
 struct RobotModel {
@@ -118,7 +111,8 @@ RobotModel MakeRobotModel(const MassSet& masses, Variant variant, const SpringPa
 
 // The COM's horizontal position relative to the ankle (m, positive toward
 // the toe) with the foot flat and the joints at `q` (hip, knee, ankle, rad):
-// the posture is statically stable on both contacts iff -heel_m < x < toe_m.
+// the posture is statically stable on both contacts iff OverFoot(model, x).
 double FlatFootComOffset(const RobotModel& model, const std::array<double, 3>& q);
+inline bool OverFoot(const RobotModel& m, double x) { return x > -m.heel_m && x < m.toe_m; }
 
 }  // namespace jumpsweep

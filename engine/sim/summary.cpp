@@ -271,7 +271,7 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
   {
     const Vec6<double>& q0 = tr.q[0];
     const double x = FlatFootComOffset(model, {q0(3), q0(4), q0(5)});
-    if (!(x > -model.heel_m && x < model.toe_m)) {
+    if (!OverFoot(model, x)) {
       const double out = std::max(-model.heel_m - x, x - model.toe_m);
       violate(out / (model.heel_m + model.toe_m) + 1e-6, [&](std::ostream& o) {
         o << "the start posture does not stand: its COM is " << x << " m from the ankle, outside the foot ("

@@ -19,7 +19,7 @@ double* LinkMass(MassSet* m, int link) {
 // activation angle in deg and, derived, rad). leg.thigh_fraction keeps
 // thigh + calf; leg.foot_length keeps heel : toe. False when `name` is
 // neither.
-bool SetSpringCoordinate(RunSpec* s, const std::string& name, double v) {
+bool SetSpringOrLegCoordinate(RunSpec* s, const std::string& name, double v) {
   LegGeometry& g = s->leg;
   if (name == "leg.trunk") {
     g.trunk_m = v;
@@ -144,7 +144,7 @@ RunSpec DesignedSpec(const RunSpec& spec, const std::vector<double>& values) {
   for (size_t i = 0; i < coords.size(); ++i) {
     const double v = std::clamp(values[i], coords[i].lo, coords[i].hi);
     const std::string& n = coords[i].name;
-    if (!SetSpringCoordinate(&s, n, v)) {
+    if (!SetSpringOrLegCoordinate(&s, n, v)) {
       for (int l = 0; l < 4; ++l) {
         if (n == std::string("masses.") + kLinks[l]) *LinkMass(&w, l) = v, masses = true;
       }
@@ -166,7 +166,7 @@ RunSpec ApplyDesignValues(const RunSpec& spec,
   RunSpec s = spec;
   s.design.clear();
   for (const auto& [n, v] : values) {
-    if (!SetSpringCoordinate(&s, n, v)) {
+    if (!SetSpringOrLegCoordinate(&s, n, v)) {
       bool known = false;
       for (int l = 0; l < 4; ++l) {
         if (n == std::string("masses.") + kLinks[l]) *LinkMass(&s.masses, l) = v, known = true;

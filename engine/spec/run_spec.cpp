@@ -62,7 +62,7 @@ void CheckStartPosture(RunSpec* s, std::vector<SpecIssue>* issues) {
     s->sim.q_start[0] = a_thigh - std::asin(v);
   }
   const double x = FlatFootComOffset(m, s->sim.q_start);
-  if (!(x > -m.heel_m && x < m.toe_m)) {
+  if (!OverFoot(m, x)) {
     std::ostringstream os;
     os << "the start posture is not statically stable on this leg: its COM is " << x
        << " m from the ankle, outside the foot (heel at " << 0.0 - m.heel_m << " m, toe at " << m.toe_m

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/sim/timeseries.h"
 #include "engine/spec/spec_error.h"
 
 namespace jumpsweep::python {
@@ -71,6 +72,13 @@ nlohmann::json ToJson(const py::handle& obj, const std::string& where) {
   if (py::hasattr(obj, "tolist") && py::hasattr(obj, "dtype")) return ToJson(obj.attr("tolist")(), where);
   throw SpecError(where, "a value of type " + py::str(py::type::of(obj)).cast<std::string>() +
                              " is not a run-key value (use numbers, strings, booleans, lists and dicts)");
+}
+
+py::array_t<double> SamplesArray(const std::vector<std::vector<double>>& rows) {
+  py::array_t<double> out({rows.size(), TimeSeriesColumns().size()});
+  double* p = out.mutable_data();
+  for (const auto& r : rows) p = std::copy(r.begin(), r.end(), p);
+  return out;
 }
 
 py::dict TableToPython(const store::Table& t) {

@@ -3,7 +3,10 @@
 // store tables to (columns, rows), and Python run keys to JSON.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +25,10 @@ py::object ToPython(const nlohmann::json& j);
 // arrays as their Python values) as JSON. Throws SpecError(where, ...) for a
 // value of another type.
 nlohmann::json ToJson(const py::handle& obj, const std::string& where);
+
+// Time-series rows (TimeSeriesRows, or a stored run's samples) as a
+// (steps, TimeSeriesColumns()) array.
+py::array_t<double> SamplesArray(const std::vector<std::vector<double>>& rows);
 
 // A store table as {"columns": [...], "rows": [[...], ...]}.
 py::dict TableToPython(const store::Table& t);

@@ -12,7 +12,6 @@
 #include "engine/cli/command_line.h"
 #include "engine/run/optimize_run.h"
 #include "engine/run/sweep_run.h"
-#include "engine/sim/timeseries.h"
 #include "engine/spec/spec_error.h"
 #include "python/bindings/convert.h"
 #include "python/bindings/interruptible.h"
@@ -90,10 +89,8 @@ py::tuple Optimize(const RunSpec& spec, int jobs, const std::string& db, bool re
   };
   const run::OptimizeOutput out = RunInterruptibly<run::OptimizeOutput>(
       [&] { return run::OptimizeRun(spec, opt); }, &stop, tick, std::chrono::milliseconds(100));
-  py::array_t<double> samples({out.result.samples.size(), TimeSeriesColumns().size()});
-  double* p = samples.mutable_data();
-  for (const auto& r : out.result.samples) p = std::copy(r.begin(), r.end(), p);
-  return py::make_tuple(ToPython(run::OptimizeJson(spec, out)), samples, all_notes, out.stored);
+  return py::make_tuple(ToPython(run::OptimizeJson(spec, out)), SamplesArray(out.result.samples), all_notes,
+                        out.stored);
 }
 
 py::dict RunSweepFrom(const py::object& sweep, const std::string& db_path, int jobs, bool retry_failed,

@@ -42,15 +42,6 @@ std::vector<double> FreePoints(const RunSpec& spec, const py::handle& obj) {
   return x;
 }
 
-// The time series as a (steps, columns) array.
-py::array_t<double> SamplesArray(const std::vector<std::vector<double>>& rows) {
-  const size_t cols = TimeSeriesColumns().size();
-  py::array_t<double> out({rows.size(), cols});
-  double* p = out.mutable_data();
-  for (const auto& r : rows) p = std::copy(r.begin(), r.end(), p);
-  return out;
-}
-
 py::tuple Simulate(const RunSpec& spec, const py::object& free_points, const std::string& init) {
   std::vector<double> free;
   std::string origin;

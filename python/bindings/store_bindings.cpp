@@ -7,7 +7,6 @@
 
 #include <filesystem>
 
-#include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
 #include "engine/store/stored_input.h"
 #include "python/bindings/convert.h"
@@ -54,13 +53,7 @@ void AddStoreBindings(py::module_& m) {
            },
            py::arg("key"))
       .def("samples",
-           [](const store::Store& s, const std::string& key) {
-             const auto rows = s.Samples(key);
-             py::array_t<double> out({rows.size(), TimeSeriesColumns().size()});
-             double* p = out.mutable_data();
-             for (const auto& r : rows) p = std::copy(r.begin(), r.end(), p);
-             return out;
-           },
+           [](const store::Store& s, const std::string& key) { return SamplesArray(s.Samples(key)); },
            py::arg("key"));
   m.def("_sql",
         [](const std::string& path, const std::string& sql, double timeout_s, int64_t max_rows,

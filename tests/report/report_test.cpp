@@ -229,9 +229,20 @@ TEST_CASE("HTML report: cells link their runs, a page per run, marks and reasons
     return n;
   };
   CHECK(count("<table class=\"heat\">") >= 1);
-  CHECK(count("class=\"best\"") >= 1);
-  CHECK(count("class=\"best\"") == count("<div class=\"heat-scale\">"));
-  CHECK(count("<div class=\"heat-scale\">") == count("<table class=\"heat\">") - 1);
+  size_t with_numbers = 0;  // heat maps with a coloured (numeric) cell: not only grey #ddd
+  for (size_t at = html.find("<table class=\"heat\">"); at != std::string::npos;
+       at = html.find("<table class=\"heat\">", at + 1)) {
+    const std::string table = html.substr(at, html.find("</table>", at) - at);
+    for (size_t c = table.find("background:#"); c != std::string::npos; c = table.find("background:#", c + 1)) {
+      if (table.compare(c, 15, "background:#ddd") != 0) {
+        ++with_numbers;
+        break;
+      }
+    }
+  }
+  CHECK(with_numbers >= 1);
+  CHECK(count("class=\"best\"") == with_numbers);
+  CHECK(count("<div class=\"heat-scale\">") == with_numbers);
   CHECK(html.find(" m</span><span class=\"bar\"></span>") != std::string::npos);
   for (const auto& e : fs::directory_iterator(out / "runs")) CHECK(fs::file_size(e.path()) > 0);
   CHECK(fs::exists(out / "runs" / (conv + ".html")));
