@@ -410,6 +410,10 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
       s.evaluations = r.evaluations;
       s.iterations = r.generations;
       s.termination = r.stop;
+      if (r.verified > 0) {
+        s.termination += "; final judge: " + std::to_string(r.verified) + " verified, " +
+                         std::to_string(r.rejected) + " rejected";
+      }
       s.wall_time_s = r.wall_time_s;
       if (spec.design.empty()) {
         s.free_points = r.best.x;

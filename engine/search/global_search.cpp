@@ -26,6 +26,37 @@ bool Better(const MotionScore& a, const MotionScore& b) {
   return a.fitness < b.fitness;
 }
 
+// search.verify: the candidates that the search's ladder ranks feasible and
+// that beat `best` (the restart's best so far), up to `count` of them, best
+// J_perf first (ties by index), are judged by the final judge, in parallel.
+// One that fails it takes its final score (infeasible, ranked by the final
+// violation); the others above `best` that were not verified keep their
+// rank but may not become a best (`eligible` false).
+template <class Runner>
+void Verify(const ScoreContext& ctx, int count, RestartRecord& rec,
+            const std::vector<std::vector<double>>& xs, std::vector<MotionScore>& scores,
+            std::vector<char>& eligible, const Runner& run_batch) {
+  const double bar = rec.best.score.feasible ? rec.best.score.performance : -INFINITY;
+  std::vector<int> above;
+  for (int k = 0; k < static_cast<int>(scores.size()); ++k) {
+    if (scores[k].feasible && scores[k].performance > bar) above.push_back(k);
+  }
+  std::stable_sort(above.begin(), above.end(),
+                   [&](int a, int b) { return scores[a].performance > scores[b].performance; });
+  const int verified = std::min<int>(count, above.size());
+  std::vector<MotionScore> final_scores(verified);
+  run_batch(verified, [&](int i) { final_scores[i] = VerifyMotion(ctx, xs[above[i]]); });
+  rec.verified += verified;
+  for (int i = 0; i < static_cast<int>(above.size()); ++i) {
+    if (i >= verified) {
+      eligible[above[i]] = false;
+    } else if (!final_scores[i].feasible) {
+      scores[above[i]] = final_scores[i];
+      ++rec.rejected;
+    }
+  }
+}
+
 }  // namespace
 
 GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, uint64_t seed,
@@ -81,6 +112,7 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
     std::vector<MotionScore> scores(es.lambda());
     std::vector<double> fitness(es.lambda());
+    std::vector<char> eligible(es.lambda(), true);
     while (es.stop().empty()) {
       if (result.evaluations + es.lambda() > g.evaluations) {
         rec.stop = "budget";
@@ -95,7 +127,13 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
         for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
       }
       run_batch(es.lambda(), [&](int k) { scores[k] = ScoreMotion(ctx, xs[k]); });
+      std::fill(eligible.begin(), eligible.end(), true);
+      if (g.verify > 0) Verify(ctx, g.verify, rec, xs, scores, eligible, run_batch);
       for (int k = 0; k < es.lambda(); ++k) {
+        if (!eligible[k]) {
+          fitness[k] = scores[k].fitness;
+          continue;
+        }
         if (scores[k].feasible && scores[k].performance > best_feasible) {
           best_feasible = scores[k].performance;
           result.progress.push_back(

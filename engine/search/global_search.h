@@ -47,6 +47,10 @@ struct RestartRecord {
   // oldest first, the last kHistory of them: the final judge's fallbacks
   // when `best` fails at a step the search does not see.
   std::vector<Candidate> history;
+  // search.verify: candidates judged by the final judge, and how many of
+  // them it rejected.
+  int verified = 0;
+  int rejected = 0;
   double wall_time_s = 0;
 };
 

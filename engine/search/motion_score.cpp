@@ -32,6 +32,7 @@ ScoreContext::ScoreContext(const RunSpec& spec, MotionJudge j)
       spec(spec),
       design(DesignCoordinates(spec)),
       num_motion(3 * spec.sim.layout.num_free) {
+  if (spec.search.verify > 0) final_judge = std::make_shared<const MotionJudge>(spec, FinalLadder());
   const int F = spec.sim.layout.num_free;
   for (int i = 0; i < num_motion; ++i) {
     lower.push_back(kJointLower[i / F]);
@@ -58,7 +59,9 @@ SplitPoint Split(const ScoreContext& c, const std::vector<double>& x) {
   return p;
 }
 
-MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
+namespace {
+
+MotionScore ScoreWith(const ScoreContext& c, const MotionJudge& judge, const std::vector<double>& x) {
   // Reused per thread: this is the search's inner loop.
   thread_local std::vector<double> clamped;
   clamped.assign(x.begin(), x.end());
@@ -69,7 +72,7 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
   }
   MotionVerdict v;
   if (c.design.empty()) {
-    v = c.judge.Judge(clamped.data(), /*describe=*/false);
+    v = judge.Judge(clamped.data(), /*describe=*/false);
   } else {
     // The design's own model (its spring, its masses); the motion is the same.
     std::vector<double> values(c.design.size());
@@ -77,7 +80,7 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
       values[d] = FromSearchUnits(c.design[d], clamped[c.num_motion + d]);
     }
     const RobotModel model = DesignedSpec(c.spec, values).Model();
-    v = c.judge.Judge(clamped.data(), /*describe=*/false, &model);
+    v = judge.Judge(clamped.data(), /*describe=*/false, &model);
   }
   MotionScore m;
   m.feasible = v.feasible;
@@ -92,6 +95,16 @@ MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
   }
   if (!std::isfinite(m.fitness)) m.fitness = kInfeasibleOffset * 10;
   return m;
+}
+
+}  // namespace
+
+MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, c.judge, x);
+}
+
+MotionScore VerifyMotion(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, *c.final_judge, x);
 }
 
 }  // namespace jumpsweep::search

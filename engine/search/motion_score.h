@@ -27,6 +27,7 @@
 // what the search keeps either way.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "engine/spec/design.h"
@@ -56,6 +57,8 @@ struct ScoreContext {
   // replays, the search-quality benchmark.
   ScoreContext(const RunSpec& spec, const std::vector<int>& divisors);
   MotionJudge judge;   // on the search's ladder, with the robust scenarios
+  // The final judge (FinalLadder, no margins) for search.verify > 0.
+  std::shared_ptr<const MotionJudge> final_judge;
   double penalty = 0;  // search.penalty
   // Per coordinate: the joint limits on the free points (rad), then
   // [0, kDesignSpan] for each design coordinate.
@@ -78,6 +81,9 @@ SplitPoint Split(const ScoreContext& context, const std::vector<double>& x);
 
 // Simulates clamp(x) in double precision and ranks it. Thread-safe.
 MotionScore ScoreMotion(const ScoreContext& context, const std::vector<double>& x);
+
+// The same rank by the final judge (search.verify); context.final_judge set.
+MotionScore VerifyMotion(const ScoreContext& context, const std::vector<double>& x);
 
 // clamp(x) to the joint limits.
 std::vector<double> ClampToLimits(const ScoreContext& context, std::vector<double> x);

@@ -375,6 +375,12 @@ std::vector<RunKeyDef> MakeTable() {
                      "the search judges the spread of J over its ladder against (1 - this) x "
                      "limits.step_drift",
                      [](auto& s) -> auto& { return s.search.drift_margin; }));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.verify", {0, 1000},
+      "per generation, up to this many candidates that would improve the restart's best "
+      "feasible one are judged again by the final judge (h..h/64), and only those that pass it "
+      "become bests (0: none)",
+      [](auto& s) -> auto& { return s.search.verify; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

@@ -41,6 +41,13 @@ struct SearchSettings {
   // h, 0.1005 mm at h/8 and 0.093 mm at h/4.
   double touchdown_margin = 0.75;
   double drift_margin = 0.5;
+  // Each generation, up to this many candidates that the search's ladder
+  // ranks feasible and that would improve the restart's best feasible one
+  // are judged again by the final judge (h..h/64, no margins), best first;
+  // one that fails it is ranked by its final violation instead, and only a
+  // candidate that passes becomes a best (0: none; the margins above are
+  // the search's only guard).
+  int verify = 0;
 };
 
 }  // namespace jumpsweep

@@ -1,7 +1,7 @@
 // Search quality per unit of time (not a test: minutes to hours).
 //
 //   jumpsweep_search_bench best-known [--scale 10] [--seeds 5] [--jobs 2] [--out FILE]
-//                                     [--replay RUN.json ...]
+//                                     [--replay RUN.json ...] [--set KEY=VALUE ...]
 //     Long runs (scale x the default search.evaluations, several seeds) of
 //     the benchmark cells; every winner is also replayed on every other
 //     cell (the motion does not depend on the spring), and so is the
@@ -81,11 +81,16 @@ int BestKnown(const std::vector<std::string>& args) {
   std::vector<Found> best(cells.size());
   std::vector<std::vector<double>> values(cells.size());
   std::vector<std::pair<std::vector<double>, std::string>> winners;
+  json extra = json::object();
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
+  }
   for (size_t c = 0; c < cells.size(); ++c) {
     for (int seed = 0; seed < seeds; ++seed) {
       json keys = cells[c].keys;
       keys["seed"] = seed;
       keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
+      for (auto& [k, x] : extra.items()) keys[k] = x;
       const RunSpec spec = ResolveRunSpec(keys);
       const RunResult r = Optimize(spec, Parallel());
       // ok: feasible by the final judge, h .. h/64 (so also when replayed
@@ -127,6 +132,7 @@ int BestKnown(const std::vector<std::string>& args) {
                 "step ladder h, h/2, ..., h/64. Written by "
                 "jumpsweep_search_bench best-known.";
   j["_model_version"] = kModelVersion;
+  j["_search_keys"] = extra;  // --set: the long runs' keys besides the cell's
   for (size_t c = 0; c < cells.size(); ++c) {
     j[cells[c].name] = {{"keys", cells[c].keys}, {"value_m", best[c].value},
                         {"free_points", best[c].x}, {"source", best[c].source},
@@ -176,6 +182,8 @@ int Quality(const std::vector<std::string>& args) {
       if (!std::isfinite(reach) && value >= 0.99 * bk) reach = r.wall_time_s;  // reached by the polish
       t1.push_back(reach);
       success += value >= 0.99 * bk;
+      std::cerr << cell.name << " seed " << seed << ": " << value << " m, " << r.wall_time_s
+                << " s\n";
     }
     const double med = Median(v);
     std::cout << std::fixed << std::setprecision(4) << "| " << cell.name << " | " << bk << " | " << med

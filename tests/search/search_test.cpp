@@ -176,3 +176,36 @@ TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, i
   }
   CHECK(with_history > 0);  // not vacuous
 }
+
+TEST_CASE("search.verify: only motions the final judge accepts become bests, on any number of threads") {
+  // No touchdown margin: the search's ladder (h, h/8) ranks feasible what the
+  // final judge (h..h/64) rejects, and the verification must catch it.
+  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 2400},
+                                       {"search.touchdown_margin", 0}, {"search.verify", 2}});
+  const ScoreContext ctx(spec);
+  REQUIRE(ctx.final_judge);
+  const ScoreContext final_ctx(spec, FinalLadder());
+  const GlobalSearchResult a = GlobalSearch(spec, ctx, 5);
+  const GlobalSearchResult b = GlobalSearch(spec, ctx, 5, [](int n, const std::function<void(int)>& fn) {
+    std::vector<std::thread> ts;
+    for (int i = n - 1; i >= 0; --i) ts.emplace_back(fn, i);
+    for (auto& t : ts) t.join();
+  });
+  REQUIRE(a.best.score.feasible);
+  CHECK(a.best.x == b.best.x);
+  int verified = 0, rejected = 0;
+  for (size_t r = 0; r < a.restarts.size(); ++r) {
+    const RestartRecord& rec = a.restarts[r];
+    CHECK(rec.verified == b.restarts[r].verified);
+    CHECK(rec.rejected <= rec.verified);
+    verified += rec.verified;
+    rejected += rec.rejected;
+    if (rec.best.score.feasible) CHECK(ScoreMotion(final_ctx, rec.best.x).feasible);
+    for (const Candidate& c : rec.history) CHECK(ScoreMotion(final_ctx, c.x).feasible);
+  }
+  CHECK(verified > 0);
+  // Not vacuous: the search's ladder ranked feasible some candidates that the
+  // final judge rejected.
+  MESSAGE(verified << " verified, " << rejected << " rejected");
+  CHECK(rejected > 0);
+}
