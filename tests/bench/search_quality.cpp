@@ -1,20 +1,23 @@
 // Search quality per unit of time (not a test: minutes to hours).
 //
 //   jumpsweep_search_bench best-known [--scale 10] [--seeds 5] [--jobs 2] [--out FILE]
-//                                     [--replay RUN.json ...] [--set KEY=VALUE ...]
+//                                     [--replay RUN.json ...] [--set KEY=VALUE ...] [--cell TEXT]
 //     Long runs (scale x the default search.evaluations, several seeds) of
 //     the benchmark cells; every winner is also replayed on every other
 //     cell (the motion does not depend on the spring), and so is the
 //     winner of every `optimize --json` output given with --replay. Writes the best
 //     known value of each cell with its free points, so that anyone can
 //     check it by simulating them (tests/opt/best_known_test.cpp does).
+//     With --cell, only the cells whose name contains TEXT are run, and the
+//     file's other cells are kept as they are.
 //   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
 //     Default-budget runs against those values: per cell the median value,
 //     its gap to best known, the success rate (feasible and within 1 %),
 //     and the median time to reach within 1 %.
 //
-// Cells: Table III's three and two corners of Table IV (the softest spring
-// engaged earliest, the stiffest engaged latest).
+// Cells: Table III's three, two corners of Table IV (the softest spring
+// engaged earliest, the stiffest engaged latest) and Table VIII's two broad
+// jumps (their value is the distance).
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -47,7 +50,15 @@ std::vector<Cell> Cells() {
           {"III mono k=10000 t0=-90", {{"robot", "monoarticular"}, {"spring.stiffness", 10000}, {"spring.activation_angle_deg", -90}}},
           {"III bi k=10000 t0=-90", bi(10000, -90)},
           {"IV bi k=5000 t0=-70", bi(5000, -70)},
-          {"IV bi k=15000 t0=-110", bi(15000, -110)}};
+          {"IV bi k=15000 t0=-110", bi(15000, -110)},
+          {"VIII broad conventional", {{"task", "broad"}, {"robot", "conventional"}}},
+          {"VIII broad bi k=5000 t0=-80",
+           {{"task", "broad"}, {"robot", "biarticular"}, {"spring.stiffness", 5000},
+            {"spring.activation_angle_deg", -80}}}};
+}
+
+bool Selected(const Cell& c, const std::string& only) {
+  return only.empty() || c.name.find(only) != std::string::npos;
 }
 
 StartRunner Parallel() {
@@ -72,20 +83,26 @@ int BestKnown(const std::vector<std::string>& args) {
   const int scale = std::stoi(Arg(args, "--scale", "10"));
   const int seeds = std::stoi(Arg(args, "--seeds", "5"));
   const std::string out = Arg(args, "--out", "reports/best_known.json");
+  const std::string only = Arg(args, "--cell", "");
   const std::vector<Cell> cells = Cells();
   struct Found {
     double value = -INFINITY;
     std::vector<double> x;
     std::string source;
   };
+  struct Winner {
+    std::vector<double> x;
+    std::string source;
+  };
   std::vector<Found> best(cells.size());
   std::vector<std::vector<double>> values(cells.size());
-  std::vector<std::pair<std::vector<double>, std::string>> winners;
+  std::vector<Winner> winners;
   json extra = json::object();
   for (size_t i = 0; i + 1 < args.size(); ++i) {
     if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
   }
   for (size_t c = 0; c < cells.size(); ++c) {
+    if (!Selected(cells[c], only)) continue;
     for (int seed = 0; seed < seeds; ++seed) {
       json keys = cells[c].keys;
       keys["seed"] = seed;
@@ -101,8 +118,8 @@ int BestKnown(const std::vector<std::string>& args) {
       std::cerr << cells[c].name << " seed " << seed << ": " << StatusName(r.status) << " "
                 << r.summary.performance << " m in " << r.wall_time_s << " s\n";
       if (ok) {
-        winners.emplace_back(r.free_points, cells[c].name + " seed " + std::to_string(seed));
-        if (v > best[c].value) best[c] = {v, r.free_points, winners.back().second};
+        winners.push_back({r.free_points, cells[c].name + " seed " + std::to_string(seed)});
+        if (v > best[c].value) best[c] = {v, r.free_points, winners.back().source};
       }
     }
   }
@@ -111,32 +128,39 @@ int BestKnown(const std::vector<std::string>& args) {
     std::ifstream in(args[i + 1]);
     if (!in) throw std::runtime_error("cannot read " + args[i + 1]);
     const json run = json::parse(in);
-    winners.emplace_back(run.at("free_points").get<std::vector<double>>(),
-                         "optimize run " + run.value("run_key", std::string("?")).substr(0, 12));
+    winners.push_back({run.at("free_points").get<std::vector<double>>(),
+                       "optimize run " + run.value("run_key", std::string("?")).substr(0, 12)});
   }
-  // Cross-replay: every winner on every cell (all cells share a group).
+  // Cross-replay: every winner on every selected cell, judged by that
+  // cell's final judge (the motion does not depend on the spring; a
+  // vertical winner replayed on a broad cell is a motion of that cell too).
   for (size_t c = 0; c < cells.size(); ++c) {
+    if (!Selected(cells[c], only)) continue;
     const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys), FinalLadder());
-    for (const auto& [x, source] : winners) {
-      const search::MotionScore s = search::ScoreMotion(ctx, x);
+    for (const Winner& w : winners) {
+      const search::MotionScore s = search::ScoreMotion(ctx, w.x);
       if (s.feasible && s.performance > best[c].value) {
-        best[c] = {s.performance, x, "replay of " + source};
+        best[c] = {s.performance, w.x, "replay of " + w.source};
       }
     }
   }
+  // The cells not selected keep what the file says of them.
   json j = json::object();
-  j["_about"] = "Best known vertical-jump values of the search-quality cells: the best of " +
-                std::to_string(seeds) + " seeds at " + std::to_string(scale) +
-                "x the default search.evaluations, and of every winner (and of the optimize runs "
-                "given with --replay) replayed on every cell, judged by the final judge on the "
-                "step ladder h, h/2, ..., h/64. Written by "
+  if (std::ifstream old(out); old && !only.empty()) j = json::parse(old);
+  j["_about"] = "Best known values of the search-quality cells (vertical: jump height; broad: "
+                "distance): per cell, the best of its own long runs (found_by: seeds, scale x "
+                "the default search.evaluations, the keys set besides the cell's) and of every "
+"winner (and of the optimize runs given with --replay) replayed on "
+                "it, judged by the final judge on the step ladder h, h/2, ..., h/64. Written by "
                 "jumpsweep_search_bench best-known.";
+  j.erase("_search_keys");
   j["_model_version"] = kModelVersion;
-  j["_search_keys"] = extra;  // --set: the long runs' keys besides the cell's
   for (size_t c = 0; c < cells.size(); ++c) {
+    if (!Selected(cells[c], only)) continue;
     j[cells[c].name] = {{"keys", cells[c].keys}, {"value_m", best[c].value},
                         {"free_points", best[c].x}, {"source", best[c].source},
-                        {"own_runs_m", values[c]}};
+                        {"own_runs_m", values[c]},
+                        {"found_by", {{"seeds", seeds}, {"scale", scale}, {"search_keys", extra}}}};
   }
   std::ofstream(out) << j.dump(2) << "\n";
   std::cout << "wrote " << out << "\n";
@@ -160,7 +184,7 @@ int Quality(const std::vector<std::string>& args) {
                "median time to 1 % (s) | median wall (s) |\n|---|---|---|---|---|---|---|\n";
   const std::string only = Arg(args, "--cell", "");
   for (const Cell& cell : Cells()) {
-    if (!only.empty() && cell.name.find(only) == std::string::npos) continue;
+    if (!Selected(cell, only)) continue;
     const double bk = known.at(cell.name).at("value_m").get<double>();
     std::vector<double> v, t1, wall;
     int success = 0;

@@ -2,7 +2,7 @@
 // (reports/best_known.json, written by jumpsweep_search_bench best-known)
 // are real motions: each one's free points, judged now by the final judge
 // of a stored row (the ladder h, h/2, ..., h/64, MODEL.md §7), are feasible
-// for its cell and jump exactly the recorded height, and stay feasible
+// for its cell and jump exactly the recorded height (broad: distance), and stay feasible
 // when the run's own step is h/8 (a replay judged on h/8 .. h/64). A physics change that alters them fails
 // here, and the values must then be established again.
 #include <doctest/doctest.h>
@@ -48,5 +48,5 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
     CHECK(f.feasible);
     CHECK(std::abs(f.performance - v.performance) <= 0.01 * v.performance);
   }
-  CHECK(cells == 5);
+  CHECK(cells == 7);  // Table III's three, two of Table IV, Table VIII's two broad jumps
 }
