@@ -16,6 +16,7 @@
 #include "engine/cli/commands.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
+#include "engine/store/validation_store.h"
 #include "engine/sweep/strict_json.h"
 #include "engine/validate/validation.h"
 
@@ -257,7 +258,7 @@ nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::Ru
     j["rows"].push_back({{"scenario", r.scenario},
                          {"kind", r.kind},
                          {"dt_s", r.dt_s},
-                         {"status", r.ok ? "ok" : "failed"},
+                         {"status", store::ValidationStatusName(r.ok)},
                          {"error", r.error},
                          {"performance_m", r.ok || r.kind != "mujoco" ? nlohmann::json(r.performance_m) : nlohmann::json(nullptr)},
                          {"takeoff_time_s", r.takeoff_time_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.takeoff_time_s)},

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/result/status.h"
+
 namespace jumpsweep::report {
 namespace {
 
@@ -99,6 +101,17 @@ std::string Render(const Grid& g, const std::string& format) {
   if (format == "csv") return RenderCsv(g);
   if (format == "tex") return RenderTex(g);
   throw std::invalid_argument("unknown report format '" + format + "' (md, csv or tex)");
+}
+
+bool IsMark(const std::string& engine) {
+  const std::optional<RunStatus> s = ParseRunStatus(engine);
+  return engine == kMissing || (s && (*s == RunStatus::kInfeasible || *s == RunStatus::kFailed)) ||
+         engine.rfind("n/a", 0) == 0;
+}
+
+bool IsNotPerformed(const std::string& engine) {
+  const std::string np = kNotPerformed;
+  return engine.size() > np.size() && engine.compare(engine.size() - np.size(), np.size(), np) == 0;
 }
 
 std::string Fixed(double v, int digits) {

@@ -29,6 +29,15 @@ const std::vector<std::string>& FormatNames();  // md, csv, tex
 // `tex` (a tabular, then the notes). Throws std::invalid_argument otherwise.
 std::string Render(const Grid& g, const std::string& format);
 
+// The engine's text of a cell without a value: kMissing (no run, or no
+// value stored), the status name of a run that ended without one
+// (infeasible, failed), or "n/a..."; IsNotPerformed: a value the torque-limited robot did not
+// perform (its text ends in kNotPerformed).
+inline constexpr const char* kMissing = "missing";
+inline constexpr const char* kNotPerformed = " (not performed)";
+bool IsMark(const std::string& engine);
+bool IsNotPerformed(const std::string& engine);
+
 // Numbers in cells: `digits` decimals ("%.*f"), or the shortest "%g" form.
 std::string Fixed(double v, int digits);
 std::string Short(double v);

@@ -11,16 +11,12 @@
 
 #include "engine/report/html_text.h"
 #include "engine/store/stored_input.h"
+#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
 
 using nlohmann::json;
-
-bool IsMark(const std::string& engine) {
-  return engine == "missing" || engine == "failed" || engine == "infeasible" ||
-         engine.rfind("n/a", 0) == 0;
-}
 
 // The engine's number of a cell, if it is one (a value marked "(not
 // performed)" is still the engine's value).
@@ -28,7 +24,7 @@ bool CellNumber(const Cell& c, double* v) {
   if (c.run.empty() || IsMark(c.engine)) return false;
   char* end = nullptr;
   *v = std::strtod(c.engine.c_str(), &end);
-  return end != c.engine.c_str() && (*end == '\0' || std::string(end) == " (not performed)");
+  return end != c.engine.c_str() && (*end == '\0' || std::string(end) == kNotPerformed);
 }
 
 // White (lowest) to blue (highest).
@@ -122,8 +118,12 @@ std::string SweepHeatMaps(store::Store& store) {
     Run r{Text(row[2]), Text(row[3]), store::ParseStoredJsonOrDiscarded(Text(row[4])), ""};
     if (!r.spec.is_object()) continue;
     const auto* perf = std::get_if<double>(&row[5]);
-    r.value = r.status == "ok" && perf ? Fixed(*perf, 4) : r.status == "ok" ? "missing" : r.status;
-    if (r.status == "pending" || r.status == "running") r.value = "missing";
+    // A value for an ok run with one; kMissing for one without, or not
+    // finished; else the status (infeasible, failed).
+    const std::optional<RunStatus> st = ParseRunStatus(r.status);
+    r.value = st && *st == RunStatus::kOk && perf ? Fixed(*perf, 4)
+              : st && *st != RunStatus::kOk && IsFinished(*st) ? r.status
+                                                              : kMissing;
     titles[Text(row[0])] = Text(row[1]);
     sweeps[Text(row[0])].push_back(std::move(r));
   }

@@ -13,19 +13,14 @@
 #include "engine/report/paper_tables.h"
 #include "engine/report/paper_values.h"
 #include "engine/sweep/sweep.h"
+#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
 
-bool IsMark(const std::string& engine) {
-  const std::string np = " (not performed)";
-  return engine == "missing" || engine == "failed" || engine == "infeasible" ||
-         engine.rfind("n/a", 0) == 0 ||
-         (engine.size() > np.size() && engine.compare(engine.size() - np.size(), np.size(), np) == 0);
-}
-
 std::string CellHtml(const Cell& c) {
-  std::string engine = "<span class=\"engine" + std::string(IsMark(c.engine) ? " mark" : "") +
+  const bool mark = IsMark(c.engine) || IsNotPerformed(c.engine);
+  std::string engine = "<span class=\"engine" + std::string(mark ? " mark" : "") +
                        "\">" + HtmlEscape(c.engine) + "</span>";
   if (!c.run.empty()) {
     engine = "<a href=\"runs/" + Key12(c.run) + ".html\">" + engine + "</a>";
@@ -39,15 +34,16 @@ std::string StatusSection(store::Store& store) {
   out << "<h2 id=\"status\">Sweeps: status</h2>\n<table>\n<caption>Runs per sweep and "
          "status</caption>\n<thead><tr><th scope=\"col\">sweep</th><th scope=\"col\">title</th>"
          "<th scope=\"col\">runs</th>";
-  const char* const statuses[] = {"ok", "infeasible", "failed", "pending", "running"};
-  for (const char* s : statuses) out << "<th scope=\"col\">" << s << "</th>";
+  const RunStatus statuses[] = {RunStatus::kOk, RunStatus::kInfeasible, RunStatus::kFailed,
+                                RunStatus::kPending, RunStatus::kRunning};
+  for (RunStatus s : statuses) out << "<th scope=\"col\">" << StatusName(s) << "</th>";
   out << "<th scope=\"col\">wall time (s)</th></tr></thead>\n<tbody>\n";
   const std::vector<store::SweepStatus> sweeps = store.Summary();
   for (const auto& s : sweeps) {
     out << "<tr><th scope=\"row\">" << HtmlEscape(s.name.empty() ? "(no sweep)" : s.name)
         << "</th><td>" << HtmlEscape(s.title) << "</td><td>" << s.total << "</td>";
-    for (const char* st : statuses) {
-      const auto it = s.counts.find(st);
+    for (RunStatus st : statuses) {
+      const auto it = s.counts.find(StatusName(st));
       out << "<td>" << (it == s.counts.end() ? 0 : it->second) << "</td>";
     }
     out << "<td>" << Fixed(s.wall_time_s, 1) << "</td></tr>\n";

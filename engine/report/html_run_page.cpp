@@ -13,6 +13,8 @@
 #include "engine/report/html_text.h"
 #include "engine/report/svg_plot.h"
 #include "engine/store/stored_input.h"
+#include "engine/report/format.h"
+#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -165,14 +167,14 @@ std::string ValidationStatus(store::Store& store, const std::string& key) {
 
 // The page's lead: the film strip of key frames and the animation.
 std::string MotionSection(store::Store& store, const std::string& key, const json& spec,
-                          const store::Table& result, const std::string& status) {
+                          const store::Table& result, bool feasible) {
   const std::vector<MotionSample> samples = LoadMotionSamples(store, key);
   if (samples.size() < 2) return "";
   const RobotModel m = FigureModel(spec, Text(ResultColumn(result, "design_json")));
   const KeyFrames keys = FindKeyFrames(samples, Number(ResultColumn(result, "takeoff_time_s")));
   std::ostringstream out;
   out << "<h2 id=\"motion\">The motion</h2>\n";
-  if (status != "ok") {
+  if (!feasible) {
     out << "<p class=\"mark\">Not a feasible motion: the search's closest start, drawn as "
            "stored.</p>\n";
   }
@@ -186,17 +188,18 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
   const store::Table run = store.RunRecord(key);
   if (run.rows.empty()) throw std::invalid_argument("no run '" + key + "' in the database");
   const std::string status = Text(run.rows[0][1]);
+  const bool ok = ParseRunStatus(status) == RunStatus::kOk;
   std::ostringstream body;
   body << "<p><a href=\"../index.html\">Back to the report</a></p>\n"
        << "<h1>Run " << HtmlEscape(Key12(key)) << "</h1>\n<p>Status: <strong"
-       << (status == "ok" ? "" : " class=\"mark\"") << ">" << HtmlEscape(status) << "</strong>";
+       << (ok ? "" : " class=\"mark\"") << ">" << HtmlEscape(status) << "</strong>";
   if (!Text(run.rows[0][2]).empty()) body << " — " << HtmlEscape(Text(run.rows[0][2]));
   body << "</p>\n";
 
   const json j = store::ParseStoredJsonOrDiscarded(Text(run.rows[0][10]));
   const store::Table result = store.ResultRecord(key);
   body << RunSummaryCard(j, result, status, ValidationStatus(store, key))
-       << MotionSection(store, key, j, result, status);
+       << MotionSection(store, key, j, result, ok);
 
   const store::Table sweeps = store.SweepMemberships(key);
   body << "<h2>Run</h2>\n";
@@ -218,7 +221,7 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
     body << "<p>No result stored.</p>\n";
   } else {
     body << KeyValueTable(result, std::string("The winner's scalars (") +
-                                      (status == "ok" ? "feasible" : "not feasible") + ")");
+                                      (ok ? "feasible" : "not feasible") + ")");
   }
 
   body << "<h2>Search</h2>\n"

@@ -7,6 +7,7 @@
 #include "engine/report/format.h"
 #include "engine/report/html_text.h"
 #include "engine/store/stored_input.h"
+#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -72,7 +73,7 @@ std::string RunSummaryCard(const json& spec, const store::Table& result, const s
   } else {
     out << Row("value", "none stored");
   }
-  std::string feasible = status == "ok" ? "feasible" : "<span class=\"mark\">not feasible</span>";
+  std::string feasible = ParseRunStatus(status) == RunStatus::kOk ? "feasible" : "<span class=\"mark\">not feasible</span>";
   const json violations = store::ParseStoredJsonOrDiscarded(Text(ResultColumn(result, "violations_json")));
   if (violations.is_array() && !violations.empty()) {
     feasible += "<ul class=\"violations\">";

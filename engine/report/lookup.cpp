@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/report/format.h"
+#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -132,20 +133,20 @@ Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
     o.key = r->key;
   }
   if (!r || StatusRank(r->status) == 3) {
-    o.mark = "missing";
+    o.mark = kMissing;
   } else if (r->status != RunStatus::kOk) {
     o.mark = StatusName(r->status);
   } else {
     const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m;
     if (!v) {
-      o.mark = "missing";
+      o.mark = kMissing;
     } else {
       o.value = *v;
       o.wall_time_s = r->wall_time_s.value_or(0);
       o.not_performed = r->performed && !*r->performed;
     }
   }
-  counts_[o.ok() ? "ok" : o.mark]++;
+  counts_[o.ok() ? StatusName(RunStatus::kOk) : o.mark]++;
   return o;
 }
 
@@ -221,7 +222,8 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
                     (not_performed ? "; the cells marked (not performed) miss: " + miss : ""));
   }
   std::string cells = "Cells:";
-  for (const char* s : {"ok", "infeasible", "failed", "missing"}) {
+  for (const char* s : {StatusName(RunStatus::kOk), StatusName(RunStatus::kInfeasible),
+                        StatusName(RunStatus::kFailed), kMissing}) {
     const auto it = counts_.find(s);
     cells += std::string(" ") + s + " " + std::to_string(it == counts_.end() ? 0 : it->second);
   }

@@ -18,7 +18,7 @@ namespace {
 
 std::string EngineText(const Outcome& o, int digits = 4) {
   if (!o.ok()) return o.mark;
-  return Fixed(o.value, digits) + (o.not_performed ? " (not performed)" : "");
+  return Fixed(o.value, digits) + (o.not_performed ? kNotPerformed : "");
 }
 
 std::string PaperText(const std::optional<double>& v, int digits = 4) {

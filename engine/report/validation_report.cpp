@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 #include "engine/store/stored_input.h"
+#include "engine/result/status.h"
+#include "engine/store/validation_store.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -92,14 +94,17 @@ bool Matches(const RunRow& r, const Cell& c) {
          number("spring.activation_angle_deg", c.angle_deg);
 }
 
+// ok before infeasible before failed before anything else.
 int StatusRank(const std::string& s) {
-  return s == "ok" ? 0 : s == "infeasible" ? 1 : s == "failed" ? 2 : 3;
+  const std::optional<RunStatus> st = ParseRunStatus(s);
+  return !st ? 3 : *st == RunStatus::kOk ? 0 : *st == RunStatus::kInfeasible ? 1 : *st == RunStatus::kFailed ? 2 : 3;
 }
 
 // One validation row as stored; `col` holds every column by name (the
 // MuJoCo rows' columns of schema 10 among them).
 struct VRow {
   std::string scenario, kind, status, error;
+  bool ok = false;  // the replay reached t_f (status "ok")
   std::optional<double> performance_m, takeoff_time_s, feasible, source_m;
   json details;
   std::map<std::string, store::Value> col;
@@ -152,8 +157,8 @@ const std::vector<std::string>& ReplayHeader() {
 std::vector<std::string> ReplayFields(const VRow* r) {
   std::vector<std::string> f(ReplayHeader().size(), "—");
   if (!r) return f;
-  if (r->status != "ok") {
-    f[0] = "failed";
+  if (!r->ok) {
+    f[0] = store::ValidationStatusName(false);
     return f;
   }
   const auto gap = r->Num("performance_gap");
@@ -277,6 +282,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
         r.scenario = r.Text("scenario");
         r.kind = r.Text("kind");
         r.status = r.Text("status");
+        r.ok = store::IsValidationOk(r.status);
         r.error = r.Text("error");
         r.performance_m = r.Num("performance_m");
         r.takeoff_time_s = r.Num("takeoff_time_s");
@@ -302,7 +308,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
         const auto step = [&](const char* name) -> std::string {
           if (!v.count(name)) return "—";
           const VRow& r = v[name];
-          if (r.status != "ok") return "failed";
+          if (!r.ok) return std::string(store::ValidationStatusName(false));
           std::string s = Num(r.performance_m);
           if (nominal && nominal->performance_m && std::string(name) != "nominal") {
             s += " (" + Rel(*r.performance_m, *nominal->performance_m) + ")";
@@ -327,7 +333,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
           double ratio = 0;  // the largest peak torque over the limit
           for (const VRow* r : robust) {
             ratio = std::max(ratio, r->details.value("torque_ratio", 0.0));
-            if (r->status != "ok" || !r->feasible || *r->feasible == 0) ++infeasible;
+            if (!r->ok || !r->feasible || *r->feasible == 0) ++infeasible;
             if (r->performance_m && (!worst || *r->performance_m < *worst->performance_m)) worst = r;
           }
           if (worst) {
@@ -340,7 +346,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
           if (infeasible) {
             std::string names;
             for (const VRow* r : robust) {
-              if (r->status != "ok" || !r->feasible || *r->feasible == 0) names += (names.empty() ? "" : " ") + r->scenario;
+              if (!r->ok || !r->feasible || *r->feasible == 0) names += (names.empty() ? "" : " ") + r->scenario;
             }
             col[8] += " (infeasible: " + names + ")";
           }
@@ -350,9 +356,9 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
         // (the stored value; rows before schema 10: jumpsweep at h).
         const auto replay_value = [&](const VRow* m, const char* name) -> std::string {
           if (!m) return "—";
-          if (m->status != "ok") {
+          if (!m->ok) {
             flags.push_back(std::string(name) + " failed: " + m->error);
-            return "failed";
+            return store::ValidationStatusName(false);
           }
           std::optional<double> ref = m->Num("comparison_performance_m");
           if (!ref && nominal) ref = nominal->performance_m;
@@ -364,7 +370,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
         };
         col[9] = replay_value(limited, "MuJoCo limited");
         col[10] = replay_value(unlimited, "MuJoCo unlimited");
-        if (unlimited && unlimited->status == "ok") {
+        if (unlimited && unlimited->ok) {
           const json& d = unlimited->details;
           const auto js_to = d.value("jumpsweep_takeoff_time_s", json());
           col[11] = Num(unlimited->takeoff_time_s, 4) + " vs " + (js_to.is_number() ? Num(js_to.get<double>(), 4) : "—");

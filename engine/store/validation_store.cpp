@@ -9,6 +9,11 @@
 
 namespace jumpsweep::store {
 
+const char* ValidationStatusName(bool ok) { return ok ? "ok" : "failed"; }
+
+bool IsValidationOk(const std::string& status_text) { return status_text == ValidationStatusName(true); }
+
+
 using nlohmann::json;
 
 std::string ResolveKeyIn(const Database& db, const std::string& prefix) {
@@ -183,7 +188,7 @@ void Store::WriteValidation(const RunValidation& v, const std::string& engine_ve
   for (const ValidationRow& r : v.rows) {
     ins.Reset();
     ins.Bind(1, v.key).Bind(2, r.scenario).Bind(3, r.kind).Bind(4, r.dt_s);
-    ins.Bind(5, r.ok ? "ok" : "failed").BindTextOrNull(6, r.error);
+    ins.Bind(5, ValidationStatusName(r.ok)).BindTextOrNull(6, r.error);
     // A failed MuJoCo replay has no outcome; a failed jumpsweep re-simulation
     // keeps its partial outcome but is judged infeasible (MODEL.md §7).
     const bool has_outcome = r.ok || r.kind != "mujoco";
@@ -218,7 +223,7 @@ std::vector<ValidationRow> Store::ReadValidation(const std::string& key,
     r.scenario = ValueToString(c[0]);
     r.kind = ValueToString(c[1]);
     r.dt_s = ValueToDouble(c[2]).value_or(0);
-    r.ok = ValueToString(c[3]) == "ok";
+    r.ok = IsValidationOk(ValueToString(c[3]));
     r.error = ValueToString(c[4]);
     r.performance_m = ValueToDouble(c[5]).value_or(std::nan(""));
     r.jump_height_m = ValueToDouble(c[6]).value_or(std::nan(""));

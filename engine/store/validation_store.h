@@ -11,6 +11,11 @@
 
 namespace jumpsweep::store {
 
+// The validation table's status text of a row: "ok" (the replay reached
+// t_f) or "failed".
+const char* ValidationStatusName(bool ok);
+bool IsValidationOk(const std::string& status_text);
+
 // Reads run `key` (any schema version with the runs and results tables, so
 // a read-only connection can check input before anything is written).
 // nullopt when it has no stored motion (pending, running, failed, or no
