@@ -13,6 +13,7 @@
 #include "engine/run/optimize_run.h"
 #include "engine/run/sweep_run.h"
 #include "engine/spec/spec_error.h"
+#include "engine/result/status.h"
 #include "python/bindings/convert.h"
 #include "python/bindings/interruptible.h"
 #include "python/bindings/modules.h"
@@ -143,10 +144,10 @@ py::dict RunSweepFrom(const py::object& sweep, const std::string& db_path, int j
       p = last;
     }
     py::dict d;
-    d["ok"] = p.ok;
-    d["infeasible"] = p.infeasible;
-    d["failed"] = p.failed;
-    d["running"] = p.running;
+    d[StatusName(RunStatus::kOk)] = p.ok;
+    d[StatusName(RunStatus::kInfeasible)] = p.infeasible;
+    d[StatusName(RunStatus::kFailed)] = p.failed;
+    d[StatusName(RunStatus::kRunning)] = p.running;
     d["to_run"] = p.to_run;
     d["elapsed_s"] = p.elapsed_s;
     d["final"] = p.final;
@@ -158,9 +159,9 @@ py::dict RunSweepFrom(const py::object& sweep, const std::string& db_path, int j
   py::dict out;
   out["sweep"] = s.name;
   out["runs"] = s.runs.size();
-  out["ok"] = rep.runs.ok;
-  out["infeasible"] = rep.runs.infeasible;
-  out["failed"] = rep.runs.failed;
+  out[StatusName(RunStatus::kOk)] = rep.runs.ok;
+  out[StatusName(RunStatus::kInfeasible)] = rep.runs.infeasible;
+  out[StatusName(RunStatus::kFailed)] = rep.runs.failed;
   out["wall_time_s"] = rep.runs.wall_time_s;
   out["failed_in_database"] = rep.failed;
   out["unfinished"] = rep.unfinished.size();

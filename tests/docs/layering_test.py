@@ -1,7 +1,8 @@
 """The layering rules of docs/architecture.md: a folder of engine/ (or
 python/) includes only folders of lower layers, as the doc's ```layers
 block lists them; and the store owns the schema: no SQL statement, no
-Statement and no Select() outside engine/store/. Fails naming each include
+Statement and no Select() outside engine/store/, and no run-status literal
+outside engine/result/ and engine/store/. Fails naming each include
 that points up or sideways, each folder the block does not place, and each
 line of SQL elsewhere.
 
@@ -57,8 +58,21 @@ for name, path in sorted(folders.items()):
     for file, n, text in source_lines(path):
         if sql.search(text) and not text.lstrip().startswith("//"):
             problems.append(f"{os.path.relpath(file, root)}:{n}: SQL outside engine/store/: {text.strip()[:80]}")
+# Statuses are types (engine/result/status.h): a run's status text is
+# written and read only by result/ and store/; elsewhere a status is a
+# RunStatus, so no literal names one (display words such as "feasible" are
+# not statuses; "failed" and "infeasible" are checked where compared).
+status = re.compile(r'"(ok|pending|running)"|[=!]=\s*"(failed|infeasible)"|"(failed|infeasible)"\s*[=!]=')
+for name, path in sorted(folders.items()):
+    if name in ("store", "result"):
+        continue
+    for file, n, text in source_lines(path):
+        if status.search(text.split("//")[0]):
+            problems.append(f"{os.path.relpath(file, root)}:{n}: a status literal outside "
+                            f"engine/result/ and engine/store/: {text.strip()[:80]}")
 for p in problems:
     print("layering_test:", p)
 if problems:
     sys.exit(1)
-print(f"layering_test: {len(folders)} folders, every include points down, SQL only in engine/store/")
+print(f"layering_test: {len(folders)} folders, every include points down, SQL only in engine/store/, "
+      "status text only in engine/result/ and engine/store/")
