@@ -8,7 +8,7 @@
 //     winner of every `optimize --json` output given with --replay. Writes the best
 //     known value of each cell with its free points, so that anyone can
 //     check it by simulating them (tests/opt/best_known_test.cpp does).
-//     With --cell, only the cells whose name contains TEXT are run, and the
+//     With --cell, only the cells whose name starts with TEXT are run, and the
 //     file's other cells are kept as they are.
 //   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
 //     Default-budget runs against those values: per cell the median value,
@@ -58,7 +58,7 @@ std::vector<Cell> Cells() {
 }
 
 bool Selected(const Cell& c, const std::string& only) {
-  return only.empty() || c.name.find(only) != std::string::npos;
+  return c.name.rfind(only, 0) == 0;  // the cells whose name starts with `only`
 }
 
 StartRunner Parallel() {
