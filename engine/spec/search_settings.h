@@ -46,7 +46,8 @@ struct SearchSettings {
   // are judged again by the final judge (h..h/64, no margins), best first;
   // one that fails it is ranked by its final violation instead, and only a
   // candidate that passes becomes a best (0: none; the margins above are
-  // the search's only guard).
+  // the search's only guard). Each verification is the work of 127 step-h
+  // simulations, not counted in `evaluations`.
   int verify = 0;
 };
 

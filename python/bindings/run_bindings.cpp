@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "engine/cli/command_line.h"
+#include "engine/result/status.h"
 #include "engine/run/optimize_run.h"
 #include "engine/run/sweep_run.h"
 #include "engine/spec/spec_error.h"
-#include "engine/result/status.h"
 #include "python/bindings/convert.h"
 #include "python/bindings/interruptible.h"
 #include "python/bindings/modules.h"
