@@ -15,22 +15,33 @@ double* LinkMass(MassSet* m, int link) {
   return links[link];
 }
 
+// The spec's own number behind a design coordinate that is one (a leg
+// length, the spring's stiffness, a moment arm, the activation angle in
+// deg), or nullptr: the one map from a coordinate's name to its field, for
+// reading and for writing (Spec: RunSpec or const RunSpec).
+template <class Spec>
+auto DirectField(Spec& s, const std::string& name) -> decltype(&s.leg.trunk_m) {
+  if (name == "leg.trunk") return &s.leg.trunk_m;
+  if (name == "leg.thigh") return &s.leg.thigh_m;
+  if (name == "leg.calf") return &s.leg.calf_m;
+  if (name == "leg.heel") return &s.leg.heel_m;
+  if (name == "leg.toe") return &s.leg.toe_m;
+  if (name == "spring.stiffness") return &s.spring.stiffness_N_per_m;
+  if (name == "spring.activation_angle_deg") return &s.activation_angle_deg;
+  if (name == "spring.r_knee") return &s.spring.r_knee_m;
+  if (name == "spring.r_ankle") return &s.spring.r_ankle_m;
+  return nullptr;
+}
+
 // Sets spring or leg design coordinate `name` to v (its unit; the
 // activation angle in deg and, derived, rad). leg.thigh_fraction keeps
 // thigh + calf; leg.foot_length keeps heel : toe. False when `name` is
 // neither.
 bool SetSpringOrLegCoordinate(RunSpec* s, const std::string& name, double v) {
   LegGeometry& g = s->leg;
-  if (name == "leg.trunk") {
-    g.trunk_m = v;
-  } else if (name == "leg.thigh") {
-    g.thigh_m = v;
-  } else if (name == "leg.calf") {
-    g.calf_m = v;
-  } else if (name == "leg.heel") {
-    g.heel_m = v;
-  } else if (name == "leg.toe") {
-    g.toe_m = v;
+  if (double* field = DirectField(*s, name)) {
+    *field = v;
+    if (name == "spring.activation_angle_deg") s->spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
   } else if (name == "leg.thigh_fraction") {
     const double total = g.thigh_m + g.calf_m;
     g.thigh_m = total * v;
@@ -39,15 +50,6 @@ bool SetSpringOrLegCoordinate(RunSpec* s, const std::string& name, double v) {
     const double scale = v / (g.heel_m + g.toe_m);
     g.heel_m *= scale;
     g.toe_m *= scale;
-  } else if (name == "spring.stiffness") {
-    s->spring.stiffness_N_per_m = v;
-  } else if (name == "spring.activation_angle_deg") {
-    s->activation_angle_deg = v;
-    s->spring.activation_angle_rad = v * 3.14159265358979323846 / 180.0;
-  } else if (name == "spring.r_knee") {
-    s->spring.r_knee_m = v;
-  } else if (name == "spring.r_ankle") {
-    s->spring.r_ankle_m = v;
   } else {
     return false;
   }
@@ -58,17 +60,9 @@ bool SetSpringOrLegCoordinate(RunSpec* s, const std::string& name, double v) {
 
 double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
   const LegGeometry& g = s.leg;
-  if (name == "leg.trunk") return g.trunk_m;
-  if (name == "leg.thigh") return g.thigh_m;
-  if (name == "leg.calf") return g.calf_m;
-  if (name == "leg.heel") return g.heel_m;
-  if (name == "leg.toe") return g.toe_m;
+  if (const double* field = DirectField(s, name)) return *field;
   if (name == "leg.thigh_fraction") return g.thigh_m / (g.thigh_m + g.calf_m);
   if (name == "leg.foot_length") return g.heel_m + g.toe_m;
-  if (name == "spring.stiffness") return s.spring.stiffness_N_per_m;
-  if (name == "spring.activation_angle_deg") return s.activation_angle_deg;
-  if (name == "spring.r_knee") return s.spring.r_knee_m;
-  if (name == "spring.r_ankle") return s.spring.r_ankle_m;
   MassSet m = s.masses;
   for (int i = 0; i < 4; ++i) {
     if (name == std::string("masses.") + kLinks[i]) return *LinkMass(&m, i);

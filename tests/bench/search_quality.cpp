@@ -79,6 +79,15 @@ std::string Arg(const std::vector<std::string>& a, const std::string& name, cons
   return def;
 }
 
+// The keys of every --set KEY=VALUE, set on every run besides the cell's.
+json SetArguments(const std::vector<std::string>& args) {
+  json extra = json::object();
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
+  }
+  return extra;
+}
+
 int BestKnown(const std::vector<std::string>& args) {
   const int scale = std::stoi(Arg(args, "--scale", "10"));
   const int seeds = std::stoi(Arg(args, "--seeds", "5"));
@@ -97,17 +106,14 @@ int BestKnown(const std::vector<std::string>& args) {
   std::vector<Found> best(cells.size());
   std::vector<std::vector<double>> values(cells.size());
   std::vector<Winner> winners;
-  json extra = json::object();
-  for (size_t i = 0; i + 1 < args.size(); ++i) {
-    if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
-  }
+  const json extra = SetArguments(args);
   for (size_t c = 0; c < cells.size(); ++c) {
     if (!Selected(cells[c], only)) continue;
     for (int seed = 0; seed < seeds; ++seed) {
       json keys = cells[c].keys;
       keys["seed"] = seed;
       keys["search.evaluations"] = SearchSettings{}.evaluations * scale;
-      for (auto& [k, x] : extra.items()) keys[k] = x;
+      for (const auto& [k, x] : extra.items()) keys[k] = x;
       const RunSpec spec = ResolveRunSpec(keys);
       const RunResult r = Optimize(spec, Parallel());
       // ok: feasible by the final judge, h .. h/64 (so also when replayed
@@ -176,10 +182,7 @@ int Quality(const std::vector<std::string>& args) {
     return 2;
   }
   const json known = json::parse(in);
-  json extra = json::object();
-  for (size_t i = 0; i + 1 < args.size(); ++i) {
-    if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
-  }
+  const json extra = SetArguments(args);
   std::cout << "| cell | best known (m) | median (m) | median gap | success (feasible, within 1 %) | "
                "median time to 1 % (s) | median wall (s) |\n|---|---|---|---|---|---|---|\n";
   const std::string only = Arg(args, "--cell", "");
@@ -191,7 +194,7 @@ int Quality(const std::vector<std::string>& args) {
     for (int seed = 0; seed < seeds; ++seed) {
       json keys = cell.keys;
       keys["seed"] = seed;
-      for (auto& [k, x] : extra.items()) keys[k] = x;
+      for (const auto& [k, x] : extra.items()) keys[k] = x;
       const RunResult r = Optimize(ResolveRunSpec(keys), Parallel());
       const double value = r.status == RunStatus::kOk ? r.summary.performance : -INFINITY;
       v.push_back(value);
