@@ -94,7 +94,7 @@ void Store::RegisterSweep(const std::string& name, const std::string& title,
   Statement sweep(db_,
                   "INSERT INTO sweeps (name, title, path, created_at) VALUES (?, ?, ?, ?) "
                   "ON CONFLICT (name) DO UPDATE SET title = excluded.title, path = excluded.path");
-  sweep.Bind(1, name).Bind(2, title).Bind(3, path).Bind(4, NowUnix()).Run();
+  sweep.Bind(1, name).Bind(2, title).Bind(3, path).Bind(4, Now()).Run();
   InsertMissingRuns(db_, runs);
   Statement member(db_,
                    "INSERT INTO sweep_runs (sweep_name, run_key, position) VALUES (?, ?, ?) "
@@ -170,7 +170,7 @@ std::vector<std::string> Store::ClaimRuns(const std::vector<std::string>& candid
   if (n <= 0 || candidates.empty()) return claimed;
   const std::string identity = ProcessIdentity(pid);
   Transaction tx(db_);
-  const double now = NowUnix();  // after the lock: leases are judged at claim time
+  const double now = Now();  // after the lock: leases are judged at claim time
   Statement sel(db_,
                 "SELECT status, lease_expires_at, host, pid, pid_start FROM runs WHERE key = ?");
   Statement upd(
@@ -205,7 +205,7 @@ int Store::RenewLeases(const std::vector<std::string>& keys, const std::string& 
                        double lease_s) {
   if (keys.empty()) return 0;
   Transaction tx(db_);
-  const double until = NowUnix() + lease_s;
+  const double until = Now() + lease_s;
   Statement upd(db_,
                 "UPDATE runs SET lease_expires_at = ? "
                 "WHERE key = ? AND status = 'running' AND host IS ? AND pid IS ?");
@@ -298,7 +298,7 @@ std::vector<SweepStatus> Store::Summary(const std::string& sweep,
                              " AND r.host IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
   Statement holders(db_, "SELECT r.pid, r.pid_start" + in_sweep +
                              " AND r.status = 'running' AND r.host = ?2 ORDER BY r.pid");
-  const double now = NowUnix();
+  const double now = Now();
   for (SweepStatus& s : out) {
     for (RunStatus status : kAllRunStatuses) s.counts[StatusName(status)] = 0;
     counts.Reset();

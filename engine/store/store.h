@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -145,6 +146,13 @@ class Store {
 
   const std::string& path() const { return db_.path(); }
   Database& db() { return db_; }
+
+  // The clock every stored time and lease is read from (Unix seconds):
+  // NowUnix unless a test sets another, to expire a lease or order two
+  // writes without sleeping.
+  using Clock = std::function<double()>;
+  void SetClock(Clock clock) { clock_ = std::move(clock); }
+  double Now() const { return clock_(); }
 
   // ---- sweeps and runs ----
   // One transaction: upserts the sweep (title, path), inserts the runs it
@@ -304,6 +312,7 @@ class Store {
  private:
   explicit Store(Database db) : db_(std::move(db)) {}
   Database db_;
+  Clock clock_ = NowUnix;
 };
 
 }  // namespace jumpsweep::store

@@ -114,7 +114,7 @@ bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, in
                            double lease_s) {
   const std::string identity = ProcessIdentity(pid);
   Transaction tx(db_);
-  const double now = NowUnix();
+  const double now = Now();
   Statement sel(db_,
                 "SELECT host, pid, lease_expires_at, pid_start FROM cross_seed_claims "
                 "WHERE sweep_name = ?");

@@ -163,7 +163,7 @@ void Store::WriteResult(const std::string& key, const RunResult& r,
                         const std::string& engine_version, const std::string& git_commit,
                         const std::string& shard) {
   Transaction tx(db_);
-  ResultWriter(db_).Write(key, r, engine_version, git_commit, shard, NowUnix());
+  ResultWriter(db_).Write(key, r, engine_version, git_commit, shard, Now());
   tx.Commit();
 }
 
@@ -171,7 +171,7 @@ void Store::WriteResults(const std::vector<FinishedRun>& batch) {
   if (batch.empty()) return;
   Transaction tx(db_);
   ResultWriter writer(db_);
-  const double now = NowUnix();
+  const double now = Now();
   for (const FinishedRun& f : batch) {
     writer.Write(f.key, f.result, f.engine_version, f.git_commit, f.shard, now);
   }
@@ -180,7 +180,7 @@ void Store::WriteResults(const std::vector<FinishedRun>& batch) {
 
 void Store::WriteCrossSeed(const CrossSeedRecord& c) {
   Transaction tx(db_);
-  const double now = NowUnix();
+  const double now = Now();
   if (c.improved) ResultWriter(db_).WriteImprovement(c.run_key, c.result);
   Statement st(db_,
                "INSERT OR REPLACE INTO cross_seed (sweep_name, run_key, pass, before_performance_m, "
@@ -210,7 +210,7 @@ void Store::WriteCrossSeedPass(const std::string& sweep, int pass, int improved_
   Statement st(db_,
                "INSERT OR REPLACE INTO cross_seed_passes (sweep_name, pass, improved_runs, "
                "max_gain_m, finished_at) VALUES (?, ?, ?, ?, ?)");
-  st.Bind(1, sweep).Bind(2, pass).Bind(3, improved_runs).Bind(4, max_gain_m).Bind(5, NowUnix()).Run();
+  st.Bind(1, sweep).Bind(2, pass).Bind(3, improved_runs).Bind(4, max_gain_m).Bind(5, Now()).Run();
   tx.Commit();
 }
 

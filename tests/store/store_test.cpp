@@ -251,10 +251,15 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
         std::vector<Value>{std::string("running"), std::string("h1"), int64_t{11}, int64_t{1}});
   CHECK(s.RenewLeases({keys[0], keys[1]}, "h1", 11, 60) == 1);  // only its own
 
-  // A worker that stops renewing loses its runs to the next claimer.
+  // A worker that stops renewing loses its runs to the next claimer: its
+  // 50 ms lease expires on the store's clock, 150 ms on.
+  double now = NowUnix();
+  s.SetClock([&now] { return now; });
   CHECK(s.ClaimRun({keys[2]}, false, "h1", 11, 0.05) == keys[2]);
   CHECK(!s.ClaimRun({keys[2]}, false, "h2", 22, 60));
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  now += 0.04;
+  CHECK(!s.ClaimRun({keys[2]}, false, "h2", 22, 60));  // not yet
+  now += 0.11;
   CHECK(s.Summary("c")[0].stale_running == 1);
   CHECK(s.ClaimRun({keys[2]}, false, "h2", 22, 60) == keys[2]);
   CHECK(Count(s, "SELECT attempts FROM runs WHERE key = ?", {keys[2]}) == 2);
