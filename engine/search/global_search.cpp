@@ -83,12 +83,15 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     rec.best.score.fitness = INFINITY;
     const uint64_t rseed = RestartSeed(seed, r);
     Eigen::VectorXd mean(n);
-    if (r < 3) {
-      const InitialGuess guess = r == 0 ? InitialGuess::kHoldExtend
-                                 : r == 1 ? InitialGuess::kSequenced
-                                          : InitialGuess::kLinear;
-      rec.start = InitialGuessName(guess);
-      const auto x0 = MakeInitialGuess(guess, layout, spec.sim.q_start, spec.sim.q_final);
+    const int guess_index = r - g.countermovement;  // -1: the countermovement guess
+    if (guess_index < 3) {
+      const InitialGuess guess = guess_index <= 0 ? InitialGuess::kHoldExtend
+                                 : guess_index == 1 ? InitialGuess::kSequenced
+                                                    : InitialGuess::kLinear;
+      rec.start = guess_index < 0 ? "countermovement" : InitialGuessName(guess);
+      const auto x0 = guess_index < 0 ? CountermovementGuess(spec.Model(), layout, spec.sim.q_start,
+                                                             spec.sim.q_final)
+                                      : MakeInitialGuess(guess, layout, spec.sim.q_start, spec.sim.q_final);
       for (int i = 0; i < 3 * F; ++i) mean(i) = x0[i];
       for (size_t d = 0; d < nominal.size(); ++d) {
         mean(3 * F + d) = ToSearchUnits(ctx.design[d], nominal[d]);

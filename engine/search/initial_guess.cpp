@@ -1,6 +1,7 @@
 #include "engine/search/initial_guess.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -41,6 +42,39 @@ std::vector<double> MakeInitialGuess(InitialGuess g, const SplineLayout& layout,
       }
       x[j * F + i] = q0[j] + s * (qf[j] - q0[j]);
     }
+  }
+  return x;
+}
+
+std::vector<double> CountermovementGuess(const RobotModel& model, const SplineLayout& layout,
+                                         const std::array<double, 3>& q0,
+                                         const std::array<double, 3>& qf) {
+  // x(a) = FlatFootComOffset at (pi, -pi, a) - x(q_start): bisection on a
+  // sign change over the ankle's range, scanned in 64 steps.
+  const double target = FlatFootComOffset(model, q0);
+  const auto gap = [&](double a) {
+    return FlatFootComOffset(model, {kJointUpper[0], kJointLower[1], a}) - target;
+  };
+  double ankle = q0[2];
+  const int kScan = 64;
+  double best = INFINITY;
+  for (int i = 0; i < kScan; ++i) {
+    double lo = kJointLower[2] + (kJointUpper[2] - kJointLower[2]) * i / kScan;
+    double hi = kJointLower[2] + (kJointUpper[2] - kJointLower[2]) * (i + 1) / kScan;
+    if ((gap(lo) > 0) == (gap(hi) > 0)) continue;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      ((gap(mid) > 0) == (gap(lo) > 0) ? lo : hi) = mid;
+    }
+    const double a = 0.5 * (lo + hi);
+    // Of several roots, the one nearest q_start's ankle.
+    if (std::abs(a - q0[2]) < best) best = std::abs(a - q0[2]), ankle = a;
+  }
+  std::vector<double> x = MakeInitialGuess(InitialGuess::kHoldExtend, layout, q0, qf);
+  const int F = layout.num_free;
+  const std::array<double, 3> squat{kJointUpper[0], kJointLower[1], ankle};
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < F / 2; ++i) x[j * F + i] = squat[j];
   }
   return x;
 }

@@ -26,6 +26,15 @@ std::vector<double> MakeInitialGuess(InitialGuess g, const SplineLayout& layout,
                                      const std::array<double, 3>& q_start,
                                      const std::array<double, 3>& q_final);
 
+// countermovement: hold-extend with the held half at the deepest squat, hip
+// and knee at their joint limits (pi, -pi rad) and the ankle the one that
+// puts the COM (foot flat) where q_start has it along the foot; the ankle
+// of q_start if none does. The family of the tallest jumps found (the COM
+// low and late, the push long).
+std::vector<double> CountermovementGuess(const RobotModel& model, const SplineLayout& layout,
+                                         const std::array<double, 3>& q_start,
+                                         const std::array<double, 3>& q_final);
+
 // Start `index` of a multi-start: 0, 1, 2 are the three guesses; further
 // starts perturb guess (index mod 3) uniformly by up to `amplitude_rad`,
 // clipped to the joint limits (kJointLower, kJointUpper), from a generator seeded by `seed` and index.

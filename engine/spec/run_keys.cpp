@@ -381,6 +381,11 @@ std::vector<RunKeyDef> MakeTable() {
       "feasible one are judged again by the final judge (h..h/64), and only those that pass it "
       "become bests (0: none)",
       [](auto& s) -> auto& { return s.search.verify; })));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.countermovement", {0, 1},
+      "1: the first restart starts from the countermovement guess (the deepest squat, then "
+      "extend), the guesses after it one restart later",
+      [](auto& s) -> auto& { return s.search.countermovement; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

@@ -49,6 +49,9 @@ struct SearchSettings {
   // the search's only guard). Each verification is the work of 127 step-h
   // simulations, not counted in `evaluations`.
   int verify = 0;
+  // 1: restart 0 starts from the countermovement guess (initial_guess.h),
+  // restarts 1-3 from hold-extend, sequenced and linear.
+  int countermovement = 0;
 };
 
 }  // namespace jumpsweep

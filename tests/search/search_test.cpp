@@ -209,3 +209,43 @@ TEST_CASE("search.verify: only motions the final judge accepts become bests, on 
   MESSAGE(verified << " verified, " << rejected << " rejected");
   CHECK(rejected > 0);
 }
+
+TEST_CASE("the countermovement guess: the deepest squat over the foot, then extend; restart 0") {
+  for (const char* robot : {"conventional", "biarticular"}) {
+    for (const char* masses : {"paper", "V"}) {
+      CAPTURE(robot);
+      CAPTURE(masses);
+      const RunSpec spec = ResolveRunSpec({{"robot", robot}, {"masses", masses}});
+      const SplineLayout& layout = spec.sim.layout;
+      const int F = layout.num_free;
+      const std::vector<double> x =
+          CountermovementGuess(spec.Model(), layout, spec.sim.q_start, spec.sim.q_final);
+      REQUIRE(static_cast<int>(x.size()) == 3 * F);
+      const std::vector<double> hold =
+          MakeInitialGuess(InitialGuess::kHoldExtend, layout, spec.sim.q_start, spec.sim.q_final);
+      for (int i = 0; i < F; ++i) {
+        if (i < F / 2) {
+          CHECK(x[i] == kJointUpper[0]);
+          CHECK(x[F + i] == kJointLower[1]);
+          // The ankle puts the COM where q_start has it along the foot.
+          CHECK(FlatFootComOffset(spec.Model(), {x[i], x[F + i], x[2 * F + i]}) ==
+                doctest::Approx(FlatFootComOffset(spec.Model(), spec.sim.q_start)).epsilon(1e-9));
+        } else {
+          for (int j = 0; j < 3; ++j) CHECK(x[j * F + i] == hold[j * F + i]);  // then extend
+        }
+      }
+    }
+  }
+  // search.countermovement = 1: restart 0 starts there, hold-extend moves to restart 1.
+  const RunSpec spec = ResolveRunSpec({{"search.countermovement", 1}, {"search.evaluations", 96},
+                                       {"search.restart_budget", 24}, {"search.popsize", 12},
+                                       {"search.population_growth", 1}});
+  const GlobalSearchResult r = GlobalSearch(spec, ScoreContext(spec), 7);
+  REQUIRE(r.restarts.size() >= 4);
+  CHECK(r.restarts[0].start == "countermovement");
+  CHECK(r.restarts[1].start == "hold-extend");
+  CHECK(r.restarts[2].start == "sequenced");
+  CHECK(r.restarts[3].start == "linear");
+  const RunSpec plain = ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}});
+  CHECK(GlobalSearch(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
+}
