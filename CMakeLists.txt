@@ -95,7 +95,7 @@ target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
 include(engine/report/embedded.cmake)  # JS_REPORT_EMBEDDED_CPP: paper values, tables' sweeps
 add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
             engine/report/paper_tables.cpp engine/report/paper_values.cpp engine/report/format.cpp
-            engine/report/html_text.cpp engine/report/svg_plot.cpp engine/report/html_run_page.cpp
+            engine/report/html_text.cpp engine/report/html_run_data.cpp engine/report/html_run_page.cpp
             engine/report/html_page.cpp engine/report/html_heat_map.cpp engine/report/stick_figure.cpp
             engine/report/html_motion.cpp engine/report/html_run_summary.cpp
             engine/report/html_phase_timeline.cpp ${JS_REPORT_EMBEDDED_CPP})

@@ -1,7 +1,7 @@
-// The run page's picture of the motion, drawn from the stored samples (no
-// physics here; the figure's geometry is stick_figure.h): a film strip of
-// key frames and a SMIL animation of every step, both inline SVG (no
-// script, nothing fetched).
+// The run page's picture of the motion, as data for assets/report.js, which
+// draws from the stored samples (no physics here; the figure's geometry is
+// stick_figure.h, repeated in report.js) a film strip of key frames and an
+// animation of every step.
 #pragma once
 
 #include <string>
@@ -24,19 +24,22 @@ std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::stri
 // resolve, Table I's lengths and the spec's "robot" (otherwise conventional).
 RobotModel FigureModel(const nlohmann::json& spec, const std::string& design_json = "");
 
-// Five panels (start, deepest crouch, take-off, apex, end; take-off left out
-// without a jump), each a small SVG at one scale over the whole motion's
-// extent with the ground, the COM path and the COM at that step, the time in
-// its caption. HTML (a <div class="film">).
-std::string MotionFilmStrip(const RobotModel& m, const std::vector<MotionSample>& samples,
-                            const KeyFrames& keys);
-
-// An SVG (class "motion") that plays the motion in a loop at 1/kSlowMotion
-// speed: the figure, the spring (only while engaged), the heel and toe
-// normal forces as arrows, the COM path and a moving COM dot, and a time
-// bar. Every step is a frame up to 100 frames (longer motions every n-th
-// step); the figure is interpolated between frames.
-std::string MotionAnimation(const RobotModel& m, const std::vector<MotionSample>& samples);
+// What the page's script needs beyond the time series to draw the figure,
+// null with fewer than 2 samples:
+//   {"leg_m": {a, b, c, d, heel, toe, f},  the figure's lengths, m (stick_figure.h)
+//    "spring": "thigh" | "calf" | null,    the spring's upper end (biarticular,
+//                                          monoarticular) or no spring
+//    "n": the samples drawn (the figure stops before a step without a pose),
+//    "slow_motion": kSlowMotion,
+//    "extent_mm": [x0, x1, z0, z1],        every figure point and the COM over
+//                                          the motion, the ground z = 0 included, mm
+//    "keys": {start, crouch, takeoff, apex, end}}   FindKeyFrames, step indices
+// The film strip shows the key frames (take-off left out without a jump,
+// takeoff -1) at 150 px per m; the animation plays every step in a loop at
+// 1/kSlowMotion speed at 320 px per m, with the spring only while engaged,
+// the heel and toe normal forces as arrows, the COM path and dot, a time bar.
+nlohmann::json MotionData(const RobotModel& m, const std::vector<MotionSample>& samples,
+                          const KeyFrames& keys);
 
 inline constexpr double kSlowMotion = 5;
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/common/output_file.h"
+#include "engine/report/embedded.h"
 #include "engine/report/html_heat_map.h"
 #include "engine/report/html_run_page.h"
 #include "engine/report/html_text.h"
@@ -138,7 +139,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   for (const std::string& key : keys) Key12(key);
   const std::filesystem::path dir(out_dir);
   CreateOutputDirectory((dir / "runs").string(), "the report");
+  CreateOutputDirectory((dir / "assets").string(), "the report");
   HtmlReportStats stats;
+  for (const auto& [name, text] : BuiltInReportAssets()) WriteFile(dir / "assets" / name, text, &stats.bytes);
   body << "<h2 id=\"runs\">All runs</h2>\n<table>\n<caption>Every run in the database</caption>\n"
           "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
           "<th scope=\"col\">task</th><th scope=\"col\">robot</th>"
@@ -159,7 +162,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
     WriteFile(dir / "runs" / (Key12(key) + ".html"), RenderRunPage(store, key), &stats.bytes);
     ++stats.runs;
   }
-  WriteFile(dir / "index.html", HtmlPage("jumpsweep report", body.str()), &stats.bytes);
+  WriteFile(dir / "index.html", HtmlPage("jumpsweep report", body.str(), ""), &stats.bytes);
   return stats;
 }
 

@@ -1,8 +1,11 @@
 // The HTML report: DIR/index.html (every paper table with links to the runs
 // behind its cells, heat maps of the 2-D sweeps, the sweeps' status,
-// provenance and settings) and DIR/runs/<key12>.html (html_run_page.h).
-// Self-contained: no scripts, no network; plots are inline data: URIs, the
-// run pages' motion, animation (SMIL) and phase timeline inline SVG.
+// provenance and settings), DIR/runs/<key12>.html (html_run_page.h) and,
+// written once, the shared DIR/assets/report.css and DIR/assets/report.js
+// (engine/report/assets/, built into the binary). Nothing is fetched and
+// nothing needs a server: a run page holds its own data in an inline JSON
+// block (html_run_data.h), from which report.js draws its plots, phase
+// timeline, film strip and animation; index.html is plain HTML.
 // The tables are the same Grids as `report --format md|csv|tex`
 // (paper_tables.h), so the numbers are the same.
 #pragma once
@@ -22,10 +25,10 @@ std::string GridHtml(const Grid& g, const std::string& id);
 
 struct HtmlReportStats {
   int runs = 0;        // run pages written
-  size_t bytes = 0;    // of all files written
+  size_t bytes = 0;    // of all files written, the assets included
 };
 
-// Writes index.html and runs/*.html into `out_dir` (created). The arguments
+// Writes index.html, runs/*.html and assets/* into `out_dir` (created). The arguments
 // are RenderReport's (report.h). Throws as RenderReport does, and
 // OutputError / OutputPathError (engine/common/output_file.h) when a file
 // cannot be written; each file is written whole or not at all.

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "engine/report/format.h"
 #include "engine/report/html_run_summary.h"
-#include "engine/report/html_text.h"
 #include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
@@ -16,17 +14,11 @@ namespace {
 
 using nlohmann::json;
 
-// svg_plot.cpp's frame: 480 px wide, the plot area from 60 px to 360 px.
-constexpr double kWidth = 480, kLeft = 60, kPlot = 300;  // px
-constexpr double kBand = 16, kGap = 4, kTop = 14;        // px
-
 double Num(const store::Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return *d;
   if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
   return NAN;
 }
-
-std::string Px(double v) { return Fixed(v, 1); }
 
 // limits.* of a canonical spec per joint (one number or three), `fallback` when absent.
 std::array<double, 3> PerJoint(const json& spec, const char* key, double fallback) {
@@ -69,18 +61,15 @@ double TorqueBound(double tau_s_Nm, bool linear, double no_load_speed_radps, dou
   return tau_s_Nm * std::max(0.0, 1 - std::fabs(qdot_radps) / no_load_speed_radps);
 }
 
-std::string PhaseTimeline(store::Store& store, const std::string& key, const json& spec,
-                          const std::string& touchdowns_json, const std::string& flights_json) {
+json PhaseTimeline(store::Store& store, const std::string& key, const json& spec,
+                   const std::string& touchdowns_json, const std::string& flights_json) {
   const store::Table t = store.SampleColumns(key, {"t_s", "f_heel_n_N", "f_toe_n_N", "spring_engaged", "tau_hip_Nm",
                                                 "tau_knee_Nm", "tau_ankle_Nm", "qd_hip_radps", "qd_knee_radps",
                                                 "qd_ankle_radps"});
-  if (t.rows.size() < 2) return "";
+  if (t.rows.size() < 2) return nullptr;
   const size_t n = t.rows.size();
   std::vector<double> time(n);
   for (size_t k = 0; k < n; ++k) time[k] = Num(t.rows[k][0]);
-  const auto [lo, hi] = std::minmax_element(time.begin(), time.end());
-  const double t0 = *lo, t1 = *hi > *lo ? *hi : *lo + 1;
-  const auto px = [&](double s) { return kLeft + (s - t0) / (t1 - t0) * kPlot; };
 
   const std::string robot = spec.is_object() ? spec.value("robot", "") : "";
   const bool linear = spec.is_object() && spec.value("limits.motor", "box") == "linear";
@@ -107,17 +96,10 @@ std::string PhaseTimeline(store::Store& store, const std::string& key, const jso
   }
 
   const json flights = store::ParseStoredJsonOrDiscarded(flights_json);
-  const double height = kTop + bands.size() * (kBand + kGap) + 30;
-  std::ostringstream svg;
-  svg << "<svg class=\"phases\" viewBox=\"0 0 " << kWidth << " " << Px(height) << "\" width=\""
-      << kWidth << "\" height=\"" << Px(height) << "\" font-family=\"sans-serif\" font-size=\"11\" "
-      << "role=\"img\" aria-label=\"Phases against time: contacts, flight, spring, torque limits\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (size_t b = 0; b < bands.size(); ++b) {
-    const double y = kTop + b * (kBand + kGap);
-    svg << "<rect x=\"" << kLeft << "\" y=\"" << Px(y) << "\" width=\"" << kPlot << "\" height=\""
-        << kBand << "\" fill=\"#f2f2f2\"/>\n";
-    const std::vector<bool>& on = bands[b].on;
+  json out = {{"bands", json::array()}, {"touchdowns", json::array()}, {"linear_motor", linear}};
+  for (const Band& band : bands) {
+    json spans = json::array();
+    const std::vector<bool>& on = band.on;
     for (size_t k = 0; k < on.size();) {
       if (!on[k]) {
         ++k;
@@ -125,60 +107,36 @@ std::string PhaseTimeline(store::Store& store, const std::string& key, const jso
       }
       size_t e = k;
       while (e < on.size() && on[e]) ++e;  // steps k..e-1: [t_k, t_e)
-      std::string color = bands[b].color, name = bands[b].name;
-      if (name == "flight") {
-        const json* f = FlightAt(flights, time[k], time[1] - time[0]);
-        if (f) {
+      json span = {k, e};
+      if (band.name == "flight") {
+        if (const json* f = FlightAt(flights, time[k], time[1] - time[0])) {
           const bool jump = f->value("kind", "") == "jump";
-          if (!jump) color = "#9edae5";
-          name += " (" + f->value("kind", std::string("?")) + ", take-off COM vz " +
-                  Short(f->value("takeoff_vz_mps", NAN)) + " m/s)";
+          span.push_back(f->value("kind", std::string("?")) + ", take-off COM vz " +
+                         Short(f->value("takeoff_vz_mps", NAN)) + " m/s");
+          if (!jump) span.push_back("#9edae5");  // an unweighting: light
         }
       }
-      svg << "<rect x=\"" << Px(px(time[k])) << "\" y=\"" << Px(y) << "\" width=\""
-          << Px(std::max(0.5, px(time[e]) - px(time[k]))) << "\" height=\"" << kBand << "\" fill=\""
-          << color << "\"><title>" << HtmlEscape(name) << ": " << Fixed(time[k], 3)
-          << " to " << Fixed(time[e], 3) << " s</title></rect>\n";
+      spans.push_back(std::move(span));
       k = e;
     }
-    svg << "<text x=\"" << kLeft + kPlot + 6 << "\" y=\"" << Px(y + kBand - 4) << "\">"
-        << HtmlEscape(bands[b].name) << "</text>\n";
+    out["bands"].push_back({{"name", band.name}, {"color", band.color}, {"spans", std::move(spans)}});
   }
-  // Touchdowns (and near misses) on the heel and toe bands: a tick, its
-  // approach speed in the tooltip.
+  // Touchdowns (and near misses) on the heel and toe bands, with their
+  // approach speed.
   const json td = store::ParseStoredJsonOrDiscarded(touchdowns_json);
   if (td.is_array()) {
     for (const json& e : td) {
       if (!e.is_object() || !e.contains("time_s") || !e["time_s"].is_number()) continue;
-      const std::string point = e.value("point", "");
-      const double y = kTop + (point == "toe" ? 1 : 0) * (kBand + kGap);
-      const double x = px(e["time_s"].get<double>());
-      const double v = e.contains("approach_speed_mps") && e["approach_speed_mps"].is_number()
-                           ? e["approach_speed_mps"].get<double>()
-                           : NAN;
-      svg << "<path d=\"M" << Px(x) << " " << Px(y - 2) << "l-4 -6h8z\" fill=\"#000\"><title>"
-          << HtmlEscape(point + " " + e.value("kind", "touchdown")) << " at "
-          << Fixed(e["time_s"].get<double>(), 3) << " s, approach speed " << Short(v)
-          << " m/s</title></path>\n";
+      const json v = e.contains("approach_speed_mps") && e["approach_speed_mps"].is_number()
+                         ? e["approach_speed_mps"]
+                         : json(nullptr);
+      out["touchdowns"].push_back({{"point", e.value("point", "")},
+                                   {"kind", e.value("kind", "touchdown")},
+                                   {"t_s", e["time_s"]},
+                                   {"approach_speed_mps", v}});
     }
   }
-  const double axis = kTop + bands.size() * (kBand + kGap) + 2;
-  svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + kPlot << "\" y1=\"" << Px(axis) << "\" y2=\""
-      << Px(axis) << "\" stroke=\"#444\"/>\n<text x=\"" << kLeft << "\" y=\"" << Px(axis + 13)
-      << "\" text-anchor=\"middle\">" << Short(t0) << "</text>\n<text x=\"" << kLeft + kPlot
-      << "\" y=\"" << Px(axis + 13) << "\" text-anchor=\"middle\">" << Short(t1)
-      << "</text>\n<text x=\"" << kLeft + kPlot / 2 << "\" y=\"" << Px(axis + 24)
-      << "\" text-anchor=\"middle\">t (s)</text>\n</svg>";
-  std::ostringstream out;
-  out << "<figure class=\"timeline\">" << svg.str()
-      << "<figcaption>Phases, on the plots' time axis: contact where the step's normal force "
-         "is &gt; 0 (touchdowns ▼, approach speed in the tooltip), flight where both are 0 "
-         "(a jump dark, an unweighting light), a "
-         "joint at its torque limit where |τ| ≥ 0.99 × "
-      << (linear ? "the linear motor's bound (τ_s (1 − |q̇|/ω₀) when driving, τ_s braking)"
-                 : "limits.torque")
-      << "</figcaption></figure>\n";
-  return out.str();
+  return out;
 }
 
 }  // namespace jumpsweep::report

@@ -1,10 +1,10 @@
-// The run page's phase timeline: an SVG of bands over time, on the time
-// axis of the time-series plots (svg_plot.h: the same width, margins and
-// range), one band each for heel contact and toe contact (normal force > 0
-// over the step; touchdowns marked with their approach speed), flight (both
-// zero; a jump dark, an unweighting light, as the result's flights say), the
-// spring engaged, and each joint at its torque limit. Drawn from
-// the stored samples and result; no physics here.
+// The run page's phase timeline, as data for assets/report.js (which draws
+// it on the time axis of the time-series plots): one band each for heel
+// contact and toe contact (normal force > 0 over the step; touchdowns marked
+// with their approach speed), flight (both zero; a jump dark, an unweighting
+// light, as the result's flights say), the spring engaged, and each joint at
+// its torque limit. From the stored samples and result at full precision;
+// no physics here.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -23,9 +23,15 @@ double TorqueBound(double tau_s_Nm, bool linear, double no_load_speed_radps, dou
                    double qdot_radps);
 inline constexpr double kAtLimit = 0.99;
 
-// The timeline (a <figure>), "" without stored samples. `spec`: the
-// canonical spec; `touchdowns_json`, `flights_json`: the result's ("" if none).
-std::string PhaseTimeline(store::Store& store, const std::string& key, const nlohmann::json& spec,
-                          const std::string& touchdowns_json, const std::string& flights_json);
+// The timeline, null with fewer than 2 stored samples:
+//   {"bands": [{"name", "color", "spans": [[k0, k1] or [k0, k1, note] or
+//              [k0, k1, note, color], ...]}, ...],   steps k0..k1-1: [t_k0, t_k1)
+//    "touchdowns": [{"point", "kind", "t_s", "approach_speed_mps"}, ...],
+//    "linear_motor": bool}                            the torque bound's rule
+// A flight's span notes its kind and take-off COM vz (an unweighting's also
+// its light colour). `spec`: the canonical spec; `touchdowns_json`,
+// `flights_json`: the result's ("" if none).
+nlohmann::json PhaseTimeline(store::Store& store, const std::string& key, const nlohmann::json& spec,
+                             const std::string& touchdowns_json, const std::string& flights_json);
 
 }  // namespace jumpsweep::report

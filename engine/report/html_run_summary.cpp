@@ -32,7 +32,7 @@ std::string Rounded(double v, int digits) {
 }
 
 std::string Row(const std::string& name, const std::string& html) {
-  return "<tr><th scope=\"row\">" + HtmlEscape(name) + "</th><td>" + html + "</td></tr>\n";
+  return "<tr><th>" + HtmlEscape(name) + "</th><td>" + html + "</td></tr>\n";
 }
 
 }  // namespace

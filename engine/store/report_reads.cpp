@@ -6,6 +6,7 @@
 #include "engine/result/validation_rows.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/store.h"
+#include "engine/store/stored_input.h"
 #include "engine/store/validation_store.h"
 
 namespace jumpsweep::store {
@@ -58,6 +59,14 @@ Table Store::ResultRecord(const std::string& key) const {
 Table Store::SweepMemberships(const std::string& key) const {
   return Select(
       "SELECT sweep_name AS sweep, position FROM sweep_runs WHERE run_key = ? ORDER BY sweep_name", {key});
+}
+
+std::string Store::RunRowsSql(const std::string& table, const std::string& key) {
+  if (table != "results" && table != "starts" && table != "validation") {
+    throw std::invalid_argument("RunRowsSql: no table '" + table + "'");
+  }
+  return "SELECT * FROM " + table + " WHERE run_key = '" + CheckedRunKey(key) + "'" +
+         (table == "starts" ? " ORDER BY idx" : "");
 }
 
 Table Store::StartRecords(const std::string& key) const {

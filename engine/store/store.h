@@ -252,6 +252,11 @@ class Store {
   Table RunsWithResults() const;
   Table RunValues() const;  // key, status, spec_json, finished_at, performance_m
   Table ValidationRecords(const std::string& key) const;  // the validation rows, every column
+  // The read-only SELECT of every column of run `key`'s rows of `table`
+  // ("results", "starts" by idx, "validation"), for `jumpsweep sql`: where the
+  // HTML report points for what it shows cut. `key` is checked (CheckedRunKey);
+  // another table is std::invalid_argument.
+  static std::string RunRowsSql(const std::string& table, const std::string& key);
 
   // The run's samples by k, in TimeSeriesColumns() order; NULL -> NaN.
   std::vector<std::vector<double>> Samples(const std::string& key) const;

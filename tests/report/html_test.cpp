@@ -1,5 +1,6 @@
-// The HTML report's pieces: escaping, data: URIs, the SVG plot, a grid's
-// cells with their run links, the stick figure and its animation.
+// The HTML report's pieces: escaping, a grid's cells with their run links,
+// the run page's data (the series coding, the figure's data, the data
+// block), the stick figure, the shared assets.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,8 +10,9 @@
 #include "engine/report/html_motion.h"
 #include "engine/report/html_page.h"
 #include "engine/report/html_phase_timeline.h"
+#include "engine/report/embedded.h"
+#include "engine/report/html_run_data.h"
 #include "engine/report/html_text.h"
-#include "engine/report/svg_plot.h"
 
 using namespace jumpsweep::report;
 
@@ -19,26 +21,113 @@ TEST_CASE("HtmlEscape escapes markup and quotes") {
   CHECK(HtmlEscape("θ0=-90°") == "θ0=-90°");
 }
 
-TEST_CASE("DataUri is base64 (RFC 4648 test vectors)") {
-  CHECK(DataUri("text/plain", "") == "data:text/plain;base64,");
-  CHECK(DataUri("text/plain", "f") == "data:text/plain;base64,Zg==");
-  CHECK(DataUri("text/plain", "fo") == "data:text/plain;base64,Zm8=");
-  CHECK(DataUri("text/plain", "foo") == "data:text/plain;base64,Zm9v");
-  CHECK(DataUri("text/plain", "foobar") == "data:text/plain;base64,Zm9vYmFy");
+namespace {
+
+// The decoder of assets/report.js, repeated: EncodeSeries' {"e", "d"} back to values.
+std::vector<double> Decode(const nlohmann::json& s) {
+  const std::string digits = kSeriesDigits;
+  const int e = s["e"].get<int>();
+  std::vector<double> out;
+  long long q = 0, z = 0, bit = 1;
+  bool run = false;
+  for (char c : s["d"].get<std::string>()) {
+    if (c == '.') {
+      out.push_back(NAN);
+      continue;
+    }
+    if (c == '~') {
+      run = true;
+      continue;
+    }
+    const long long v = static_cast<long long>(digits.find(c));
+    REQUIRE(v >= 0);
+    z += (v & 31) * bit;
+    if (v >= 32) {
+      bit *= 32;
+      continue;
+    }
+    if (run) {
+      for (long long i = 0; i < z; ++i) out.push_back(q * std::pow(10.0, e));
+    } else {
+      q += z % 2 ? -(z + 1) / 2 : z / 2;
+      out.push_back(q * std::pow(10.0, e));
+    }
+    z = 0, bit = 1, run = false;
+  }
+  return out;
 }
 
-TEST_CASE("SvgLinePlot has a size, one path per series, gaps at NaN") {
-  const std::string svg = SvgLinePlot("Angles <rad>", "t (s)", "rad", {0, 1, 2, 3},
-                                      {{"hip", {0, 1, NAN, 2}}, {"knee", {1, 1, 1, 1}}});
-  CHECK(svg.find("width=\"480\"") != std::string::npos);
-  CHECK(svg.find("Angles &lt;rad&gt;") != std::string::npos);
-  size_t paths = 0;
-  for (size_t p = svg.find("<path"); p != std::string::npos; p = svg.find("<path", p + 1)) ++paths;
-  CHECK(paths == 2);
-  // hip: a line 0-1, then a new move after the gap.
-  const size_t hip = svg.find("<path d=\"M");
-  const std::string d = svg.substr(hip, svg.find('"', hip + 9) - hip);
-  CHECK(d.find('M', 10) != std::string::npos);
+}  // namespace
+
+TEST_CASE("EncodeSeries keeps 4 significant digits of the peak, steps coded short") {
+  std::vector<double> y;
+  for (int k = 0; k < 101; ++k) y.push_back(1.919 * std::cos(0.05 * k) - 0.0004 * k);
+  const nlohmann::json s = EncodeSeries(y);
+  CHECK(s["e"] == -3);  // peak 1.919: 4 digits are 0.001
+  const std::vector<double> back = Decode(s);
+  REQUIRE(back.size() == y.size());
+  for (size_t k = 0; k < y.size(); ++k) CHECK(std::fabs(back[k] - y[k]) <= 0.0005 + 1e-12);
+  CHECK(s["d"].get<std::string>().size() < 2 * y.size());  // a smooth series: < 2 characters a step
+  // Negative and large steps, and a step of exactly 32 (a continued character).
+  const std::vector<double> jumps = {0, -1, 31, 63, -4096, 17};
+  CHECK(Decode(EncodeSeries(jumps)) == jumps);
+}
+
+TEST_CASE("EncodeSeries: gaps, whole numbers, zero runs, exact coarser steps") {
+  // A NULL sample is ".", the running value holds over it.
+  const nlohmann::json g = EncodeSeries({1.5, NAN, 1.5, 2.0});
+  const std::vector<double> gb = Decode(g);
+  REQUIRE(gb.size() == 4);
+  CHECK(std::isnan(gb[1]));
+  CHECK(gb[2] == doctest::Approx(1.5));
+  CHECK(gb[3] == doctest::Approx(2.0));
+  CHECK(g["d"].get<std::string>().find('.') != std::string::npos);
+  // Whole numbers (spring_engaged): e = 0; a run of zero steps is "~" and its length.
+  const nlohmann::json w = EncodeSeries({0, 0, 0, 0, 0, 0, 1, 1, 0});
+  CHECK(w["e"] == 0);
+  CHECK(w["d"] == "~GCAB");  // 6 zero steps, +1, one zero step, -1
+  CHECK(Decode(w) == std::vector<double>{0, 0, 0, 0, 0, 0, 1, 1, 0});
+  CHECK(EncodeSeries(std::vector<double>(101, 0.0))["d"] == "~lD");  // 101 zeros in 3 characters
+  // A time axis of 5 ms steps is exact in ms: e = -3, not 4 digits of 0.5 s (-4).
+  std::vector<double> t;
+  for (int k = 0; k <= 100; ++k) t.push_back(0.005 * k);
+  const nlohmann::json ts = EncodeSeries(t);
+  CHECK(ts["e"] == -3);
+  const std::vector<double> tb = Decode(ts);
+  for (size_t k = 0; k < t.size(); ++k) CHECK(tb[k] == doctest::Approx(t[k]));
+  CHECK(EncodeSeries({NAN, NAN})["d"] == "..");
+}
+
+TEST_CASE("The data block cannot close its element") {
+  const std::string html = RunDataScript(nlohmann::json{{"note", "</script><script>alert(1)"}});
+  CHECK(html.find("<script type=\"application/json\" id=\"run-data\">") == 0);
+  CHECK(html.find("</script>") == html.size() - std::string("</script>\n").size());
+  CHECK(html.find("\\u003c/script>") != std::string::npos);
+  const size_t open = html.find('>') + 1;
+  const std::string text = html.substr(open, html.rfind("</script>") - open);
+  CHECK(nlohmann::json::parse(text)["note"] == "</script><script>alert(1)");
+}
+
+TEST_CASE("The report's assets are built in: a style sheet and a script, nothing fetched") {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : BuiltInReportAssets()) {
+    names.push_back(name);
+    CAPTURE(name);
+    CHECK(!text.empty());
+    CHECK(text.find("http:") == std::string::npos);
+    CHECK(text.find("https:") == std::string::npos);
+    CHECK(text.find("fetch(") == std::string::npos);
+    CHECK(text.find("XMLHttpRequest") == std::string::npos);
+    CHECK(text.find("@import") == std::string::npos);
+  }
+  CHECK(names == std::vector<std::string>{"report.css", "report.js"});
+}
+
+TEST_CASE("A page links the shared style sheet from its folder") {
+  CHECK(HtmlPage("t", "<p>x</p>\n", "").find("<link rel=\"stylesheet\" href=\"assets/report.css\">") !=
+        std::string::npos);
+  CHECK(HtmlPage("t", "", "../").find("href=\"../assets/report.css\"") != std::string::npos);
+  CHECK(HtmlPage("t", "", "").find("<style") == std::string::npos);
 }
 
 TEST_CASE("GridHtml links cells with a run and marks the rest") {
@@ -162,30 +251,38 @@ TEST_CASE("Key frames: deepest crouch before take-off, apex after it") {
   CHECK(FindKeyFrames(s, NAN).takeoff == -1);
 }
 
-TEST_CASE("The animation: SMIL frames of the figure, the spring shown only while engaged") {
+TEST_CASE("The figure's data: the leg, the spring's end, the motion's extent with the ground") {
   const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "biarticular"}});
   std::vector<MotionSample> s;
   for (int i = 0; i < 11; ++i) {
     MotionSample p = Pose(0.1, m.d_m + 0.01 * i, 0, 0, -0.1 * i, 0);
     p.t_s = 0.005 * i, p.com_x_m = 0.1, p.com_z_m = 0.5 + 0.01 * i;
-    p.f_heel_n_N = i < 5 ? 20 : 0, p.f_toe_n_N = i < 6 ? 30 : 0;
-    p.spring_engaged = i >= 3 && i < 6;
     s.push_back(p);
   }
-  const std::string svg = MotionAnimation(m, s);
-  CAPTURE(svg);
-  CHECK(svg.find("<svg class=\"motion\"") == 0);
-  CHECK(svg.find("<script") == std::string::npos);
-  const size_t a = svg.find("attributeName=\"points\"");
-  REQUIRE(a != std::string::npos);
-  const size_t v = svg.find("values=\"", a) + 8;
-  const std::string values = svg.substr(v, svg.find('"', v) - v);
-  CHECK(std::count(values.begin(), values.end(), ';') == 10);  // 11 frames
-  CHECK(svg.find("calcMode=\"discrete\" values=\"0;1;0\" keyTimes=\"0;0.3;0.6\"") != std::string::npos);
-  CHECK(svg.find("dur=\"0.25s\"") != std::string::npos);  // 0.05 s at 1/5 speed
-  // A conventional robot has no spring to draw.
-  CHECK(MotionAnimation(FigureModel(nlohmann::json{{"robot", "conventional"}}), s).find("m-spring") == std::string::npos);
-  CHECK(svg.find("m-spring") != std::string::npos);
+  const nlohmann::json d = MotionData(m, s, FindKeyFrames(s, 0.02));
+  CAPTURE(d.dump());
+  CHECK(d["spring"] == "thigh");
+  CHECK(d["n"] == 11);
+  CHECK(d["slow_motion"] == kSlowMotion);
+  CHECK(d["leg_m"]["c"] == m.c_m);
+  CHECK(d["keys"]["takeoff"] == 4);
+  // Every figure point of every step lies in the extent (mm), the ground z = 0 too.
+  // The extent is that of every figure point and the COM over the motion, mm.
+  const auto& e = d["extent_mm"];
+  double x0 = INFINITY, x1 = -INFINITY, z1 = 0;
+  for (const MotionSample& p : s) {
+    const StickFigure f = StickFigureAt(m, p);
+    for (const Point2& q : {f.heel, f.toe, f.ankle, f.knee, f.hip, f.top, Point2{p.com_x_m, p.com_z_m}}) {
+      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), z1 = std::max(z1, q.z);
+    }
+  }
+  CHECK(e[0] == std::lround(x0 * 1000));
+  CHECK(e[1] == std::lround(x1 * 1000));
+  CHECK(e[2] == 0);  // the ground: the feet never go below it here
+  CHECK(e[3] == std::lround(z1 * 1000));
+  CHECK(MotionData(FigureModel(nlohmann::json{{"robot", "conventional"}}), s, FindKeyFrames(s, NAN))["spring"].is_null());
+  CHECK(MotionData(FigureModel(nlohmann::json{{"robot", "monoarticular"}}), s, FindKeyFrames(s, NAN))["spring"] == "calf");
+  CHECK(MotionData(m, {s[0]}, FindKeyFrames({s[0]}, NAN)).is_null());  // one step: nothing to draw
 }
 
 TEST_CASE("The timeline's torque bound: the box, or the linear motor's line when driving") {
@@ -196,7 +293,7 @@ TEST_CASE("The timeline's torque bound: the box, or the linear motor's line when
   CHECK(TorqueBound(20, true, 40, 15, 50) == 0);                     // past the no-load speed
 }
 
-TEST_CASE("The film strip: five frames with a take-off, four without") {
+TEST_CASE("The figure's data without a jump or with a missing COM") {
   const jumpsweep::RobotModel m = FigureModel(nlohmann::json{{"robot", "conventional"}});
   std::vector<MotionSample> s;
   for (int i = 0; i < 5; ++i) {
@@ -204,21 +301,12 @@ TEST_CASE("The film strip: five frames with a take-off, four without") {
     p.t_s = 0.005 * i, p.com_x_m = 0.1, p.com_z_m = i == 4 ? NAN : 0.5 - 0.01 * i;  // a NULL COM
     s.push_back(p);
   }
-  const auto count = [](const std::string& html, const std::string& what) {
-    size_t n = 0;
-    for (size_t p = html.find(what); p != std::string::npos; p = html.find(what, p + 1)) ++n;
-    return n;
-  };
-  const std::string with = MotionFilmStrip(m, s, FindKeyFrames(s, 0.01));
-  CHECK(count(with, "<figure class=\"frame\">") == 5);
-  CHECK(with.find("take-off, t = 0.010 s") != std::string::npos);
-  CHECK(with.find("nan") == std::string::npos);
-  const std::string without = MotionFilmStrip(m, s, FindKeyFrames(s, NAN));
-  CHECK(count(without, "<figure class=\"frame\">") == 4);
-  CHECK(without.find("take-off") == std::string::npos);
-  const std::string anim = MotionAnimation(m, s);
-  CHECK(anim.find("nan") == std::string::npos);
-  // The COM dot holds its last position over a step without a COM.
-  CHECK(anim.find("attributeName=\"cy\" dur=\"0.1s\" repeatCount=\"indefinite\" "
-                  "values=\"-500;-490;-480;-470;-470\"") != std::string::npos);
+  const nlohmann::json with = MotionData(m, s, FindKeyFrames(s, 0.01));
+  CHECK(with["keys"]["takeoff"] == 2);
+  const std::string text = with.dump();
+  CHECK(text.find("null") == text.rfind("null"));  // the spring's end, nothing else
+  CHECK(text.find("nan") == std::string::npos);
+  const nlohmann::json without = MotionData(m, s, FindKeyFrames(s, NAN));
+  CHECK(without["keys"]["takeoff"] == -1);  // the film strip leaves take-off out
+  for (const auto& v : without["extent_mm"]) CHECK(v.is_number_integer());
 }

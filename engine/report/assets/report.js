@@ -1,0 +1,284 @@
+// The HTML report's script, shared by every run page (written once as
+// DIR/assets/report.js; engine/report/embedded.cmake builds it into the
+// binary). It reads the page's own data, the inline
+// <script type="application/json" id="run-data"> (engine/report/html_run_data.h),
+// and draws into the page's placeholders: #film (key frames of the motion),
+// #animation (every step in a loop), #phases (the phase timeline) and #plots
+// (the time series), the timeline and every plot on one time axis.
+// Plain ES2017, no libraries, nothing fetched. Drawing only, no physics: the
+// figure's geometry repeats engine/report/stick_figure.cpp.
+'use strict';
+
+(function () {
+  const block = document.getElementById('run-data');
+  if (!block) return;
+  const data = JSON.parse(block.textContent);
+
+  // ---- numbers and markup ----
+
+  // A series of html_run_data.h's EncodeSeries: the steps of q in "d", each
+  // zigzag-coded, 5 bits a character of DIGITS (the first 32 end a number),
+  // low bits first; "~" and a number: that many zero steps; "." a missing
+  // value (NaN here). The value is q x 10^e.
+  const DIGITS = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
+  function decode(s) {
+    const out = [], unit = Math.pow(10, Math.abs(s.e));
+    const value = () => (s.e < 0 ? q / unit : q * unit);
+    let q = 0, z = 0, bit = 1, run = false;
+    for (const c of s.d) {
+      if (c === '.') { out.push(NaN); continue; }
+      if (c === '~') { run = true; continue; }
+      const v = DIGITS.indexOf(c);
+      z += (v & 31) * bit;
+      if (v >= 32) { bit *= 32; continue; }
+      if (run) {
+        for (let i = 0; i < z; ++i) out.push(value());
+      } else {
+        q += z % 2 ? -(z + 1) / 2 : z / 2;
+        out.push(value());
+      }
+      z = 0, bit = 1, run = false;
+    }
+    return out;
+  }
+  // C's %g: 6 significant digits, no trailing zeros.
+  const short = v => (Number.isFinite(v) ? String(Number(v.toPrecision(6))) : 'nan');
+  const esc = s => String(s).replace(/[&<>"']/g, c => '&#' + c.charCodeAt(0) + ';');
+  const px = v => v.toFixed(1);
+
+  const t = decode(data.t);
+  const S = {};
+  for (const name of Object.keys(data.series)) S[name] = decode(data.series[name]);
+  const n = t.length;  // samples
+  const t0 = t.reduce((a, b) => Math.min(a, b)), tMax = t.reduce((a, b) => Math.max(a, b));
+  const t1 = tMax > t0 ? tMax : t0 + 1;  // s
+
+  // ---- the time axis shared by the plots and the timeline ----
+  // engine/report's former svg_plot frame: 480 x 300 px, the plot area from
+  // x = 60 to 360 px, the legend right of it.
+  const W = 480, H = 300, L = 60, R = 120, T = 30, B = 45;  // px
+  const PW = W - L - R, PH = H - T - B;                      // px
+  const X = s => L + (s - t0) / (t1 - t0) * PW;               // s -> px
+  const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e'];
+  // The plots: title, unit, [legend, samples column] (html_run_data.cpp sends these columns).
+  const PLOTS = [
+    ['Joint angles', 'rad', [['hip', 'q_hip_rad'], ['knee', 'q_knee_rad'], ['ankle', 'q_ankle_rad']]],
+    ['Joint torques', 'N m', [['hip', 'tau_hip_Nm'], ['knee', 'tau_knee_Nm'], ['ankle', 'tau_ankle_Nm']]],
+    ['Joint power', 'W', [['hip', 'power_hip_W'], ['knee', 'power_knee_W'], ['ankle', 'power_ankle_W']]],
+    ['Centre of mass', 'm', [['x', 'com_x_m'], ['z', 'com_z_m']]],
+    ['Contact normal forces', 'N', [['heel', 'f_heel_n_N'], ['toe', 'f_toe_n_N']]],
+    ['Spring tension', 'N', [['tension', 'spring_tension_N']]],
+  ].map(([title, unit, lines]) => ({ title, unit, lines }));
+
+  function plotSvg(p) {
+    const lines = p.lines.map(([name, column]) => ({ name, y: S[column] }));
+    let y0 = Infinity, y1 = -Infinity;
+    for (const l of lines) for (const v of l.y) if (Number.isFinite(v)) y0 = Math.min(y0, v), y1 = Math.max(y1, v);
+    if (!(y1 >= y0)) y0 = 0, y1 = 1;
+    if (y1 === y0) y0 -= 0.5, y1 += 0.5;
+    const Y = v => T + (y1 - v) / (y1 - y0) * PH;
+    const label = `${p.title} (${p.unit}) against time over ${n} samples: ${lines.map(l => l.name).join(' ')}`;
+    let s = `<svg class="plot" viewBox="0 0 ${W} ${H}" width="${W}" height="${H}" font-family="sans-serif" ` +
+      `font-size="11" role="img" aria-label="${esc(label)}"><rect width="100%" height="100%" fill="white"/>` +
+      `<text x="${W / 2}" y="18" text-anchor="middle" font-size="13">${esc(p.title)}</text>` +
+      `<rect x="${L}" y="${T}" width="${PW}" height="${PH}" fill="none" stroke="#444"/>`;
+    if (y0 < 0 && y1 > 0) {
+      s += `<line x1="${L}" x2="${L + PW}" y1="${px(Y(0))}" y2="${px(Y(0))}" stroke="#bbb" stroke-dasharray="3 3"/>`;
+    }
+    // Tick labels at the ends of each range.
+    s += `<text x="${L}" y="${T + PH + 14}" text-anchor="middle">${short(t0)}</text>` +
+      `<text x="${L + PW}" y="${T + PH + 14}" text-anchor="middle">${short(t1)}</text>` +
+      `<text x="${L - 4}" y="${T + PH}" text-anchor="end">${short(y0)}</text>` +
+      `<text x="${L - 4}" y="${T + 4}" text-anchor="end">${short(y1)}</text>` +
+      `<text x="${L + PW / 2}" y="${H - 8}" text-anchor="middle">t (s)</text>` +
+      `<text x="14" y="${T + PH / 2}" text-anchor="middle" transform="rotate(-90 14 ${T + PH / 2})">${esc(p.unit)}</text>`;
+    lines.forEach((l, i) => {
+      const color = COLORS[i % COLORS.length];
+      let d = '', down = false;
+      for (let k = 0; k < n; ++k) {
+        if (!Number.isFinite(l.y[k]) || !Number.isFinite(t[k])) { down = false; continue; }
+        d += (down ? 'L' : 'M') + px(X(t[k])) + ' ' + px(Y(l.y[k]));
+        down = true;
+      }
+      const ly = T + 10 + 16 * i;
+      s += `<path d="${d}" fill="none" stroke="${color}" stroke-width="1.5"/>` +
+        `<line x1="${L + PW + 10}" x2="${L + PW + 28}" y1="${ly}" y2="${ly}" stroke="${color}" stroke-width="2"/>` +
+        `<text x="${L + PW + 32}" y="${ly + 4}">${esc(l.name)}</text>`;
+    });
+    return `<figure>${s}</svg><figcaption>${esc(p.title)}</figcaption></figure>`;
+  }
+
+  // The phase timeline: a band per phase, spans of steps [k0, k1) on the plots' axis.
+  function timelineHtml(ph) {
+    const BAND = 16, GAP = 4, TOP = 14;  // px
+    const height = TOP + ph.bands.length * (BAND + GAP) + 30;
+    let s = `<svg class="phases" viewBox="0 0 ${W} ${height}" width="${W}" height="${height}" ` +
+      `font-family="sans-serif" font-size="11" role="img" ` +
+      `aria-label="Phases against time: contacts, flight, spring, torque limits"><rect width="100%" height="100%" fill="white"/>`;
+    ph.bands.forEach((b, i) => {
+      const y = TOP + i * (BAND + GAP);
+      s += `<rect x="${L}" y="${y}" width="${PW}" height="${BAND}" fill="#f2f2f2"/>`;
+      for (const [k0, k1, note, color] of b.spans) {
+        const name = b.name + (note ? ` (${note})` : '');
+        s += `<rect x="${px(X(t[k0]))}" y="${y}" width="${px(Math.max(0.5, X(t[k1]) - X(t[k0])))}" ` +
+          `height="${BAND}" fill="${esc(color || b.color)}"><title>${esc(name)}: ${t[k0].toFixed(3)} to ` +
+          `${t[k1].toFixed(3)} s</title></rect>`;
+      }
+      s += `<text x="${L + PW + 6}" y="${y + BAND - 4}">${esc(b.name)}</text>`;
+    });
+    // Touchdowns (and near misses) on the heel and toe bands: a tick, the approach speed in its tooltip.
+    for (const td of ph.touchdowns) {
+      const y = TOP + (td.point === 'toe' ? 1 : 0) * (BAND + GAP);
+      const v = td.approach_speed_mps === null ? NaN : td.approach_speed_mps;
+      s += `<path d="M${px(X(td.t_s))} ${y - 2}l-4 -6h8z" fill="#000"><title>${esc(td.point + ' ' + td.kind)} ` +
+        `at ${td.t_s.toFixed(3)} s, approach speed ${short(v)} m/s</title></path>`;
+    }
+    const axis = TOP + ph.bands.length * (BAND + GAP) + 2;
+    s += `<line x1="${L}" x2="${L + PW}" y1="${axis}" y2="${axis}" stroke="#444"/>` +
+      `<text x="${L}" y="${axis + 13}" text-anchor="middle">${short(t0)}</text>` +
+      `<text x="${L + PW}" y="${axis + 13}" text-anchor="middle">${short(t1)}</text>` +
+      `<text x="${L + PW / 2}" y="${axis + 24}" text-anchor="middle">t (s)</text></svg>`;
+    const bound = ph.linear_motor ? "the linear motor's bound (τ_s (1 − |q̇|/ω₀) when driving, τ_s braking)"
+                                  : 'limits.torque';
+    return `<figure class="timeline">${s}<figcaption>Phases, on the plots' time axis: contact where the ` +
+      `step's normal force is &gt; 0 (touchdowns ▼, approach speed in the tooltip), flight where both ` +
+      `are 0 (a jump dark, an unweighting light), a joint at its torque limit where |τ| ≥ 0.99 × ${bound}` +
+      `</figcaption></figure>`;
+  }
+
+  // ---- the figure (engine/report/stick_figure.cpp) ----
+  // Drawing units: 1 mm of the plane, SVG's y = -z.
+
+  const mm = v => { const r = Math.round(v * 1000); return r === 0 ? 0 : r; };
+  const pt = p => mm(p[0]) + ',' + mm(-p[1]);
+  // `from` + R(alpha) (rx, rz), m.
+  function along(from, alpha, rx, rz) {
+    const c = Math.cos(alpha), s = Math.sin(alpha);
+    return [from[0] + c * rx - s * rz, from[1] + s * rx + c * rz];
+  }
+  // A series' value at a fractional step kf (linear between steps).
+  function at(y, kf) {
+    const k = Math.min(Math.floor(kf), n - 2), f = kf - k;
+    return f <= 0 ? y[k] : y[k] + (y[k + 1] - y[k]) * f;
+  }
+  function figureAt(fig, kf) {
+    const leg = fig.leg_m;
+    const aFoot = at(S.alpha_foot_rad, kf);
+    const aCalf = aFoot - at(S.q_ankle_rad, kf), aThigh = aCalf - at(S.q_knee_rad, kf);
+    const aTrunk = aThigh - at(S.q_hip_rad, kf);
+    const ankle = [at(S.x_m, kf), at(S.z_m, kf)];
+    const knee = along(ankle, aCalf, 0, leg.c), hip = along(knee, aThigh, 0, leg.b);
+    return {
+      heel: along(ankle, aFoot, -leg.heel, -leg.d), toe: along(ankle, aFoot, leg.toe, -leg.d),
+      ankle, knee, hip, top: along(hip, aTrunk, 0, leg.a),
+      springFrom: fig.spring === 'calf' ? along(ankle, aCalf, -leg.f, leg.c) : along(knee, aThigh, -leg.f, 0),
+      springTo: along(ankle, aFoot, -leg.f, 0),
+    };
+  }
+  const footPoints = f => [f.heel, f.toe, f.ankle].map(pt).join(' ');
+  const legPoints = f => [f.ankle, f.knee, f.hip, f.top].map(pt).join(' ');
+  const springPath = f => 'M' + pt(f.springFrom) + 'L' + pt(f.springTo);
+  // A normal force as an upward arrow from the contact point p, mmPerN mm per N.
+  function arrowPath(p, force, mmPerN) {
+    const len = Number.isFinite(force) && force > 0 ? force * mmPerN : 0;
+    const l = Math.round(len), h = Math.round(Math.min(15, len / 3));
+    return `M${pt(p)}v${-l}m${-h},${h}l${h},${-h}l${h},${h}`;
+  }
+  // The view of the motion's extent padded by pad_m, at pxPerM.
+  function viewBox(e, pad, pxPerM) {
+    const x0 = e[0] - pad * 1000, x1 = e[1] + pad * 1000, z0 = e[2] - pad * 500, z1 = e[3] + pad * 1000;  // mm
+    const w = Math.round(x1 - x0), h = Math.round(z1 - z0);
+    return { x0, x1, z0, z1, attrs: `viewBox="${Math.round(x0)} ${Math.round(-z1)} ${w} ${h}" ` +
+      `width="${Math.round(w * pxPerM / 1000)}" height="${Math.round(h * pxPerM / 1000)}"` };
+  }
+  // Every stride-th step up to 100 frames, and the last.
+  function frames(count) {
+    const stride = Math.max(1, Math.ceil((count - 1) / 99));
+    const f = [];
+    for (let k = 0; k < count; k += stride) f.push(k);
+    if (f[f.length - 1] !== count - 1) f.push(count - 1);
+    return f;
+  }
+
+  function motion(fig) {
+    const m = fig.n, ext = fig.extent_mm;
+    let peak = 0;  // N, the arrows' scale: the peak normal force is 250 mm long
+    for (let k = 0; k < m; ++k) {
+      for (const f of [S.f_heel_n_N[k], S.f_toe_n_N[k]]) if (Number.isFinite(f)) peak = Math.max(peak, f);
+    }
+    const mmPerN = peak > 0 ? 250 / peak : 0;
+    const comPath = '<polyline points="' + frames(m).filter(k => Number.isFinite(S.com_x_m[k]))
+      .map(k => pt([S.com_x_m[k], S.com_z_m[k]])).join(' ') + '" class="m-com"/>';
+    const ground = b => `<line x1="${Math.round(b.x0)}" x2="${Math.round(b.x1)}" y1="0" y2="0" class="m-ground"/>`;
+
+    // The film strip: the key frames at one scale.
+    const keys = fig.keys, box = viewBox(ext, 0.06, 150);
+    const panels = [['start', keys.start], ['deepest crouch', keys.crouch]];
+    if (keys.takeoff >= 0) panels.push(['take-off', keys.takeoff]);
+    panels.push(['apex', keys.apex], ['end', keys.end]);
+    let film = '<div class="film">';
+    for (const [name, k] of panels) {
+      const f = figureAt(fig, k), label = `${name}, t = ${t[k].toFixed(3)} s`;
+      film += `<figure class="frame"><svg ${box.attrs} role="img" aria-label="${esc('The leg at ' + label)}">` +
+        ground(box) + comPath;
+      if (fig.spring && S.spring_engaged[k] > 0.5) film += `<path d="${springPath(f)}" class="m-spring"/>`;
+      film += `<polygon points="${footPoints(f)}" class="m-foot"/><polyline points="${legPoints(f)}" class="m-leg"/>`;
+      for (const j of [f.ankle, f.knee, f.hip]) film += `<circle cx="${mm(j[0])}" cy="${mm(-j[1])}" r="12" class="m-joint"/>`;
+      film += `<path d="${arrowPath(f.heel, S.f_heel_n_N[k], mmPerN)}" class="m-force"/>` +
+        `<path d="${arrowPath(f.toe, S.f_toe_n_N[k], mmPerN)}" class="m-force"/>`;
+      if (Number.isFinite(S.com_x_m[k])) {
+        film += `<circle cx="${mm(S.com_x_m[k])}" cy="${mm(-S.com_z_m[k])}" r="14" class="m-dot"/>`;
+      }
+      film += `</svg><figcaption>${esc(label)}</figcaption></figure>`;
+    }
+    document.getElementById('film').innerHTML = film + '</div><p class="legend">One scale in every ' +
+      'frame (150 px per m): the leg (blue), the COM (orange dot) and its path over the motion (dashed), ' +
+      'the spring while engaged (green), the heel and toe normal forces (red arrows, ' +
+      `${peak.toFixed(0)} N, the motion's peak, is 25 cm); the ground is z = 0.</p>`;
+
+    // The animation: every step in a loop at 1/slow_motion speed, interpolated between steps.
+    const span = t[m - 1] - t[0], slow = fig.slow_motion, ab = viewBox(ext, 0.08, 320);
+    const barY = Math.round(-ab.z0) - 20, barW = Math.round(ab.x1 - ab.x0);
+    document.getElementById('animation').innerHTML =
+      `<svg class="motion" ${ab.attrs} data-frames="${m}" role="img" aria-label="The motion, ` +
+      `${span.toFixed(3)} s played in a loop at 1/${slow} speed"><title>The motion at 1/${slow} speed</title>` +
+      ground(ab) + comPath + (fig.spring ? '<path class="m-spring"/>' : '') +
+      '<polygon class="m-foot"/><polyline class="m-leg"/><path class="m-force heel"/>' +
+      '<path class="m-force toe"/><circle r="16" class="m-dot"/>' +
+      `<rect x="${Math.round(ab.x0)}" y="${barY}" width="${barW}" height="12" fill="#ddd"/>` +
+      `<rect class="bar" x="${Math.round(ab.x0)}" y="${barY}" width="0" height="12" fill="#444"/></svg>` +
+      `<p class="legend">The whole motion (${span.toFixed(3)} s, ${m} steps) in a loop at 1/${slow} ` +
+      'speed: the leg, the spring while engaged (green), the heel and toe normal forces (red, ' +
+      `${peak.toFixed(0)} N is 25 cm), the COM (orange) and its path; the grey bar is the time.</p>`;
+    const svg = document.querySelector('#animation svg.motion');
+    const el = sel => svg.querySelector(sel);
+    let lastCom = 0;  // the latest step with a COM: a missing COM holds the dot
+    function draw(kf) {
+      const f = figureAt(fig, kf), k = Math.floor(kf);
+      el('.m-foot').setAttribute('points', footPoints(f));
+      el('.m-leg').setAttribute('points', legPoints(f));
+      el('.heel').setAttribute('d', arrowPath(f.heel, at(S.f_heel_n_N, kf), mmPerN));
+      el('.toe').setAttribute('d', arrowPath(f.toe, at(S.f_toe_n_N, kf), mmPerN));
+      if (fig.spring) {
+        el('.m-spring').setAttribute('d', springPath(f));
+        el('.m-spring').setAttribute('opacity', S.spring_engaged[k] > 0.5 ? 1 : 0);
+      }
+      if (Number.isFinite(S.com_x_m[k])) lastCom = k;
+      el('.m-dot').setAttribute('cx', mm(S.com_x_m[lastCom]));
+      el('.m-dot').setAttribute('cy', mm(-S.com_z_m[lastCom]));
+      el('.bar').setAttribute('width', Math.round(barW * kf / (m - 1)));
+    }
+    draw(0);
+    const start = performance.now();
+    function tick(now) {
+      const played = (Math.max(0, now - start) / 1000 / slow) % span;  // s of the motion (a frame's time may precede start)
+      draw(Math.min(m - 1, played / span * (m - 1)));       // uniform steps
+      requestAnimationFrame(tick);
+    }
+    if (m >= 2 && span > 0) requestAnimationFrame(tick);
+  }
+
+  if (data.figure) motion(data.figure);
+  if (data.phases) document.getElementById('phases').innerHTML = timelineHtml(data.phases);
+  document.getElementById('plots').innerHTML = PLOTS.map(plotSvg).join('');
+})();

@@ -1,0 +1,142 @@
+#include "engine/report/html_run_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "engine/report/html_motion.h"
+#include "engine/report/html_phase_timeline.h"
+#include "engine/report/html_run_summary.h"
+
+namespace jumpsweep::report {
+namespace {
+
+using nlohmann::json;
+
+double Num(const store::Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
+  return NAN;
+}
+
+std::string Text(const store::Value& v) {
+  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
+}
+
+// The columns plotted (assets/report.js: which plot, its title, unit and
+// legend) and those the figure is drawn from (stick_figure.h's MotionSample).
+const char* const kColumns[] = {
+    "q_hip_rad", "q_knee_rad", "q_ankle_rad", "tau_hip_Nm", "tau_knee_Nm", "tau_ankle_Nm",
+    "power_hip_W", "power_knee_W", "power_ankle_W", "com_x_m", "com_z_m", "f_heel_n_N", "f_toe_n_N",
+    "spring_tension_N", "x_m", "z_m", "alpha_foot_rad", "spring_engaged"};
+
+}  // namespace
+
+json EncodeSeries(const std::vector<double>& y) {
+  double peak = 0;
+  bool whole = true;
+  for (double v : y) {
+    if (!std::isfinite(v)) continue;
+    peak = std::max(peak, std::fabs(v));
+    whole = whole && v == std::round(v);
+  }
+  int e = whole || peak == 0 ? 0 : static_cast<int>(std::floor(std::log10(peak))) - (kPlotDigits - 1);
+  // Coarser while every value stays exact (a time axis of 5 ms steps: ms).
+  const auto exact_at = [&](int x) {
+    const double u = std::pow(10.0, x);
+    for (double v : y) {
+      if (std::isfinite(v) && std::fabs(v / u - std::round(v / u)) > 1e-6) return false;
+    }
+    return true;
+  };
+  if (!whole) {
+    while (e < 0 && exact_at(e + 1)) ++e;
+  }
+  const double unit = std::pow(10.0, e);
+  std::string d;
+  // 5 bits a character, low bits first.
+  const auto put = [&d](unsigned long long z) {
+    while (z >= 32) {
+      d += kSeriesDigits[32 + (z & 31)];
+      z >>= 5;
+    }
+    d += kSeriesDigits[z];
+  };
+  long long last = 0;
+  size_t zeros = 0;  // zero steps not yet written
+  const auto flush = [&] {
+    if (zeros >= 3) {
+      d += '~';
+      put(zeros);
+    } else {
+      d.append(zeros, kSeriesDigits[0]);
+    }
+    zeros = 0;
+  };
+  for (double v : y) {
+    if (!std::isfinite(v)) {
+      flush();
+      d += '.';
+      continue;
+    }
+    const long long q = std::llround(v / unit);
+    const long long step = q - last;
+    last = q;
+    if (step == 0) {
+      ++zeros;
+      continue;
+    }
+    flush();
+    // Zigzag: 0, -1, 1, -2, ... as 0, 1, 2, 3, ...
+    put(step >= 0 ? 2ULL * step : 2ULL * static_cast<unsigned long long>(-(step + 1)) + 1);
+  }
+  flush();
+  return {{"e", e}, {"d", std::move(d)}};
+}
+
+json RunPageData(store::Store& store, const std::string& key, const json& spec,
+                 const store::Table& result) {
+  std::vector<std::string> cols = {"t_s"};
+  for (const char* c : kColumns) cols.push_back(c);
+  const store::Table t = store.SampleColumns(key, cols);
+  if (t.rows.size() < 2) return nullptr;
+
+  json data;
+  json series = json::object();
+  for (size_t c = 0; c < cols.size(); ++c) {
+    std::vector<double> y;
+    y.reserve(t.rows.size());
+    for (const auto& row : t.rows) y.push_back(Num(row[c]));
+    if (c == 0) {
+      data["t"] = EncodeSeries(y);
+    } else {
+      series[cols[c]] = EncodeSeries(y);
+    }
+  }
+  data["series"] = std::move(series);
+
+  const std::vector<MotionSample> samples = LoadMotionSamples(store, key);
+  data["figure"] = nullptr;
+  if (samples.size() >= 2) {
+    const RobotModel m = FigureModel(spec, Text(ResultColumn(result, "design_json")));
+    const KeyFrames keys = FindKeyFrames(samples, Num(ResultColumn(result, "takeoff_time_s")));
+    data["figure"] = MotionData(m, samples, keys);
+  }
+  data["phases"] = PhaseTimeline(store, key, spec, Text(ResultColumn(result, "touchdowns_json")),
+                                 Text(ResultColumn(result, "flights_json")));
+  return data;
+}
+
+std::string RunDataScript(const json& data) {
+  std::string text;
+  for (char c : data.dump()) {
+    if (c == '<') {
+      text += "\\u003c";
+    } else {
+      text += c;
+    }
+  }
+  return "<script type=\"application/json\" id=\"run-data\">" + text + "</script>\n";
+}
+
+}  // namespace jumpsweep::report
