@@ -5,13 +5,22 @@ html_report_check.py numbers HTML_DIR CSV_DIR
     Every paper table of HTML_DIR/index.html equals CSV_DIR/tableN.csv cell
     by cell (engine and paper text), and every link in a table cell is an
     existing run page.
+html_report_check.py static HTML_DIR
+    Every page refers to nothing on the network (no http:, https: or //
+    address in a src, href or url(), none in the assets), runs no script but
+    the shared one (each <script> is the inline JSON data block,
+    type="application/json", or src="[../]assets/report.js", relative and
+    present), links only the shared style sheet, and every run page is at
+    most RUN_PAGE_BYTES (24 KB).
 html_report_check.py browser HTML_DIR SCREENSHOT [DB]
     Opens index.html and every run page in headless chromium (selenium):
     no console errors, every <img> loaded (naturalWidth > 0), a screenshot
     of index.html; prints the page's render time. At window widths 1400 and
     800 px no page is wider than the window (scrollWidth <= innerWidth).
-    Every run page with a stored time series has the motion's SMIL animation
-    (svg.motion, its figure's <animate> with >= 2 values) and its phase
+    The checks run after the page's script: every run page with a stored
+    time series has its six plots drawn (svg.plot, each with a path of
+    points), the motion's animation (svg.motion with data-frames >= 2, its
+    leg moving between two looks 0.3 s apart), the film strip and its phase
     timeline (svg.phases). With DB (the
     report's database, read with sqlite3): each run page's summary card shows
     the run's performance_m (4 decimals; data-value-m within 1e-12), and
@@ -117,6 +126,52 @@ def check_numbers(html_dir, csv_dir):
 
 
 WIDTHS = (1400, 800)  # px
+RUN_PAGE_BYTES = 24 * 1024  # a run page's bound: its own data only (reproduce.sh's are 15-20 KB)
+NETWORK = re.compile(r"""(?:src|href)\s*=\s*["']?\s*(?:[a-z]+:)?//|url\(\s*["']?\s*(?:[a-z]+:)?//|https?:""", re.I)
+SCRIPT = re.compile(r"<script\b([^>]*)>", re.I)
+
+
+def check_static(html_dir):
+    """No network reference, no script but the shared one and the data, run pages within bounds."""
+    failures = []
+    pages = [("", os.path.join(html_dir, "index.html"))] + [
+        ("../", os.path.join(html_dir, "runs", n)) for n in sorted(os.listdir(os.path.join(html_dir, "runs")))]
+    assets = os.path.join(html_dir, "assets")
+    if not os.path.isfile(os.path.join(assets, "report.js")) or not os.path.isfile(os.path.join(assets, "report.css")):
+        failures.append("no assets/report.js and assets/report.css")
+    for name in sorted(os.listdir(assets)) if os.path.isdir(assets) else []:
+        with open(os.path.join(html_dir, "assets", name), encoding="utf-8") as f:
+            text = f.read()
+        for bad in ("http:", "https:", "fetch(", "XMLHttpRequest", "@import", "import("):
+            if bad in text:
+                failures.append(f"assets/{name}: refers to the network ({bad})")
+    for root, page in pages:
+        with open(page, encoding="utf-8") as f:
+            text = f.read()
+        rel = os.path.relpath(page, html_dir)
+        for m in NETWORK.finditer(text):
+            failures.append(f"{rel}: a network reference: {text[m.start():m.start() + 60]!r}")
+        for m in SCRIPT.finditer(text):
+            attrs = m.group(1).strip()
+            src = re.fullmatch(r'src="([^"]*)"', attrs)
+            if attrs == 'type="application/json" id="run-data"':
+                continue
+            if src and src.group(1) == root + "assets/report.js" and \
+                    os.path.isfile(os.path.join(os.path.dirname(page), src.group(1))):
+                continue
+            failures.append(f"{rel}: a script other than the shared one and the data: <script {attrs}>")
+        for m in re.finditer(r"<link\b([^>]*)>", text):
+            if m.group(1).strip() != f'rel="stylesheet" href="{root}assets/report.css"':
+                failures.append(f"{rel}: a link other than the shared style sheet: <link {m.group(1)}>")
+        size = len(text.encode("utf-8"))
+        if root and size > RUN_PAGE_BYTES:
+            failures.append(f"{rel}: {size} bytes, more than {RUN_PAGE_BYTES}")
+    for f in failures:
+        print("FAIL:", f)
+    sizes = [os.path.getsize(p) for r, p in pages if r]
+    print(f"static: {len(pages)} pages, no network reference, scripts only assets/report.js and the "
+          f"data; run pages {min(sizes)}-{max(sizes)} bytes (bound {RUN_PAGE_BYTES})")
+    return 1 if failures else 0
 
 
 def check_layout(driver, page, failures):
@@ -145,13 +200,27 @@ def check_motion(driver, page, db, failures):
                           (key12,)).fetchone()
         perf = row[0] if row else None
         con.close()
-    frames = driver.execute_script(
-        "const a = document.querySelector('svg.motion animate[attributeName=points]');"
-        "return a ? a.getAttribute('values').split(';').length : 0;")
-    if (samples is None or samples >= 2) and frames < 2:
-        failures.append(f"{page}: no animation of the motion ({frames} frames)")
+    drawn = samples is None or samples >= 2
+    look = ("const m = document.querySelector('svg.motion');"
+            "const leg = m && m.querySelector('.m-leg');"
+            "return [m ? Number(m.getAttribute('data-frames')) : 0, leg ? leg.getAttribute('points') : null];")
+    frames, first = driver.execute_script(look)
+    time.sleep(0.3)
+    _, second = driver.execute_script(look)
+    if drawn and (frames < 2 or not first or first == second):
+        failures.append(f"{page}: no animation of the motion ({frames} frames; the leg at "
+                        f"{first!r}, 0.3 s later {second!r})")
+    panels = driver.execute_script("return document.querySelectorAll('#film figure.frame svg .m-leg').length;")
+    if drawn and panels < 4:
+        failures.append(f"{page}: no film strip ({panels} frames)")
+    plots = driver.execute_script(
+        "return Array.from(document.querySelectorAll('#plots svg.plot')).filter(s =>"
+        "  Array.from(s.querySelectorAll('path')).some(p => /^M[-0-9.]+ [-0-9.]+L/.test(p.getAttribute('d') || '')))"
+        ".length;")
+    if drawn and plots != 6:
+        failures.append(f"{page}: {plots} of 6 plots drawn")
     bands = driver.execute_script("return document.querySelectorAll('svg.phases text').length;")
-    if (samples is None or samples >= 2) and bands < 5:
+    if drawn and bands < 5:
         failures.append(f"{page}: no phase timeline ({bands} labels)")
     if perf is None:
         return
@@ -246,6 +315,8 @@ def check_browser(html_dir, screenshot, db=None):
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "numbers":
         sys.exit(check_numbers(sys.argv[2], sys.argv[3]))
+    if len(sys.argv) == 3 and sys.argv[1] == "static":
+        sys.exit(check_static(sys.argv[2]))
     if len(sys.argv) in (4, 5) and sys.argv[1] == "browser":
         sys.exit(check_browser(*sys.argv[2:]))
     print(__doc__, file=sys.stderr)

@@ -2,11 +2,14 @@
 # html_report_test.sh JUMPSWEEP SCREENSHOT: a small sweep (tiny budgets) and
 # a broad jump (a stored motion, one LM iteration) into a temp database,
 # then `report --format html`: its tables equal `report --format csv` cell
-# by cell, every cell link is a run page, and in headless chromium every
-# page loads its images without console errors and fits the window at 1400
-# and 800 px; each run page has the motion's animation, a phase timeline and
-# a summary card whose value is the database's performance_m; "All runs"
-# shows each run's performance (the broad run's distance). A screenshot of
+# by cell, every cell link is a run page; no page refers to the network or
+# runs a script but the shared assets/report.js (and its inline JSON data),
+# and every run page is within its size bound; in headless chromium, after
+# the script has run, every page loads without console errors and fits the
+# window at 1400 and 800 px; each run page has its six plots drawn, the
+# motion's animation (moving) and film strip, a phase timeline and a summary
+# card whose value is the database's performance_m; "All runs" shows each
+# run's performance (the broad run's distance). A screenshot of
 # index.html is kept at SCREENSHOT. The checks are shown to fail on a broken
 # page. Bad input exits 2. Exits 77 (CTest: skipped) without chromium,
 # chromedriver or selenium.
@@ -40,7 +43,24 @@ grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.
   bad "a page refers to the network" || ok "no network references"
 heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
 [ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
-grep -q '<script' "$tmp/html/index.html" "$tmp/html/runs/"*.html && bad "a page has a script" || ok "no JavaScript needed (the animation is SMIL)"
+$check static "$tmp/html" && ok "no network reference, scripts only the shared assets/report.js and the data, run pages within bounds" ||
+  bad "static checks"
+# Each static check must fail: an inline script, a script from the network,
+# an image from the network, a run page over its bound, no assets.
+for bad_page in inline netscript netimg big noassets; do
+  cp -r "$tmp/html" "$tmp/$bad_page"
+done
+first=$(ls "$tmp/html/runs/" | head -1)
+sed -i 's|<h1>|<script>document.title = 1;</script><h1>|' "$tmp/inline/runs/$first"
+sed -i 's|<h1>|<script src="https://example.org/x.js"></script><h1>|' "$tmp/netscript/runs/$first"
+sed -i 's|<h1>|<img src="//example.org/x.png" alt="x"><h1>|' "$tmp/netimg/index.html"
+head -c 30000 /dev/zero | tr '\0' 'x' | sed 's|^|<!--|; s|$|-->|' >> "$tmp/big/runs/$first"
+rm -r "$tmp/noassets/assets"
+for want in "inline:runs/$first: a script other than the shared one" "netscript:runs/$first: a network reference" \
+            "netimg:index.html: a network reference" "big:runs/$first: " "noassets:no assets/report.js"; do
+  out=$($check static "$tmp/${want%%:*}"); rc=$?
+  [ $rc -ne 0 ] && grep -qF -- "${want#*:}" <<<"$out" && ok "static fails: ${want}" || bad "static not failed: ${want}"
+done
 
 $check numbers "$tmp/html" "$tmp/csv" && ok "HTML numbers equal the CSV's" || bad "HTML numbers vs CSV"
 
@@ -73,21 +93,25 @@ PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 "$repo/scripts/screenshot
   --out "$tmp/shots" > /dev/null; rc=$?
 [ $rc -eq 0 ] && [ -s "$tmp/shots/vertical.png" ] && [ -s "$tmp/shots/broad.png" ] \
   && ok "screenshots.py writes the vertical and the broad run page" || bad "screenshots.py exited $rc"
-# Each browser check must fail on a broken page: a broken image, a page
-# wider than the window, a run page without its animation, a summary card
-# or an "All runs" value other than performance_m.
+# Each browser check must fail on a broken page: a page whose script is
+# missing (no plots drawn, a console error), a page wider than the window, a
+# run page without its figure's or its phases' data (no animation, no film
+# strip, no timeline), a summary card or an "All runs" value other than
+# performance_m.
 pages=($(ls "$tmp/broken/runs/"*.html))
-sed -i '0,/data:image\/svg+xml;base64,/s//data:image\/svg+xml;base64,AAAA/' "${pages[0]}"
+sed -i 's|assets/report.js|assets/missing.js|' "${pages[0]}"
 sed -i 's|<h1>|<div style="width: 1200px">wide</div><h1>|' "${pages[1]}"
-sed -i 's|attributeName="points"|attributeName="pointz"|g; s|class="phases"|class="nophases"|' "${pages[2]}"
+sed -i 's|"figure":{|"figurz":{|; s|"phases":{|"phasez":{|' "${pages[2]}"
 sed -i 's|<strong class="card-value" data-value-m="\([^"]*\)" title="[^"]*">[^<]*<|<strong class="card-value" data-value-m="\1" title="">9.9999<|' "${pages[3]}"
 key=$(sqlite3 "$tmp/s.db" "select substr(r.key, 1, 12) from runs r join results s on s.run_key = r.key where r.status = 'ok' and json_extract(r.spec_json, '$.task') = 'broad' limit 1")
 height=$(sqlite3 "$tmp/s.db" "select printf('%.4f', s.jump_height_m) from results s where substr(s.run_key, 1, 12) = '$key'")
 sed -i "s|\($key</a></td><td>ok</td><td>broad</td><td>[a-z]*</td><td class=\"value\">\)[0-9.-]*<|\1$height<|" "$tmp/broken/index.html"
 out=$($check browser "$tmp/broken" "$tmp/broken.png" "$tmp/s.db"); rc=$?
 [ $rc -ne 0 ] && ok "the broken report fails in the browser" || bad "the broken report passed"
-for want in "${pages[0]##*/}: image not loaded" "${pages[1]##*/}: at 800 px the page is" \
-            "${pages[2]##*/}: no animation of the motion" "${pages[2]##*/}: no phase timeline" \
+for want in "${pages[0]##*/}: 0 of 6 plots drawn" "${pages[0]##*/}: console:" \
+            "${pages[1]##*/}: at 800 px the page is" \
+            "${pages[2]##*/}: no animation of the motion" "${pages[2]##*/}: no film strip" \
+            "${pages[2]##*/}: no phase timeline" \
             "${pages[3]##*/}: summary card value 9.9999" \
             "All runs: $key (broad) shows '$height'"; do
   grep -qF -- "$want" <<<"$out" && ok "fails: $want" || bad "not failed: $want"
