@@ -1,9 +1,11 @@
 // One run's page of the HTML report (runs/<key12>.html), led by a summary
-// card (html_run_summary.h) and the motion (html_motion.h: a film strip of
-// key frames and a SMIL animation); then its run and spec, result and
-// feasibility, every row of its search with its origin, its phase timeline
-// (html_phase_timeline.h) and time series plotted from the stored samples,
-// and its validation rows.
+// card (html_run_summary.h) and the motion (a film strip of key frames and
+// an animation); then its run, the spec's keys away from their defaults, its
+// result and feasibility, every row of its search with its origin (tables
+// compact, each with the command that gives its rows in full), its phase
+// timeline and six plots of its stored time series, and its validation
+// rows. The motion, the timeline and the plots are drawn by the shared
+// ../assets/report.js from the page's own inline JSON data (html_run_data.h).
 #pragma once
 
 #include <string>

@@ -54,8 +54,8 @@
   const t1 = tMax > t0 ? tMax : t0 + 1;  // s
 
   // ---- the time axis shared by the plots and the timeline ----
-  // engine/report's former svg_plot frame: 480 x 300 px, the plot area from
-  // x = 60 to 360 px, the legend right of it.
+  // A plot is 480 x 300 px, its area from x = 60 to 360 px, the legend right
+  // of it; the timeline has the same x axis.
   const W = 480, H = 300, L = 60, R = 120, T = 30, B = 45;  // px
   const PW = W - L - R, PH = H - T - B;                      // px
   const X = s => L + (s - t0) / (t1 - t0) * PW;               // s -> px
