@@ -21,7 +21,10 @@ html_report_check.py browser HTML_DIR SCREENSHOT [DB]
     time series has its six plots drawn (svg.plot, each with a path of
     points), the motion's animation (svg.motion with data-frames >= 2, its
     leg moving between two looks 0.3 s apart), the film strip and its phase
-    timeline (svg.phases). With DB (the
+    timeline (svg.phases). With DB (the report's database) the film strip's
+    figure is the engine's: heel and toe heights in each key frame are the
+    stored gap_heel_m and gap_toe_m (report.js repeats the figure's
+    geometry). With DB (the
     report's database, read with sqlite3): each run page's summary card shows
     the run's performance_m (4 decimals; data-value-m within 1e-12), and
     each ok run's value in index.html's "All runs" is its performance_m
@@ -222,6 +225,8 @@ def check_motion(driver, page, db, failures):
     bands = driver.execute_script("return document.querySelectorAll('svg.phases text').length;")
     if drawn and bands < 5:
         failures.append(f"{page}: no phase timeline ({bands} labels)")
+    if db and drawn:
+        check_figure(driver, page, db, key12, failures)
     if perf is None:
         return
     shown, full = driver.execute_script(
@@ -229,6 +234,43 @@ def check_motion(driver, page, db, failures):
         "return v ? [v.textContent, v.getAttribute('data-value-m')] : [null, null];")
     if shown != f"{perf:.4f}" or full is None or abs(float(full) - perf) > 1e-12:
         failures.append(f"{page}: summary card value {shown} ({full}), database performance_m {perf}")
+
+
+def check_figure(driver, page, db, key12, failures):
+    """The film strip's figure, drawn by report.js from the stored pose,
+    against the engine's own kinematics as stored: in each key frame the
+    heel's and the toe's height are the step's gap_heel_m and gap_toe_m
+    (within 1 mm: the drawing is in whole mm of the plane). (A pulley
+    spring's length, c + r_knee q_knee + r_ankle q_ankle, is not the drawn
+    distance between its ends, so the spring is not compared.)"""
+    drawn = driver.execute_script(
+        "const block = document.getElementById('run-data');"
+        "const d = block ? JSON.parse(block.textContent) : {};"
+        "if (!d.figure || !d.figure.keys) return [];"
+        "const k = d.figure.keys, steps = [k.start, k.crouch].concat(k.takeoff >= 0 ? [k.takeoff] : [])"
+        "  .concat([k.apex, k.end]);"
+        "return Array.from(document.querySelectorAll('#film figure.frame svg')).map((s, i) => {"
+        "  const f = s.querySelector('.m-foot');"
+        "  if (!f) return [steps[i], null];"
+        "  const foot = f.getAttribute('points').split(' ')"
+        "    .map(p => p.split(',').map(Number));"
+        "  return [steps[i], foot]; });")
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    for step, foot in drawn:
+        if foot is None:
+            failures.append(f"{page}: a film strip frame without its foot")
+            continue
+        row = con.execute("SELECT gap_heel_m, gap_toe_m FROM samples "
+                          "WHERE substr(run_key, 1, 12) = ? AND k = ?", (key12, step)).fetchone()
+        if row is None:
+            failures.append(f"{page}: no stored step {step} for the film strip's frame")
+            continue
+        heel_z, toe_z = -foot[0][1] / 1000, -foot[1][1] / 1000  # SVG y = -z, mm
+        for name, drawn_z, stored in (("heel", heel_z, row[0]), ("toe", toe_z, row[1])):
+            if abs(drawn_z - stored) > 1e-3:
+                failures.append(f"{page}: the film strip's {name} at step {step} is {drawn_z:.4f} m "
+                                f"high, the engine's {stored:.4f} m")
+    con.close()
 
 
 def check_all_runs(driver, db, failures):

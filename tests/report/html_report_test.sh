@@ -96,12 +96,14 @@ PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 "$repo/scripts/screenshot
 # Each browser check must fail on a broken page: a page whose script is
 # missing (no plots drawn, a console error), a page wider than the window, a
 # run page without its figure's or its phases' data (no animation, no film
-# strip, no timeline), a summary card or an "All runs" value other than
+# strip, no timeline), a figure whose ankle is drawn 12 cm above the foot
+# instead of 9.35 cm (the heel and toe not where the engine has them), a summary card or an "All runs" value other than
 # performance_m.
 pages=($(ls "$tmp/broken/runs/"*.html))
 sed -i 's|assets/report.js|assets/missing.js|' "${pages[0]}"
 sed -i 's|<h1>|<div style="width: 1200px">wide</div><h1>|' "${pages[1]}"
 sed -i 's|"figure":{|"figurz":{|; s|"phases":{|"phasez":{|' "${pages[2]}"
+sed -i 's|"leg_m":{"a":\([0-9.]*\),"b":\([0-9.]*\),"c":\([0-9.]*\),"d":[0-9.]*|"leg_m":{"a":\1,"b":\2,"c":\3,"d":0.12|' "${pages[4]}"
 sed -i 's|<strong class="card-value" data-value-m="\([^"]*\)" title="[^"]*">[^<]*<|<strong class="card-value" data-value-m="\1" title="">9.9999<|' "${pages[3]}"
 key=$(sqlite3 "$tmp/s.db" "select substr(r.key, 1, 12) from runs r join results s on s.run_key = r.key where r.status = 'ok' and json_extract(r.spec_json, '$.task') = 'broad' limit 1")
 height=$(sqlite3 "$tmp/s.db" "select printf('%.4f', s.jump_height_m) from results s where substr(s.run_key, 1, 12) = '$key'")
@@ -113,6 +115,7 @@ for want in "${pages[0]##*/}: 0 of 6 plots drawn" "${pages[0]##*/}: console:" \
             "${pages[2]##*/}: no animation of the motion" "${pages[2]##*/}: no film strip" \
             "${pages[2]##*/}: no phase timeline" \
             "${pages[3]##*/}: summary card value 9.9999" \
+            "${pages[4]##*/}: the film strip's heel at step" \
             "All runs: $key (broad) shows '$height'"; do
   grep -qF -- "$want" <<<"$out" && ok "fails: $want" || bad "not failed: $want"
 done
