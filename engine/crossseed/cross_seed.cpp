@@ -13,6 +13,7 @@
 
 #include "engine/opt/optimizer.h"
 #include "engine/spec/design.h"
+#include "engine/spec/run_keys.h"
 #include "engine/spec/run_motion.h"
 #include "engine/search/motion_score.h"
 #include "engine/sim/simulate_double.h"
@@ -114,12 +115,8 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
 std::string GroupKey(const nlohmann::json& canonical) {
   nlohmann::json j = canonical;
   for (auto it = canonical.begin(); it != canonical.end(); ++it) {
-    const std::string& k = it.key();
-    const bool search_only = k == "robot" || k == "starts" || k == "seed" || k == "spline.free_points" ||
-                             k.rfind("spring.", 0) == 0 || k.rfind("weights.", 0) == 0 ||
-                             k.rfind("solver.", 0) == 0 || k.rfind("search.", 0) == 0 ||
-                             k == "design" || k == "robust";
-    if (search_only) j.erase(k);
+    const RunKeyDef* def = FindRunKey(it.key());
+    if (def && def->role != KeyRole::kMotion) j.erase(it.key());
   }
   return j.dump();
 }

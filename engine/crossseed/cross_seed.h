@@ -49,11 +49,12 @@ struct CrossSeedReport {
   std::string skipped;         // non-empty: why nothing was done
 };
 
-// The group of a run: its canonical keys without those that do not change
-// the motion's performance or what a replay means (robot, spring.*, the
-// search's own keys, `design`, and `robust`: a replay is judged by the
-// target run's own rules, its worst case for a robust run). Runs with equal
-// group keys can replay each other.
+// The group of a run: its canonical keys of the motion role (KeyRole in
+// spec/run_keys.h), without the cell's (robot, spring.*, `design`, and
+// `robust`: a replay is judged by the target run's own rules, its worst case
+// for a robust run), the search's and the seed, which do not change the
+// motion's performance or what a replay means. Runs with equal group keys
+// can replay each other.
 std::string GroupKey(const nlohmann::json& canonical);
 
 CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std::vector<SweepRun>& runs,

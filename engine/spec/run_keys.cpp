@@ -97,6 +97,18 @@ RunKeyDef PerJoint(const char* name, const char* unit, Range r, const char* doc,
 
 // A key added later, off by default: left out of the canonical JSON while
 // at its default, so that every earlier run key stays what it was.
+// A key's role by its name (KeyRole): the motion group unless named here.
+KeyRole RoleOf(const std::string& name) {
+  const auto prefix = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  if (name == "robot" || prefix("spring.") || name == "design" || name == "robust") return KeyRole::kCell;
+  if (name == "seed") return KeyRole::kSeed;
+  if (name == "starts" || name == "spline.free_points" || prefix("weights.") || prefix("solver.") ||
+      prefix("search.")) {
+    return KeyRole::kSearch;
+  }
+  return KeyRole::kMotion;
+}
+
 RunKeyDef OmittedAtDefault(RunKeyDef d) {
   d.omit_when_default = true;
   return d;
@@ -445,6 +457,7 @@ std::vector<RunKeyDef> MakeTable() {
   // Defaults: the struct's own, read back through the getters.
   const RunSpec defaults;
   for (RunKeyDef& d : t) d.default_value = d.default_doc.empty() ? d.get(defaults) : json(nullptr);
+  for (RunKeyDef& k : t) k.role = RoleOf(k.name);
   return t;
 }
 
@@ -701,6 +714,16 @@ const std::vector<RunKeyDef>& RunKeyDefs() {
   return table;
 }
 
+const char* KeyRoleName(KeyRole role) {
+  switch (role) {
+    case KeyRole::kMotion: return "motion";
+    case KeyRole::kCell: return "cell";
+    case KeyRole::kSearch: return "search";
+    case KeyRole::kSeed: return "seed";
+  }
+  return "?";
+}
+
 const RunKeyDef* FindRunKey(const std::string& name) {
   for (const auto& k : RunKeyDefs()) {
     if (k.name == name) return &k;
@@ -765,7 +788,7 @@ std::vector<SpecIssue> CheckRunKeys(const json& keys, const std::string& where) 
 
 std::string RunKeysMarkdown() {
   std::ostringstream os;
-  os << "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
+  os << "| key | role | type | default | unit | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& k : RunKeyDefs()) {
     std::string type = TypeName(k.type);
     if (k.type == KeyType::kChoice) {
@@ -775,7 +798,7 @@ std::string RunKeysMarkdown() {
                k.type == KeyType::kPerJoint) {
       type += " " + RangeText(k);
     }
-    os << "| `" << k.name << "` | " << type << " | " << DefaultText(k) << " | " << k.unit << " | "
+    os << "| `" << k.name << "` | " << KeyRoleName(k.role) << " | " << type << " | " << DefaultText(k) << " | " << k.unit << " | "
        << k.doc << " |\n";
   }
   return os.str();
@@ -785,6 +808,7 @@ json RunKeysJson() {
   json out = json::array();
   for (const auto& k : RunKeyDefs()) {
     json j = {{"name", k.name},
+              {"role", KeyRoleName(k.role)},
               {"type", TypeName(k.type)},
               {"default", k.default_value},
               {"unit", k.unit},

@@ -34,6 +34,17 @@ enum class KeyType {
   kScenarios,   // a list of robustness scenario names (engine/spec/robust.h)
 };
 
+// What a key is to the runs that share motions. The joints are prescribed,
+// so a motion does not depend on the spring: two runs whose motion-group
+// keys are equal can replay each other's winners (cross-seeding, stored
+// motions; crossseed/cross_seed.h's GroupKey).
+enum class KeyRole {
+  kMotion,  // the motion and its judge: task, masses, timing, leg, limits, spline layout
+  kCell,    // what sets a cell apart among runs sharing motions: robot, spring.*, design, robust
+  kSearch,  // how the run searches: starts, search.*, solver.*, weights.*, a given start
+  kSeed,    // the seed of its random choices
+};
+
 struct RunKeyDef {
   std::string name;
   KeyType type = KeyType::kNumber;
@@ -49,6 +60,7 @@ struct RunKeyDef {
   // Left out of the canonical JSON while at its default, so that a key added
   // later, off by default, leaves every earlier run key unchanged.
   bool omit_when_default = false;
+  KeyRole role = KeyRole::kMotion;
   // The key's value in a resolved RunSpec (canonical: what the run key hashes).
   std::function<nlohmann::json(const RunSpec&)> get;
   // Writes an already validated value. Setters run in table order, so a
@@ -58,6 +70,9 @@ struct RunKeyDef {
 
 // Every key, in application order.
 const std::vector<RunKeyDef>& RunKeyDefs();
+// "motion", "cell", "search", "seed".
+const char* KeyRoleName(KeyRole role);
+
 // nullptr when `name` is not a run key.
 const RunKeyDef* FindRunKey(const std::string& name);
 // All valid key names, in table order.

@@ -182,6 +182,35 @@ TEST_CASE("the key table is complete and documented") {
     CHECK(k.set);
     if (k.type == KeyType::kChoice) CHECK(k.choices.size() >= 2);
   }
-  CHECK(RunKeysMarkdown().find("| `spring.stiffness` | number >= 0 | 10000.0 | N/m |") !=
+  CHECK(RunKeysMarkdown().find("| `spring.stiffness` | cell | number >= 0 | 10000.0 | N/m |") !=
         std::string::npos);
+}
+
+TEST_CASE("key roles: what a motion shares, what sets a cell apart, how it is searched") {
+  const auto role = [](const std::string& name) {
+    const RunKeyDef* k = FindRunKey(name);
+    REQUIRE(k != nullptr);
+    return k->role;
+  };
+  for (const char* k : {"task", "masses", "t_final", "dt", "friction", "q_start", "q_final",
+                        "leg.trunk", "leg.start", "limits.torque", "limits.motor", "limits.velocity",
+                        "motor.rotor_inertia", "limits.touchdown_speed", "spline.free"}) {
+    CAPTURE(k);
+    CHECK(role(k) == KeyRole::kMotion);
+  }
+  for (const char* k : {"robot", "spring.stiffness", "spring.activation_angle_deg", "spring.geometry",
+                        "spring.law", "spring.r_knee", "spring.r_ankle", "design", "robust"}) {
+    CAPTURE(k);
+    CHECK(role(k) == KeyRole::kCell);
+  }
+  for (const char* k : {"starts", "spline.free_points", "search.evaluations", "search.verify",
+                        "solver.max_iterations", "weights.posture"}) {
+    CAPTURE(k);
+    CHECK(role(k) == KeyRole::kSearch);
+  }
+  CHECK(role("seed") == KeyRole::kSeed);
+  for (const json& k : RunKeysJson()) {
+    CAPTURE(k.dump());
+    CHECK(std::string(KeyRoleName(FindRunKey(k["name"])->role)) == k["role"].get<std::string>());
+  }
 }
