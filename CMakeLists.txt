@@ -98,7 +98,8 @@ add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
             engine/report/html_text.cpp engine/report/html_run_data.cpp engine/report/html_run_page.cpp
             engine/report/html_page.cpp engine/report/html_heat_map.cpp engine/report/stick_figure.cpp
             engine/report/html_motion.cpp engine/report/html_run_summary.cpp
-            engine/report/html_phase_timeline.cpp ${JS_REPORT_EMBEDDED_CPP})
+            engine/report/html_phase_timeline.cpp engine/report/html_compare.cpp
+            engine/report/html_codesign.cpp ${JS_REPORT_EMBEDDED_CPP})
 target_link_libraries(js_report PUBLIC js_store js_sweep)
 
 # The git commit recorded with every run, read at build time into a

@@ -128,7 +128,8 @@ int RunHtmlReport(const ReportArgs& a) {
   const report::HtmlReportStats stats =
       report::WriteHtmlReport(store, a.out_dir, paper, a.sweeps_dir, EngineVersion());
   std::cout << "wrote " << (std::filesystem::path(a.out_dir) / "index.html").string() << " and "
-            << stats.runs << " run pages (" << stats.bytes << " bytes)\n";
+            << stats.runs << " run pages, " << stats.comparisons + 1 << " comparison pages ("
+            << stats.bytes << " bytes)\n";
   return kExitOk;
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/report/html_run_data.h"
 #include "engine/report/html_text.h"
 #include "engine/store/stored_input.h"
 #include "engine/result/status.h"
@@ -36,11 +37,20 @@ std::string HeatColor(double f) {
   return buf;
 }
 
-// One heat map: `cells[r][c]` (a cell with no run is blank).
+// A co-design optimum marked in a heat map's cell: its run and what the
+// mark's tooltip says.
+struct Mark {
+  std::string key, title;
+};
+
+// One heat map: `cells[r][c]` (a cell with no run is blank); `marks[{r, c}]`
+// are drawn in their cells as a linked diamond, `note` (HTML) follows the scale.
 std::string HeatTable(const std::string& caption, const std::string& corner,
                       const std::vector<std::string>& columns,
                       const std::vector<std::string>& row_labels,
-                      const std::vector<std::vector<Cell>>& cells) {
+                      const std::vector<std::vector<Cell>>& cells,
+                      const std::multimap<std::pair<size_t, size_t>, Mark>& marks = {},
+                      const std::string& note = "") {
   double lo = INFINITY, hi = -INFINITY, v = 0;
   const Cell* best = nullptr;  // the highest value (first in row order on a tie)
   for (const auto& row : cells) {
@@ -59,9 +69,16 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
   out << "</tr></thead>\n<tbody>\n";
   for (size_t r = 0; r < cells.size(); ++r) {
     out << "<tr><th scope=\"row\">" << HtmlEscape(row_labels[r]) << "</th>";
-    for (const Cell& c : cells[r]) {
+    for (size_t j = 0; j < cells[r].size(); ++j) {
+      const Cell& c = cells[r][j];
+      std::string marked;  // the co-design optima nearest this cell
+      const auto [from, to] = marks.equal_range({r, j});
+      for (auto m = from; m != to; ++m) {
+        marked += " <a class=\"codesign\" href=\"runs/" + Key12(m->second.key) + ".html\" title=\"" +
+                  HtmlEscape(m->second.title) + "\">◆</a>";
+      }
       if (c.run.empty()) {
-        out << "<td></td>";
+        out << "<td>" << marked << "</td>";
         continue;
       }
       const bool number = CellNumber(c, &v);
@@ -69,7 +86,7 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
       out << "<td" << (&c == best ? " class=\"best\" title=\"the best cell\"" : "")
           << " style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
           << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
-          << "</a></td>";
+          << "</a>" << marked << "</td>";
     }
     out << "</tr>\n";
   }
@@ -79,7 +96,7 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
     out << "<div class=\"heat-scale\"><span>" << Fixed(lo, 4) << " m</span><span class=\"bar\"></span><span>"
         << Fixed(hi, 4) << " m</span><span>(the best cell outlined; grey: no feasible motion)</span></div>\n";
   }
-  return out.str();
+  return out.str() + note;
 }
 
 std::string Text(const store::Value& v) {
@@ -88,6 +105,49 @@ std::string Text(const store::Value& v) {
 
 std::string ValueText(const json& v) {
   return v.is_string() ? v.get<std::string>() : v.is_number() ? Short(v.get<double>()) : v.dump();
+}
+
+// The index of the value in `labels` (numbers as text) nearest `x`; npos
+// when a label is not a number.
+size_t Nearest(const std::vector<std::string>& labels, double x) {
+  size_t best = std::string::npos;
+  double gap = INFINITY;
+  for (size_t i = 0; i < labels.size(); ++i) {
+    char* end = nullptr;
+    const double v = std::strtod(labels[i].c_str(), &end);
+    if (end == labels[i].c_str() || *end != '\0') return std::string::npos;
+    if (std::fabs(v - x) < gap) gap = std::fabs(v - x), best = i;
+  }
+  return best;
+}
+
+// The co-design optima over a landscape's two axes: each optimum of the
+// landscape's task, robot and mass set whose design holds both axis keys,
+// marked in the cell nearest its values; the note lists them with their
+// design and value.
+std::string MarkOptima(const std::vector<CodesignOptimum>& optima, const json& landscape,
+                       const std::vector<std::string>& axes, const std::vector<std::string>& rows,
+                       const std::vector<std::string>& cols,
+                       std::multimap<std::pair<size_t, size_t>, Mark>* marks) {
+  std::string note;
+  for (const CodesignOptimum& o : optima) {
+    bool same = true;
+    for (const char* k : {"task", "robot", "masses"}) same = same && o.spec.value(k, json()) == landscape.value(k, json());
+    const json& d = o.design;
+    if (!same || !d.contains(axes[0]) || !d.contains(axes[1]) || !d[axes[0]].is_number() ||
+        !d[axes[1]].is_number()) {
+      continue;
+    }
+    const size_t r = Nearest(rows, d[axes[0]].get<double>()), c = Nearest(cols, d[axes[1]].get<double>());
+    if (r == std::string::npos || c == std::string::npos) continue;
+    const std::string what = Key12(o.key) + " (" + RunLabel(o.spec) + "): " + Fixed(o.value_m, 4) + " m";
+    marks->emplace(std::make_pair(r, c), Mark{o.key, "co-design optimum " + what});
+    note += "<li><a class=\"codesign\" href=\"runs/" + Key12(o.key) + ".html\">◆ " + HtmlEscape(what) +
+            "</a> at " + DesignHtml(d) + "</li>\n";
+  }
+  if (note.empty()) return "";
+  return "<ul class=\"notes codesign-optima\">\n<li>◆ the co-design optimum of these keys (its design "
+         "free, the motion optimized with it), in the cell nearest its design:</li>\n" + note + "</ul>\n";
 }
 
 }  // namespace
@@ -105,7 +165,7 @@ std::string GridHeatMap(const Grid& g) {
   return HeatTable(g.title + " (engine)", g.corner, g.columns, labels, cells);
 }
 
-std::string SweepHeatMaps(store::Store& store) {
+std::string SweepHeatMaps(store::Store& store, const std::vector<CodesignOptimum>& optima) {
   const store::Table t = store.SweepCells();
   struct Run {
     std::string key, status;
@@ -158,9 +218,11 @@ std::string SweepHeatMaps(store::Store& store) {
     }
     std::vector<std::string> col_labels;
     for (const auto& c : cols) col_labels.push_back(axes[1] + "=" + c);
+    std::multimap<std::pair<size_t, size_t>, Mark> marks;
+    const std::string note = MarkOptima(optima, runs.front().spec, axes, rows, cols, &marks);
     out << HeatTable("sweep " + name + (titles[name].empty() ? "" : ": " + titles[name]) +
                          " (task performance, m)",
-                     axes[0], col_labels, rows, cells);
+                     axes[0], col_labels, rows, cells, marks, note);
   }
   return out.str();
 }

@@ -7,6 +7,7 @@
 
 #include "engine/common/output_file.h"
 #include "engine/report/embedded.h"
+#include "engine/report/html_compare.h"
 #include "engine/report/html_heat_map.h"
 #include "engine/report/html_run_page.h"
 #include "engine/report/html_text.h"
@@ -111,13 +112,16 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   const PaperValues paper(paper_values);
   const std::vector<RunRow> runs = LoadRuns(store);
   std::ostringstream tables, heat, toc;
+  std::vector<CompareGroup> groups;  // every paper table's rows and columns of >= 2 runs
   for (const auto& t : TableNames()) {
     const Sweep sweep = LoadTableSweep(sweeps_dir, t);
     const std::vector<RunRow> none;
     Lookup lk(TableUsesRuns(t) ? runs : none);
     const Grid g = BuildPaperTable(t, sweep, lk, paper, engine_version);
     toc << "<li><a href=\"#" << t << "\">" << HtmlEscape(g.title) << "</a></li>\n";
-    tables << GridHtml(g, t);
+    const std::vector<CompareGroup> compare = CompareGroups(g, t);
+    tables << GridHtml(g, t) << CompareLinksHtml(compare);
+    groups.insert(groups.end(), compare.begin(), compare.end());
     if (t == "table4" || t == "table5" || t == "table7") heat << GridHeatMap(g);
   }
   std::ostringstream body;
@@ -132,7 +136,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
           "</li>\n</ul></nav>\n"
        << "<h2>Tables</h2>\n" << tables.str()
        << "<h2 id=\"heat\">Heat maps: Tables IV, V, VII and every 2-D sweep</h2>\n" << heat.str()
-       << SweepHeatMaps(store) << StatusSection(store) << ProvenanceSection(store, engine_version);
+       << SweepHeatMaps(store, CodesignOptima(store, runs)) << StatusSection(store) << ProvenanceSection(store, engine_version);
 
   // Every key is checked before anything is written: a key names a file.
   const std::vector<std::string> keys = store.RunKeys();
@@ -140,9 +144,12 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   const std::filesystem::path dir(out_dir);
   CreateOutputDirectory((dir / "runs").string(), "the report");
   CreateOutputDirectory((dir / "assets").string(), "the report");
+  CreateOutputDirectory((dir / "compare").string(), "the report");
   HtmlReportStats stats;
   for (const auto& [name, text] : BuiltInReportAssets()) WriteFile(dir / "assets" / name, text, &stats.bytes);
-  body << "<h2 id=\"runs\">All runs</h2>\n<table>\n<caption>Every run in the database</caption>\n"
+  body << "<h2 id=\"runs\">All runs</h2>\n<p>Tick two or more runs to compare their motions "
+          "overlaid (assets/report.js adds the boxes and the button).</p>\n<div id=\"chooser\"></div>\n"
+          "<table id=\"all-runs\">\n<caption>Every run in the database</caption>\n"
           "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
           "<th scope=\"col\">task</th><th scope=\"col\">robot</th>"
           "<th scope=\"col\">value (m): height or distance, as the task</th>"
@@ -157,11 +164,18 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
          << "</td><td class=\"value\">" << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "")
          << "</td></tr>\n";
   }
-  body << "</tbody>\n</table>\n";
+  body << "</tbody>\n</table>\n<script src=\"assets/report.js\"></script>\n";
   for (const std::string& key : keys) {
-    WriteFile(dir / "runs" / (Key12(key) + ".html"), RenderRunPage(store, key), &stats.bytes);
+    const RunPage page = RenderRunPage(store, key);
+    WriteFile(dir / "runs" / (Key12(key) + ".html"), page.html, &stats.bytes);
+    if (!page.data.empty()) WriteFile(dir / "runs" / (Key12(key) + ".js"), page.data, &stats.bytes);
     ++stats.runs;
   }
+  for (const CompareGroup& g : groups) {
+    WriteFile(dir / "compare" / (g.name + ".html"), RenderComparePage(g), &stats.bytes);
+    ++stats.comparisons;
+  }
+  WriteFile(dir / "compare" / "chosen.html", RenderChosenComparePage(), &stats.bytes);
   WriteFile(dir / "index.html", HtmlPage("jumpsweep report", body.str(), ""), &stats.bytes);
   return stats;
 }

@@ -1,11 +1,13 @@
 // The HTML report: DIR/index.html (every paper table with links to the runs
-// behind its cells, heat maps of the 2-D sweeps, the sweeps' status,
-// provenance and settings), DIR/runs/<key12>.html (html_run_page.h) and,
+// behind its cells and to its comparison pages, heat maps of the 2-D sweeps,
+// the sweeps' status, provenance and settings, every run with a box to
+// choose it for a comparison), DIR/runs/<key12>.html (html_run_page.h) with
+// its data DIR/runs/<key12>.js, DIR/compare/*.html (html_compare.h) and,
 // written once, the shared DIR/assets/report.css and DIR/assets/report.js
 // (engine/report/assets/, built into the binary). Nothing is fetched and
-// nothing needs a server: a run page holds its own data in an inline JSON
-// block (html_run_data.h), from which report.js draws its plots, phase
-// timeline, film strip and animation; index.html is plain HTML.
+// nothing needs a server: a run's data is a script file (html_run_data.h)
+// that its page and the comparison pages load with <script src>, from which
+// report.js draws the plots, phase timeline, film strip and animation.
 // The tables are the same Grids as `report --format md|csv|tex`
 // (paper_tables.h), so the numbers are the same.
 #pragma once
@@ -25,10 +27,11 @@ std::string GridHtml(const Grid& g, const std::string& id);
 
 struct HtmlReportStats {
   int runs = 0;        // run pages written
+  int comparisons = 0; // comparison pages of the paper tables' rows and columns
   size_t bytes = 0;    // of all files written, the assets included
 };
 
-// Writes index.html, runs/*.html and assets/* into `out_dir` (created). The arguments
+// Writes index.html, runs/*.html and *.js, compare/*.html and assets/* into `out_dir` (created). The arguments
 // are RenderReport's (report.h). Throws as RenderReport does, and
 // OutputError / OutputPathError (engine/common/output_file.h) when a file
 // cannot be written; each file is written whole or not at all.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/report/format.h"
 #include "engine/report/html_motion.h"
 #include "engine/report/html_phase_timeline.h"
 #include "engine/report/html_run_summary.h"
@@ -102,6 +103,9 @@ json RunPageData(store::Store& store, const std::string& key, const json& spec,
   if (t.rows.size() < 2) return nullptr;
 
   json data;
+  data["label"] = RunLabel(spec);
+  const double value = Num(ResultColumn(result, "performance_m"));
+  data["value_m"] = std::isfinite(value) ? json(Fixed(value, 4)) : json();
   json series = json::object();
   for (size_t c = 0; c < cols.size(); ++c) {
     std::vector<double> y;
@@ -127,16 +131,31 @@ json RunPageData(store::Store& store, const std::string& key, const json& spec,
   return data;
 }
 
-std::string RunDataScript(const json& data) {
-  std::string text;
-  for (char c : data.dump()) {
-    if (c == '<') {
-      text += "\\u003c";
-    } else {
-      text += c;
-    }
+std::string RunLabel(const json& spec) {
+  if (!spec.is_object()) return "";
+  const std::string robot = spec.value("robot", "");
+  std::string label = spec.value("task", "") + " " + robot;
+  const auto number = [&spec](const char* k) {
+    const auto it = spec.find(k);
+    return it != spec.end() && it->is_number() ? Short(it->get<double>()) : std::string("?");
+  };
+  const auto design = spec.find("design");
+  const bool codesign = design != spec.end() && design->is_object() && !design->empty();
+  const bool spring_free = codesign && (design->contains("spring.stiffness") ||
+                                        design->contains("spring.activation_angle_deg"));
+  if (robot != "conventional" && !spring_free) {
+    label += " k=" + number("spring.stiffness") + " θ0=" + number("spring.activation_angle_deg");
   }
-  return "<script type=\"application/json\" id=\"run-data\">" + text + "</script>\n";
+  const auto masses = spec.find("masses");
+  if (masses != spec.end() && *masses != "paper") {
+    label += " masses " + (masses->is_string() ? masses->get<std::string>() : masses->dump());
+  }
+  if (codesign) label += " co-design";
+  const auto seed = spec.find("seed");
+  if (seed != spec.end() && *seed != 0) label += " seed " + seed->dump();
+  return label;
 }
+
+std::string RunDataFile(const json& data) { return "jumpsweepRun(" + data.dump() + ");\n"; }
 
 }  // namespace jumpsweep::report

@@ -1,9 +1,11 @@
-// A run page's data: one JSON object in the page (an inline
-// <script type="application/json" id="run-data">, so the page opens from
-// file:// with nothing fetched), from which the report's shared script
-// assets/report.js draws the time-series plots, the phase timeline, the film
-// strip and the animation. The series are rounded for plotting
-// (EncodeSeries); full precision stays in the database (`jumpsweep export`).
+// A run's data for the HTML report: one JSON object in its own script file
+// runs/<key12>.js (`jumpsweepRun({...});`, loaded with <script src>, so a
+// page opening from file:// reads it with nothing fetched), from which the
+// report's shared script assets/report.js draws the run page's time-series
+// plots, phase timeline, film strip and animation, and a comparison page
+// (html_compare.h) overlays several runs. The series are rounded for
+// plotting (EncodeSeries); full precision stays in the database
+// (`jumpsweep export`).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -35,8 +37,9 @@ inline constexpr char kSeriesDigits[] =
 // leaves q as it was.
 nlohmann::json EncodeSeries(const std::vector<double>& y);
 
-// The page's data, null without at least 2 stored samples:
-//   {"t": series (t_s),
+// The run's data, null without at least 2 stored samples:
+//   {"label": RunLabel(spec), "value_m": performance_m (m) as text to 4 decimals, or null,
+//    "t": series (t_s),
 //    "series": {samples column: series, ...}   the columns plotted and the pose,
 //    "figure": MotionData (html_motion.h) or null,
 //    "phases": PhaseTimeline (html_phase_timeline.h) or null}
@@ -44,8 +47,15 @@ nlohmann::json EncodeSeries(const std::vector<double>& y);
 nlohmann::json RunPageData(store::Store& store, const std::string& key, const nlohmann::json& spec,
                            const store::Table& result);
 
-// `data` as the page's <script type="application/json" id="run-data"> block
-// ("<" escaped as \u003c, so no text in it can close the element).
-std::string RunDataScript(const nlohmann::json& data);
+// A run in a few words for a legend: its task and robot, the spring's
+// "k=" (N/m) and "θ0=" (deg) unless conventional or free (co-design: the spec's are
+// only where the search starts), the mass set unless "paper",
+// "co-design" when it has free design keys, the seed unless 0.
+std::string RunLabel(const nlohmann::json& spec);
+
+// `data` as the text of its script file runs/<key12>.js:
+// `jumpsweepRun(<data>);` (assets/report.js defines jumpsweepRun, and
+// knows the run by the file's name, document.currentScript).
+std::string RunDataFile(const nlohmann::json& data);
 
 }  // namespace jumpsweep::report

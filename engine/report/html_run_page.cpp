@@ -139,7 +139,7 @@ store::Table SpecAwayFromDefaults(const json& spec) {
 
 }  // namespace
 
-std::string RenderRunPage(store::Store& store, const std::string& key) {
+RunPage RenderRunPage(store::Store& store, const std::string& key) {
   const store::Table run = store.RunRecord(key);
   if (run.rows.empty()) throw std::invalid_argument("no run '" + key + "' in the database");
   const std::string status = Text(run.rows[0][1]);
@@ -225,8 +225,9 @@ std::string RenderRunPage(store::Store& store, const std::string& key) {
     }
     body << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("validation", key) + "\" --db DB");
   }
-  if (data.is_object()) body << RunDataScript(data) << "<script src=\"../assets/report.js\"></script>\n";
-  return HtmlPage("jumpsweep run " + k12, body.str(), "../");
+  if (!data.is_object()) return {HtmlPage("jumpsweep run " + k12, body.str(), "../"), ""};
+  body << "<script src=\"../assets/report.js\"></script>\n<script src=\"" << k12 << ".js\"></script>\n";
+  return {HtmlPage("jumpsweep run " + k12, body.str(), "../"), RunDataFile(data)};
 }
 
 }  // namespace jumpsweep::report

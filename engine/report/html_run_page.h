@@ -5,7 +5,8 @@
 // compact, each with the command that gives its rows in full), its phase
 // timeline and six plots of its stored time series, and its validation
 // rows. The motion, the timeline and the plots are drawn by the shared
-// ../assets/report.js from the page's own inline JSON data (html_run_data.h).
+// ../assets/report.js from the run's own data file <key12>.js
+// (html_run_data.h), which the comparison pages (html_compare.h) load too.
 #pragma once
 
 #include <string>
@@ -14,8 +15,13 @@
 
 namespace jumpsweep::report {
 
-// The page of run `key`, all from the database. Throws std::invalid_argument
-// for a key not in the database.
-std::string RenderRunPage(store::Store& store, const std::string& key);
+struct RunPage {
+  std::string html;  // runs/<key12>.html
+  std::string data;  // runs/<key12>.js (RunDataFile), "" when the run has no time series
+};
+
+// The page of run `key` and its data file, all from the database. Throws
+// std::invalid_argument for a key not in the database.
+RunPage RenderRunPage(store::Store& store, const std::string& key);
 
 }  // namespace jumpsweep::report

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/report/format.h"
+#include "engine/report/html_codesign.h"
 #include "engine/report/html_text.h"
 #include "engine/store/stored_input.h"
 #include "engine/result/status.h"
@@ -118,6 +119,14 @@ std::string RunSummaryCard(const json& spec, const store::Table& result, const s
   if (std::isfinite(jumps)) {
     out << Row("flight", Short(jumps) + " jump(s)" +
                              (std::isfinite(takeoff) ? ", take-off at t = " + Rounded(takeoff, 3) + " s" : ""));
+  }
+  // A co-design run's winning design (results.design_json), in the keys' units.
+  const auto design = spec.is_object() ? spec.find("design") : spec.end();
+  if (spec.is_object() && design != spec.end() && design->is_object() && !design->empty()) {
+    const std::string values =
+        DesignHtml(store::ParseStoredJsonOrDiscarded(Text(ResultColumn(result, "design_json"))));
+    out << Row("design (co-design: the winner's free keys)",
+               values.empty() ? "none stored" : "<span class=\"card-design\">" + values + "</span>");
   }
   out << Row("validation", validation);
   out << "</tbody>\n</table>\n</section>\n";

@@ -1,6 +1,7 @@
 // The summary card at the top of a run page: the value (the task's
 // performance), feasibility and the violations, the peak torques against the
-// limit, the spring, and the validation status. All from the stored result
+// limit, the spring, a co-design run's winning design (html_codesign.h) and
+// the validation status. All from the stored result
 // and spec; no physics here.
 #pragma once
 

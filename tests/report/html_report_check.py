@@ -3,15 +3,19 @@
 
 html_report_check.py numbers HTML_DIR CSV_DIR
     Every paper table of HTML_DIR/index.html equals CSV_DIR/tableN.csv cell
-    by cell (engine and paper text), and every link in a table cell is an
-    existing run page.
+    by cell (engine and paper text), every link in a table cell is an
+    existing run page, every link of index.html resolves, and every row and
+    column of a paper table with two or more distinct runs has its
+    comparison page compare/<table>-row<R>.html or -col<C>.html listing
+    exactly those runs (data-runs) in the table's order.
 html_report_check.py static HTML_DIR
-    Every page refers to nothing on the network (no http:, https: or //
-    address in a src, href or url(), none in the assets), runs no script but
-    the shared one (each <script> is the inline JSON data block,
-    type="application/json", or src="[../]assets/report.js", relative and
-    present), links only the shared style sheet, and every run page is at
-    most RUN_PAGE_BYTES (24 KB).
+    Every page (index.html, runs/*.html, compare/*.html) refers to nothing
+    on the network (no http:, https: or // address in a src, href or url(),
+    none in the assets or the runs' data files), runs no script but the
+    shared one and, on a run page, its own data file (each <script> is
+    src="[../]assets/report.js" or src="<key12>.js", relative and present),
+    links only the shared style sheet, and every run page with its data file
+    is at most RUN_PAGE_BYTES (24 KB).
 html_report_check.py browser HTML_DIR SCREENSHOT [DB]
     Opens index.html and every run page in headless chromium (selenium):
     no console errors, every <img> loaded (naturalWidth > 0), a screenshot
@@ -28,10 +32,19 @@ html_report_check.py browser HTML_DIR SCREENSHOT [DB]
     report's database, read with sqlite3): each run page's summary card shows
     the run's performance_m (4 decimals; data-value-m within 1e-12), and
     each ok run's value in index.html's "All runs" is its performance_m
-    (broad runs: the distance). Exit 77 without chromium, chromedriver or
-    selenium.
+    (broad runs: the distance). Each comparison page (compare/*.html) has
+    a legend row per run it lists, each row's value the run's performance_m
+    (with DB), each of its plots a line per run, a film strip per run, and
+    links that resolve. Each heat map of index.html has one best cell
+    (td.best), whose value is the largest of the map's cells, and a colour
+    scale in m; with DB each ok co-design run whose design holds
+    spring.stiffness and spring.activation_angle_deg is marked (a.codesign)
+    on a heat map over those keys, in the row and column nearest its design.
+    The comparison pages and index.html are checked for layout as the run
+    pages are. Exit 77 without chromium, chromedriver or selenium.
 """
 import csv
+import json
 import os
 import re
 import sqlite3
@@ -113,9 +126,11 @@ def check_numbers(html_dir, csv_dir):
         if len(html_rows[0]) != 1 + (len(header) - 1) // 2:
             failures.append(f"{table}: header {html_rows[0]} vs CSV {header}")
     run_links = [l for l in p.links if l.startswith("runs/")]
-    # Every link of the page (tables, heat maps, status) must resolve.
+    # Every link of the page (tables, heat maps, status, comparisons) must resolve.
     with open(os.path.join(html_dir, "index.html"), encoding="utf-8") as f:
-        all_links = re.findall(r'href="(runs/[^"#]+)"', f.read())
+        index = f.read()
+    all_links = re.findall(r'href="((?:runs|compare)/[^"#]+)"', index)
+    failures += check_compare_groups(html_dir, index)
     for link in sorted(set(p.links + all_links)):
         if not os.path.isfile(os.path.join(html_dir, link)):
             failures.append(f"link {link} does not resolve to a file")
@@ -128,6 +143,41 @@ def check_numbers(html_dir, csv_dir):
     return 1 if failures else 0
 
 
+def check_compare_groups(html_dir, index):
+    """Each paper table's rows and columns with >= 2 distinct runs (a set
+    already listed not repeated, "Best" rows left out) have their comparison
+    page listing those runs, in order (engine/report/html_compare.cpp)."""
+    failures = []
+    for table, body in re.findall(r'<table class="paper-table" id="([^"]+)">.*?<tbody>(.*?)</tbody>', index, re.S):
+        # Row numbers count every row (a "Best" row included), as the engine's do.
+        rows = [(number, [re.findall(r'href="runs/([0-9a-f]{12})\.html"', c)
+                          for c in re.findall(r"<td>(.*?)</td>", cells, re.S)])
+                for number, (label, cells) in enumerate(
+                    re.findall(r'<tr><th scope="row">(.*?)</th>(.*?)</tr>', body, re.S), 1)
+                if not label.startswith("Best")]
+        groups, seen = [(f"{table}-row{number}", [k for c in cells for k in c]) for number, cells in rows], []
+        width = max((len(c) for _, c in rows), default=0)
+        for col in range(width):
+            groups.append((f"{table}-col{col + 1}", [k for _, c in rows if col < len(c) for k in c[col]]))
+        for name, keys in groups:
+            keys = list(dict.fromkeys(keys))
+            if len(keys) < 2 or keys in seen:
+                continue
+            seen.append(keys)
+            page = os.path.join(html_dir, "compare", name + ".html")
+            if not os.path.isfile(page):
+                failures.append(f"no comparison page compare/{name}.html for the runs {keys}")
+                continue
+            with open(page, encoding="utf-8") as f:
+                m = re.search(r'<div id="compare" data-runs="([^"]*)">', f.read())
+            listed = m.group(1).split(",") if m else []
+            if listed != keys:
+                failures.append(f"compare/{name}.html lists {listed}, the table's runs {keys}")
+            if f'href="compare/{name}.html"' not in index:
+                failures.append(f"index.html does not link compare/{name}.html")
+    return failures
+
+
 WIDTHS = (1400, 800)  # px
 RUN_PAGE_BYTES = 24 * 1024  # a run page's bound: its own data only (reproduce.sh's are 15-20 KB)
 NETWORK = re.compile(r"""(?:src|href)\s*=\s*["']?\s*(?:[a-z]+:)?//|url\(\s*["']?\s*(?:[a-z]+:)?//|https?:""", re.I)
@@ -138,28 +188,40 @@ def check_static(html_dir):
     """No network reference, no script but the shared one and the data, run pages within bounds."""
     failures = []
     pages = [("", os.path.join(html_dir, "index.html"))] + [
-        ("../", os.path.join(html_dir, "runs", n)) for n in sorted(os.listdir(os.path.join(html_dir, "runs")))]
+        ("../", os.path.join(html_dir, d, n)) for d in ("runs", "compare")
+        for n in sorted(os.listdir(os.path.join(html_dir, d))) if n.endswith(".html")]
+    data_files = [os.path.join("runs", n) for n in sorted(os.listdir(os.path.join(html_dir, "runs")))
+                  if n.endswith(".js")]
     assets = os.path.join(html_dir, "assets")
     if not os.path.isfile(os.path.join(assets, "report.js")) or not os.path.isfile(os.path.join(assets, "report.css")):
         failures.append("no assets/report.js and assets/report.css")
-    for name in sorted(os.listdir(assets)) if os.path.isdir(assets) else []:
-        with open(os.path.join(html_dir, "assets", name), encoding="utf-8") as f:
+    for name in [os.path.join("assets", n) for n in sorted(os.listdir(assets))] if os.path.isdir(assets) else []:
+        with open(os.path.join(html_dir, name), encoding="utf-8") as f:
             text = f.read()
         for bad in ("http:", "https:", "fetch(", "XMLHttpRequest", "@import", "import("):
             if bad in text:
-                failures.append(f"assets/{name}: refers to the network ({bad})")
+                failures.append(f"{name}: refers to the network ({bad})")
+    for name in data_files:
+        with open(os.path.join(html_dir, name), encoding="utf-8") as f:
+            text = f.read()
+        if not (text.startswith("jumpsweepRun({") and text.endswith("});\n")):
+            failures.append(f"{name}: not a data file (jumpsweepRun({{...}});)")
+            continue
+        try:
+            json.loads(text[len("jumpsweepRun("):-len(");\n")])
+        except ValueError as e:
+            failures.append(f"{name}: its data is not JSON: {e}")
     for root, page in pages:
         with open(page, encoding="utf-8") as f:
             text = f.read()
         rel = os.path.relpath(page, html_dir)
         for m in NETWORK.finditer(text):
             failures.append(f"{rel}: a network reference: {text[m.start():m.start() + 60]!r}")
+        own_data = os.path.basename(page)[:-len(".html")] + ".js" if rel.startswith("runs") else None
         for m in SCRIPT.finditer(text):
             attrs = m.group(1).strip()
             src = re.fullmatch(r'src="([^"]*)"', attrs)
-            if attrs == 'type="application/json" id="run-data"':
-                continue
-            if src and src.group(1) == root + "assets/report.js" and \
+            if src and src.group(1) in (root + "assets/report.js", own_data) and \
                     os.path.isfile(os.path.join(os.path.dirname(page), src.group(1))):
                 continue
             failures.append(f"{rel}: a script other than the shared one and the data: <script {attrs}>")
@@ -167,13 +229,16 @@ def check_static(html_dir):
             if m.group(1).strip() != f'rel="stylesheet" href="{root}assets/report.css"':
                 failures.append(f"{rel}: a link other than the shared style sheet: <link {m.group(1)}>")
         size = len(text.encode("utf-8"))
-        if root and size > RUN_PAGE_BYTES:
-            failures.append(f"{rel}: {size} bytes, more than {RUN_PAGE_BYTES}")
+        if own_data and os.path.isfile(os.path.join(html_dir, "runs", own_data)):
+            size += os.path.getsize(os.path.join(html_dir, "runs", own_data))
+        if own_data and size > RUN_PAGE_BYTES:
+            failures.append(f"{rel}: {size} bytes with its data, more than {RUN_PAGE_BYTES}")
     for f in failures:
         print("FAIL:", f)
-    sizes = [os.path.getsize(p) for r, p in pages if r]
-    print(f"static: {len(pages)} pages, no network reference, scripts only assets/report.js and the "
-          f"data; run pages {min(sizes)}-{max(sizes)} bytes (bound {RUN_PAGE_BYTES})")
+    sizes = [os.path.getsize(p) for r, p in pages if r and "runs" in p]
+    print(f"static: {len(pages)} pages and {len(data_files)} data files, no network reference, scripts "
+          f"only assets/report.js and the run's data; run pages {min(sizes)}-{max(sizes)} bytes without "
+          f"their data (bound {RUN_PAGE_BYTES} with it)")
     return 1 if failures else 0
 
 
@@ -244,8 +309,7 @@ def check_figure(driver, page, db, key12, failures):
     spring's length, c + r_knee q_knee + r_ankle q_ankle, is not the drawn
     distance between its ends, so the spring is not compared.)"""
     drawn = driver.execute_script(
-        "const block = document.getElementById('run-data');"
-        "const d = block ? JSON.parse(block.textContent) : {};"
+        "const d = (window.jumpsweepRuns || {})[arguments[0]] || {};"
         "if (!d.figure || !d.figure.keys) return [];"
         "const k = d.figure.keys, steps = [k.start, k.crouch].concat(k.takeoff >= 0 ? [k.takeoff] : [])"
         "  .concat([k.apex, k.end]);"
@@ -254,7 +318,7 @@ def check_figure(driver, page, db, key12, failures):
         "  if (!f) return [steps[i], null];"
         "  const foot = f.getAttribute('points').split(' ')"
         "    .map(p => p.split(',').map(Number));"
-        "  return [steps[i], foot]; });")
+        "  return [steps[i], foot]; });", key12)
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     for step, foot in drawn:
         if foot is None:
@@ -271,6 +335,104 @@ def check_figure(driver, page, db, key12, failures):
                 failures.append(f"{page}: the film strip's {name} at step {step} is {drawn_z:.4f} m "
                                 f"high, the engine's {stored:.4f} m")
     con.close()
+
+
+def check_compare(driver, page, db, failures):
+    """A comparison page: a legend row per run listed, each value the run's
+    performance_m (with DB), a line per run in every plot, a film strip per
+    run, and every link resolving."""
+    rel = os.path.relpath(page, os.path.dirname(os.path.dirname(page)))
+    listed, legend, plots, films, links = driver.execute_script(
+        "const box = document.getElementById('compare');"
+        "const keys = box ? box.getAttribute('data-runs').split(',').filter(k => k) : [];"
+        "const legend = Array.from(document.querySelectorAll('table.compare-legend tbody tr')).map(tr =>"
+        "  [tr.querySelector('a').textContent, tr.querySelector('td.value').textContent, null]);"
+        "const plots = Array.from(document.querySelectorAll('#compare-plots svg.plot')).map(s =>"
+        "  [s.querySelector('text').textContent, Array.from(s.querySelectorAll('path')).filter(p =>"
+        "    /^M[-0-9.]+ [-0-9.]+L/.test(p.getAttribute('d') || '')).length]);"
+        "const films = document.querySelectorAll('#compare .film').length;"
+        "const links = Array.from(document.querySelectorAll('#compare a[href]')).map(a => a.href);"
+        "return [keys, legend, plots, films, links];")
+    if not listed:  # compare/chosen.html without a choice
+        return
+    perf = {}
+    if db:
+        con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+        perf = {k[:12]: p for k, p in con.execute("SELECT run_key, performance_m FROM results")}
+        con.close()
+    if [k for k, _, _ in legend] != listed:
+        failures.append(f"{rel}: legend {[k for k, _, _ in legend]}, the page lists {listed}")
+    for key, shown, full in legend:
+        p = perf.get(key)
+        if db and (p is None or shown != f"{p:.4f}"):
+            failures.append(f"{rel}: legend value {shown} for {key}, database performance_m {p}")
+    if len(plots) != 10:
+        failures.append(f"{rel}: {len(plots)} of 10 plots")
+    for title, lines in plots:
+        if lines != len(listed):
+            failures.append(f"{rel}: {title}: {lines} lines for {len(listed)} runs")
+    if films != len(listed):
+        failures.append(f"{rel}: {films} film strips for {len(listed)} runs")
+    for link in links:
+        path = link.split("#")[0]
+        if not path.startswith("file://") or not os.path.isfile(path[len("file://"):]):
+            failures.append(f"{rel}: link {link} does not resolve")
+
+
+def check_heat_maps(driver, db, failures):
+    """index.html's heat maps: one best cell each, the largest value, a
+    colour scale in m; each ok co-design run over spring.stiffness and
+    spring.activation_angle_deg marked in the nearest cell of a map over
+    those keys."""
+    maps = driver.execute_script(
+        "return Array.from(document.querySelectorAll('table.heat')).map(t => {"
+        "  const value = td => parseFloat(td.querySelector('a').textContent);"
+        "  const cells = Array.from(t.querySelectorAll('tbody td')).filter(td => td.querySelector('a:not(.codesign)'));"
+        "  const values = cells.map(value).filter(Number.isFinite);"
+        "  const best = Array.from(t.querySelectorAll('td.best')).map(value);"
+        "  const scale = t.nextElementSibling;"
+        "  const marks = Array.from(t.querySelectorAll('tbody td a.codesign')).map(a => {"
+        "    const td = a.parentElement, tr = td.parentElement;"
+        "    return [a.getAttribute('href'), t.tHead.rows[0].cells[0].textContent, tr.cells[0].textContent,"
+        "            t.tHead.rows[0].cells[td.cellIndex].textContent,"
+        "            Array.from(t.tBodies[0].rows).map(r => r.cells[0].textContent),"
+        "            Array.from(t.tHead.rows[0].cells).slice(1).map(c => c.textContent)]; });"
+        "  return [t.caption.textContent, values.length ? Math.max(...values) : null, best,"
+        "          scale && scale.className === 'heat-scale' ? scale.textContent : '', marks]; });")
+    if not maps:
+        failures.append("index.html: no heat maps")
+    marked = {}
+    for caption, top, best, scale, marks in maps:
+        name = caption[:60]
+        if top is not None and (len(best) != 1 or abs(best[0] - top) > 1e-12):
+            failures.append(f"heat map {name}: best cells {best}, the largest value {top}")
+        if top is not None and not re.search(r"[-0-9.]+ m(?![A-Za-z]).*[-0-9.]+ m(?![A-Za-z])", scale):
+            failures.append(f"heat map {name}: no colour scale in m ({scale!r})")
+        for href, corner, row, col, rows, cols in marks:
+            marked.setdefault(href, []).append((corner, row, col, rows, cols))
+    if not db:
+        return
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    optima = con.execute(
+        "SELECT substr(r.key, 1, 12), s.design_json FROM runs r JOIN results s ON s.run_key = r.key "
+        "WHERE r.status = 'ok' AND json_extract(r.spec_json, '$.design') IS NOT NULL "
+        "AND json_extract(s.design_json, '$.\"spring.stiffness\"') IS NOT NULL "
+        "AND json_extract(s.design_json, '$.\"spring.activation_angle_deg\"') IS NOT NULL").fetchall()
+    con.close()
+    for key12, design_json in optima:
+        design = json.loads(design_json)
+        found = marked.get(f"runs/{key12}.html", [])
+        if not found:
+            failures.append(f"co-design run {key12}: no mark on a heat map")
+        for corner, row, col, rows, cols in found:
+            col_key, col_value = col.split("=", 1)
+            nearest = lambda labels, x: min(labels, key=lambda v: abs(float(v) - x))
+            want_row = nearest(rows, design[corner])
+            want_col = nearest([c.split("=", 1)[1] for c in cols], design[col_key])
+            if (row, col_value) != (want_row, want_col):
+                failures.append(f"co-design run {key12}: marked at {corner}={row}, {col}; its design "
+                                f"{design} is nearest {corner}={want_row}, {col_key}={want_col}")
+    return len(optima)
 
 
 def check_all_runs(driver, db, failures):
@@ -315,9 +477,10 @@ def check_browser(html_dir, screenshot, db=None):
     failures = []
     try:
         pages = [os.path.join(html_dir, "index.html")] + sorted(
-            os.path.join(html_dir, "runs", n) for n in os.listdir(os.path.join(html_dir, "runs")))
+            os.path.join(html_dir, d, n) for d in ("runs", "compare")
+            for n in os.listdir(os.path.join(html_dir, d)) if n.endswith(".html"))
         render_ms = None
-        images, broad = 0, 0
+        images, broad, compared, optima = 0, 0, 0, 0
         for i, page in enumerate(pages):
             driver.get("file://" + os.path.abspath(page))
             if i == 0:
@@ -331,8 +494,13 @@ def check_browser(html_dir, screenshot, db=None):
             images += driver.execute_script("return document.images.length;")
             if i == 0 and db:
                 broad = check_all_runs(driver, db, failures)
-            if i > 0:
+            if i == 0:
+                optima = check_heat_maps(driver, db, failures)
+            if os.path.basename(os.path.dirname(page)) == "runs":
                 check_motion(driver, page, db, failures)
+            if os.path.basename(os.path.dirname(page)) == "compare":
+                check_compare(driver, page, db, failures)
+                compared += 1
             check_layout(driver, page, failures)
             driver.set_window_size(1280, 2000)
             for alt in broken:
@@ -343,8 +511,9 @@ def check_browser(html_dir, screenshot, db=None):
         size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(html_dir) for f in fs)
         print(f"browser: {len(pages)} pages, {images} images loaded, "
               f"index.html rendered in {render_ms:.0f} ms; report {size} bytes; screenshot {screenshot}; "
-              f"widths {WIDTHS} px checked" + (f"; card values and All runs against {db} "
-                                               f"({broad} ok broad runs)" if db else ""))
+              f"widths {WIDTHS} px checked; {compared} comparison pages" +
+              (f"; card values, All runs, legends and co-design marks against {db} "
+               f"({broad} ok broad runs, {optima} co-design optima)" if db else ""))
     finally:
         driver.quit()
     for f in failures:

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# html_report_test.sh JUMPSWEEP SCREENSHOT: a small sweep (tiny budgets) and
-# a broad jump (a stored motion, one LM iteration) into a temp database,
+# html_report_test.sh JUMPSWEEP SCREENSHOT: a small sweep (tiny budgets), the
+# rest of Table III's row and a co-design run over the small sweep's k x θ0
+# (tiny budgets) and a broad jump (a stored motion, one LM iteration) into a
+# temp database,
 # then `report --format html`: its tables equal `report --format csv` cell
 # by cell, every cell link is a run page; no page refers to the network or
 # runs a script but the shared assets/report.js (and its inline JSON data),
@@ -9,7 +11,11 @@
 # window at 1400 and 800 px; each run page has its six plots drawn, the
 # motion's animation (moving) and film strip, a phase timeline and a summary
 # card whose value is the database's performance_m; "All runs" shows each
-# run's performance (the broad run's distance). A screenshot of
+# run's performance (the broad run's distance); Table III's row has its
+# comparison page, and each comparison page overlays a line per run in each
+# plot, its legend values are performance_m, its links resolve; each heat
+# map's best cell is its largest value; the co-design optimum is marked on
+# the k x θ0 map in the cell nearest its design. A screenshot of
 # index.html is kept at SCREENSHOT. The checks are shown to fail on a broken
 # page. Bad input exits 2. Exits 77 (CTest: skipped) without chromium,
 # chromedriver or selenium.
@@ -29,6 +35,9 @@ bad() { echo "FAIL: $1"; fail=1; }
 "$bin" run "$here/sweeps/html_small.json" --db "$tmp/s.db" --jobs 2 >/dev/null 2>&1
 rc=$?
 [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "FAIL: the sweep exited $rc"; exit 1; }
+"$bin" run "$here/sweeps/html_compare.json" --db "$tmp/s.db" --jobs 2 >/dev/null 2>&1
+rc=$?
+[ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "FAIL: the comparison sweep exited $rc"; exit 1; }
 "$bin" run "$here/sweeps/html_broad.json" --db "$tmp/s.db" >/dev/null 2>&1 ||
   { echo "FAIL: the broad sweep exited $?"; exit 1; }
 broad=$(sqlite3 "$tmp/s.db" "select count(*) from runs where status = 'ok' and json_extract(spec_json, '$.task') = 'broad'")
@@ -37,27 +46,34 @@ broad=$(sqlite3 "$tmp/s.db" "select count(*) from runs where status = 'ok' and j
 "$bin" report --format csv --out "$tmp/csv" --db "$tmp/s.db" >/dev/null || bad "report --format csv"
 
 runs=$(sqlite3 "$tmp/s.db" "select count(*) from runs")
-pages=$(ls "$tmp/html/runs" | wc -l)
+pages=$(ls "$tmp/html/runs/"*.html | wc -l)
 [ "$pages" -eq "$runs" ] && ok "a page per run ($pages)" || bad "$pages run pages for $runs runs"
-grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.html &&
+grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.html "$tmp/html/compare/"*.html &&
   bad "a page refers to the network" || ok "no network references"
+# Table III's row (conventional, monoarticular, biarticular) is in the
+# database: its comparison page lists the three runs.
+t3=$(sed -n 's|.*<div id="compare" data-runs="\([^"]*\)">.*|\1|p' "$tmp/html/compare/table3-row1.html" 2>/dev/null | tr ',' '\n' | wc -l)
+[ "$t3" -eq 3 ] && ok "compare/table3-row1.html compares Table III's three robots" ||
+  bad "Table III's comparison page lists $t3 runs"
 heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
 [ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
 $check static "$tmp/html" && ok "no network reference, scripts only the shared assets/report.js and the data, run pages within bounds" ||
   bad "static checks"
 # Each static check must fail: an inline script, a script from the network,
 # an image from the network, a run page over its bound, no assets.
-for bad_page in inline netscript netimg big noassets; do
+for bad_page in inline netscript netimg big noassets notdata; do
   cp -r "$tmp/html" "$tmp/$bad_page"
 done
-first=$(ls "$tmp/html/runs/" | head -1)
+first=$(cd "$tmp/html/runs" && ls *.html | head -1)
 sed -i 's|<h1>|<script>document.title = 1;</script><h1>|' "$tmp/inline/runs/$first"
 sed -i 's|<h1>|<script src="https://example.org/x.js"></script><h1>|' "$tmp/netscript/runs/$first"
 sed -i 's|<h1>|<img src="//example.org/x.png" alt="x"><h1>|' "$tmp/netimg/index.html"
 head -c 30000 /dev/zero | tr '\0' 'x' | sed 's|^|<!--|; s|$|-->|' >> "$tmp/big/runs/$first"
 rm -r "$tmp/noassets/assets"
+sed -i 's|^jumpsweepRun(|window.x = (|' "$tmp/notdata/runs/${first%.html}.js"
 for want in "inline:runs/$first: a script other than the shared one" "netscript:runs/$first: a network reference" \
-            "netimg:index.html: a network reference" "big:runs/$first: " "noassets:no assets/report.js"; do
+            "netimg:index.html: a network reference" "big:runs/$first: " "noassets:no assets/report.js" \
+            "notdata:runs/${first%.html}.js: not a data file"; do
   out=$($check static "$tmp/${want%%:*}"); rc=$?
   [ $rc -ne 0 ] && grep -qF -- "${want#*:}" <<<"$out" && ok "static fails: ${want}" || bad "static not failed: ${want}"
 done
@@ -71,6 +87,17 @@ $check numbers "$tmp/broken" "$tmp/csv" >/dev/null && bad "a changed number pass
 cp -r "$tmp/html" "$tmp/nopage"
 rm "$(ls "$tmp/nopage/runs/"*.html | head -1)"
 $check numbers "$tmp/nopage" "$tmp/csv" >/dev/null && bad "a missing run page passed" || ok "a missing run page fails"
+# ... a comparison page missing, or listing a run fewer than its row.
+cp -r "$tmp/html" "$tmp/nocompare"
+rm "$tmp/nocompare/compare/table3-row1.html"
+out=$($check numbers "$tmp/nocompare" "$tmp/csv")
+[ $? -ne 0 ] && grep -qF "no comparison page compare/table3-row1.html" <<<"$out" &&
+  ok "a missing comparison page fails" || bad "a missing comparison page passed"
+cp -r "$tmp/html" "$tmp/shortcompare"
+sed -i 's|data-runs="\([0-9a-f]*\),\([0-9a-f]*\),[0-9a-f]*"|data-runs="\1,\2"|' "$tmp/shortcompare/compare/table3-row1.html"
+out=$($check numbers "$tmp/shortcompare" "$tmp/csv")
+[ $? -ne 0 ] && grep -qF "compare/table3-row1.html lists" <<<"$out" &&
+  ok "a comparison page short of a run fails" || bad "a comparison page short of a run passed"
 
 # Bad input: exit 2, nothing written.
 "$bin" report --format html --db "$tmp/s.db" >/dev/null 2>&1; rc=$?
@@ -98,12 +125,23 @@ PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 "$repo/scripts/screenshot
 # run page without its figure's or its phases' data (no animation, no film
 # strip, no timeline), a figure whose ankle is drawn 12 cm above the foot
 # instead of 9.35 cm (the heel and toe not where the engine has them), a summary card or an "All runs" value other than
-# performance_m.
+# performance_m; a comparison page whose first run's value is not its
+# performance_m, whose second run lacks its hip torque, whose third run has
+# no page, and which is wider than the window; heat maps without their best
+# cell; the co-design optimum's mark gone.
 pages=($(ls "$tmp/broken/runs/"*.html))
 sed -i 's|assets/report.js|assets/missing.js|' "${pages[0]}"
 sed -i 's|<h1>|<div style="width: 1200px">wide</div><h1>|' "${pages[1]}"
-sed -i 's|"figure":{|"figurz":{|; s|"phases":{|"phasez":{|' "${pages[2]}"
-sed -i 's|"leg_m":{"a":\([0-9.]*\),"b":\([0-9.]*\),"c":\([0-9.]*\),"d":[0-9.]*|"leg_m":{"a":\1,"b":\2,"c":\3,"d":0.12|' "${pages[4]}"
+sed -i 's|"figure":{|"figurz":{|; s|"phases":{|"phasez":{|' "${pages[2]%.html}.js"
+sed -i 's|"leg_m":{"a":\([0-9.]*\),"b":\([0-9.]*\),"c":\([0-9.]*\),"d":[0-9.]*|"leg_m":{"a":\1,"b":\2,"c":\3,"d":0.12|' "${pages[4]%.html}.js"
+c3=$tmp/broken/compare/table3-row1.html
+cmp=($(sed -n 's|.*<div id="compare" data-runs="\([^"]*\)">.*|\1|p' "$c3" | tr ',' ' '))
+sed -i 's|"value_m":"[-0-9.]*"|"value_m":"9.9999"|' "$tmp/broken/runs/${cmp[0]}.js"
+sed -i 's|"tau_hip_Nm":|"tau_hip_Nz":|' "$tmp/broken/runs/${cmp[1]}.js"
+rm "$tmp/broken/runs/${cmp[2]}.html"
+sed -i 's|<h1>|<div style="width: 1200px">wide</div><h1>|' "$c3"
+sed -i 's| class="best" title="the best cell"||g; s| <a class="codesign" href="runs/[0-9a-f]*.html" title="[^"]*">◆</a>||' "$tmp/broken/index.html"
+codesign=$(sqlite3 "$tmp/s.db" "select substr(key, 1, 12) from runs where status = 'ok' and json_extract(spec_json, '$.design') is not null limit 1")
 sed -i 's|<strong class="card-value" data-value-m="\([^"]*\)" title="[^"]*">[^<]*<|<strong class="card-value" data-value-m="\1" title="">9.9999<|' "${pages[3]}"
 key=$(sqlite3 "$tmp/s.db" "select substr(r.key, 1, 12) from runs r join results s on s.run_key = r.key where r.status = 'ok' and json_extract(r.spec_json, '$.task') = 'broad' limit 1")
 height=$(sqlite3 "$tmp/s.db" "select printf('%.4f', s.jump_height_m) from results s where substr(s.run_key, 1, 12) = '$key'")
@@ -116,7 +154,11 @@ for want in "${pages[0]##*/}: 0 of 6 plots drawn" "${pages[0]##*/}: console:" \
             "${pages[2]##*/}: no phase timeline" \
             "${pages[3]##*/}: summary card value 9.9999" \
             "${pages[4]##*/}: the film strip's heel at step" \
-            "All runs: $key (broad) shows '$height'"; do
+            "All runs: $key (broad) shows '$height'" \
+            "compare/table3-row1.html: legend value 9.9999" "compare/table3-row1.html: Hip torque: 2 lines for 3 runs" \
+            "${cmp[2]}.html does not resolve" "table3-row1.html: at 800 px the page is" \
+            "heat map Heat map: sweep html_small: HTML report test: a 2 x 2 corner: best cells [], the largest value" \
+            "co-design run $codesign: no mark on a heat map"; do
   grep -qF -- "$want" <<<"$out" && ok "fails: $want" || bad "not failed: $want"
 done
 [ $fail -eq 0 ] && echo "html_report_test: OK" || exit 1

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "engine/dynamics/kinematics.h"
+#include "engine/report/html_codesign.h"
+#include "engine/report/html_compare.h"
 #include "engine/report/html_motion.h"
 #include "engine/report/html_page.h"
 #include "engine/report/html_phase_timeline.h"
@@ -98,14 +100,82 @@ TEST_CASE("EncodeSeries: gaps, whole numbers, zero runs, exact coarser steps") {
   CHECK(EncodeSeries({NAN, NAN})["d"] == "..");
 }
 
-TEST_CASE("The data block cannot close its element") {
-  const std::string html = RunDataScript(nlohmann::json{{"note", "</script><script>alert(1)"}});
-  CHECK(html.find("<script type=\"application/json\" id=\"run-data\">") == 0);
-  CHECK(html.find("</script>") == html.size() - std::string("</script>\n").size());
-  CHECK(html.find("\\u003c/script>") != std::string::npos);
-  const size_t open = html.find('>') + 1;
-  const std::string text = html.substr(open, html.rfind("</script>") - open);
-  CHECK(nlohmann::json::parse(text)["note"] == "</script><script>alert(1)");
+TEST_CASE("A run's data file calls jumpsweepRun with its data, any text in it kept") {
+  const nlohmann::json data{{"key", "0123456789ab"}, {"note", "</script><script>alert(1)"}};
+  const std::string js = RunDataFile(data);
+  const std::string head = "jumpsweepRun(", tail = ");\n";
+  REQUIRE(js.size() > head.size() + tail.size());
+  CHECK(js.substr(0, head.size()) == head);
+  CHECK(js.substr(js.size() - tail.size()) == tail);
+  CHECK(nlohmann::json::parse(js.substr(head.size(), js.size() - head.size() - tail.size())) == data);
+}
+
+TEST_CASE("A run's label: task, robot, its spring unless conventional, masses, co-design, seed") {
+  CHECK(RunLabel({{"task", "vertical"}, {"robot", "conventional"}, {"masses", "paper"},
+                  {"spring.stiffness", 10000.0}, {"spring.activation_angle_deg", -90.0}, {"seed", 0}}) ==
+        "vertical conventional");
+  CHECK(RunLabel({{"task", "broad"}, {"robot", "biarticular"}, {"masses", "II"}, {"spring.stiffness", 5000.0},
+                  {"spring.activation_angle_deg", -80.0}, {"seed", 2},
+                  {"design", {{"spring.stiffness", {0, 50000}}}}}) ==
+        "broad biarticular masses II co-design seed 2");
+  CHECK(RunLabel({{"task", "vertical"}, {"robot", "biarticular"}, {"spring.stiffness", 5000.0},
+                  {"spring.activation_angle_deg", -80.0}, {"design", {{"masses", {0.2, 3}}}}}) ==
+        "vertical biarticular k=5000 θ0=-80 co-design");
+  CHECK(RunLabel(nullptr).empty());
+}
+
+namespace {
+
+std::string RunKey(char c) { return std::string(64, c); }
+
+}  // namespace
+
+TEST_CASE("Comparison groups: each row and column with two or more distinct runs, once") {
+  // Table III's shape: a value row and a time row of the same three runs.
+  Grid t3;
+  t3.title = "Table III";
+  t3.columns = {"Conventional", "Mono", "Bi"};
+  t3.row_labels = {"Maximum jump height (m)", "Optimization time"};
+  for (int r = 0; r < 2; ++r) {
+    t3.cells.push_back({{"0.3", "", RunKey('a')}, {"0.3", "", RunKey('b')}, {"0.3", "", RunKey('c')}});
+  }
+  const std::vector<CompareGroup> g3 = CompareGroups(t3, "table3");
+  REQUIRE(g3.size() == 1);  // the time row repeats the runs; a column has one run
+  CHECK(g3[0].name == "table3-row1");
+  CHECK(g3[0].keys == std::vector<std::string>{RunKey('a'), RunKey('b'), RunKey('c')});
+  CHECK(g3[0].link == "row Maximum jump height (m)");
+
+  // A 2 x 2 map with a "Best" row and a missing cell: rows and columns, the missing run left out.
+  Grid t4;
+  t4.title = "Table IV";
+  t4.corner = "θ0";
+  t4.columns = {"k=5000", "k=10000"};
+  t4.row_labels = {"-90", "-100", "Best θ0"};
+  t4.cells = {{{"0.3", "", RunKey('a')}, {"0.3", "", RunKey('b')}},
+              {{"missing", "", ""}, {"0.3", "", RunKey('d')}},
+              {{"-90 at 0.3", "", RunKey('a')}, {"-100 at 0.3", "", RunKey('d')}}};
+  const std::vector<CompareGroup> g4 = CompareGroups(t4, "table4");
+  std::vector<std::string> names;
+  for (const auto& g : g4) names.push_back(g.name);
+  CHECK(names == std::vector<std::string>{"table4-row1", "table4-col2"});
+  CHECK(g4[0].title == "Table IV, row θ0 -90");
+  CHECK(g4[1].keys == std::vector<std::string>{RunKey('b'), RunKey('d')});
+
+  const std::string links = CompareLinksHtml(g4);
+  CHECK(links.find("<a href=\"compare/table4-row1.html\">row θ0 -90</a> (2)") != std::string::npos);
+  CHECK(CompareLinksHtml({}).empty());
+  const std::string page = RenderComparePage(g4[1]);
+  CHECK(page.find("<div id=\"compare\" data-runs=\"bbbbbbbbbbbb,dddddddddddd\"></div>") != std::string::npos);
+  CHECK(page.find("<script src=\"../assets/report.js\"></script>") != std::string::npos);
+  CHECK(RenderChosenComparePage().find("data-runs=\"\"") != std::string::npos);
+}
+
+TEST_CASE("A co-design winner's design in its keys' units") {
+  CHECK(DesignHtml({{"spring.activation_angle_deg", -87.54321}, {"spring.stiffness", 12000.0},
+                    {"masses.trunk", 2.5}, {"spring.r_knee", 0.03}}) ==
+        "masses.trunk 2.5 kg, spring.activation_angle_deg -87.5432 deg, spring.r_knee 0.03 m, "
+        "spring.stiffness 12000 N/m");
+  CHECK(DesignHtml(nullptr).empty());
 }
 
 TEST_CASE("The report's assets are built in: a style sheet and a script, nothing fetched") {

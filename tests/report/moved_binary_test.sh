@@ -50,7 +50,7 @@ check "report all (every table's built-in sweep) exits 0 ($(head -c 200 "$tmp/er
 "$JS" report --format html --out "$tmp/html" --db "$tmp/small.db" >/dev/null 2>"$tmp/err"; rc=$?
 check "report --format html exits 0 ($(head -c 200 "$tmp/err"))" "[ $rc -eq 0 ] && [ -s '$tmp/html/index.html' ]"
 check "the HTML report's shared script and style sheet come from the binary" \
-      "grep -q 'run-data' '$tmp/html/assets/report.js' && grep -q 'svg.motion' '$tmp/html/assets/report.css'"
+      "grep -q 'jumpsweepRun' '$tmp/html/assets/report.js' && grep -q 'svg.motion' '$tmp/html/assets/report.css'"
 
 # The overrides read other copies.
 mkdir "$tmp/mine"

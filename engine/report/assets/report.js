@@ -1,18 +1,24 @@
-// The HTML report's script, shared by every run page (written once as
+// The HTML report's script, shared by every page (written once as
 // DIR/assets/report.js; engine/report/embedded.cmake builds it into the
-// binary). It reads the page's own data, the inline
-// <script type="application/json" id="run-data"> (engine/report/html_run_data.h),
-// and draws into the page's placeholders: #film (key frames of the motion),
-// #animation (every step in a loop), #phases (the phase timeline) and #plots
-// (the time series), the timeline and every plot on one time axis.
+// binary). A run's data is its script file runs/<key12>.js, which calls
+// jumpsweepRun(data) (engine/report/html_run_data.h); this script defines
+// jumpsweepRun and draws:
+//  - on a run page (loaded before its data file), into the page's
+//    placeholders: #film (key frames of the motion), #animation (every step
+//    in a loop), #phases (the phase timeline) and #plots (the time series),
+//    the timeline and every plot on one time axis;
+//  - on a comparison page (#compare, engine/report/html_compare.h), the runs
+//    of its data-runs (or of the address after "#"), each data file loaded
+//    with a <script> element (file:// allows no fetch): a legend, a plot per
+//    joint quantity with a line per run and the COM height on one time axis,
+//    and each run's film strip at one scale;
+//  - on index.html (#all-runs), a box per run and a button that opens
+//    compare/chosen.html#KEY12,KEY12,... with the runs ticked.
 // Plain ES2017, no libraries, nothing fetched. Drawing only, no physics: the
 // figure's geometry repeats engine/report/stick_figure.cpp.
 'use strict';
 
 (function () {
-  const block = document.getElementById('run-data');
-  if (!block) return;
-  const data = JSON.parse(block.textContent);
 
   // ---- numbers and markup ----
 
@@ -46,20 +52,27 @@
   const esc = s => String(s).replace(/[&<>"']/g, c => '&#' + c.charCodeAt(0) + ';');
   const px = v => v.toFixed(1);
 
-  const t = decode(data.t);
-  const S = {};
-  for (const name of Object.keys(data.series)) S[name] = decode(data.series[name]);
-  const n = t.length;  // samples
-  const t0 = t.reduce((a, b) => Math.min(a, b)), tMax = t.reduce((a, b) => Math.max(a, b));
-  const t1 = tMax > t0 ? tMax : t0 + 1;  // s
+  // A run's data decoded: its times t (s), its series S by samples column, n samples.
+  function decoded(key, data) {
+    const t = decode(data.t), S = {};
+    for (const name of Object.keys(data.series)) S[name] = decode(data.series[name]);
+    return { data, key, t, S, n: t.length };
+  }
 
   // ---- the time axis shared by the plots and the timeline ----
   // A plot is 480 x 300 px, its area from x = 60 to 360 px, the legend right
   // of it; the timeline has the same x axis.
   const W = 480, H = 300, L = 60, R = 120, T = 30, B = 45;  // px
   const PW = W - L - R, PH = H - T - B;                      // px
-  const X = s => L + (s - t0) / (t1 - t0) * PW;               // s -> px
-  const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e'];
+  // The axis over the times of `ts` (arrays of s): its ends t0, t1 (s) and X: s -> px.
+  function timeAxis(ts) {
+    let t0 = Infinity, t1 = -Infinity;
+    for (const t of ts) for (const v of t) if (Number.isFinite(v)) t0 = Math.min(t0, v), t1 = Math.max(t1, v);
+    if (!(t1 > t0)) t1 = t0 + 1;
+    return { t0, t1, X: s => L + (s - t0) / (t1 - t0) * PW };
+  }
+  const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e',
+                  '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
   // The plots: title, unit, [legend, samples column] (html_run_data.cpp sends these columns).
   const PLOTS = [
     ['Joint angles', 'rad', [['hip', 'q_hip_rad'], ['knee', 'q_knee_rad'], ['ankle', 'q_ankle_rad']]],
@@ -70,8 +83,13 @@
     ['Spring tension', 'N', [['tension', 'spring_tension_N']]],
   ].map(([title, unit, lines]) => ({ title, unit, lines }));
 
-  function plotSvg(p) {
-    const lines = p.lines.map(([name, column]) => ({ name, y: S[column] }));
+  // A plot of `lines` ([{name, t, y, color, width}]: color or one of COLORS
+  // in order, width px or 1.5; a line without y, a column its data lacks,
+  // left out) against time on axis `ax`.
+  function plotSvg(title, unit, all, ax) {
+    const lines = all.map((l, i) => Object.assign({ color: COLORS[i % COLORS.length] }, l)).filter(l => l.y);
+    const p = { title, unit }, { t0, t1, X } = ax;
+    const n = Math.max(...lines.map(l => l.t.length));
     let y0 = Infinity, y1 = -Infinity;
     for (const l of lines) for (const v of l.y) if (Number.isFinite(v)) y0 = Math.min(y0, v), y1 = Math.max(y1, v);
     if (!(y1 >= y0)) y0 = 0, y1 = 1;
@@ -93,23 +111,26 @@
       `<text x="${L + PW / 2}" y="${H - 8}" text-anchor="middle">t (s)</text>` +
       `<text x="14" y="${T + PH / 2}" text-anchor="middle" transform="rotate(-90 14 ${T + PH / 2})">${esc(p.unit)}</text>`;
     lines.forEach((l, i) => {
-      const color = COLORS[i % COLORS.length];
+      const color = l.color;
       let d = '', down = false;
-      for (let k = 0; k < n; ++k) {
-        if (!Number.isFinite(l.y[k]) || !Number.isFinite(t[k])) { down = false; continue; }
-        d += (down ? 'L' : 'M') + px(X(t[k])) + ' ' + px(Y(l.y[k]));
+      for (let k = 0; k < l.t.length; ++k) {
+        if (!Number.isFinite(l.y[k]) || !Number.isFinite(l.t[k])) { down = false; continue; }
+        d += (down ? 'L' : 'M') + px(X(l.t[k])) + ' ' + px(Y(l.y[k]));
         down = true;
       }
       const ly = T + 10 + 16 * i;
-      s += `<path d="${d}" fill="none" stroke="${color}" stroke-width="1.5"/>` +
+      s += `<path d="${d}" fill="none" stroke="${color}" stroke-width="${l.width || 1.5}"/>` +
         `<line x1="${L + PW + 10}" x2="${L + PW + 28}" y1="${ly}" y2="${ly}" stroke="${color}" stroke-width="2"/>` +
         `<text x="${L + PW + 32}" y="${ly + 4}">${esc(l.name)}</text>`;
     });
     return `<figure>${s}</svg><figcaption>${esc(p.title)}</figcaption></figure>`;
   }
+  // A run page's plot `p` of PLOTS: a line per column.
+  const runPlot = (r, p, ax) => plotSvg(p.title, p.unit, p.lines.map(([name, c]) => ({ name, t: r.t, y: r.S[c] })), ax);
 
   // The phase timeline: a band per phase, spans of steps [k0, k1) on the plots' axis.
-  function timelineHtml(ph) {
+  function timelineHtml(ph, t, ax) {
+    const { t0, t1, X } = ax;
     const BAND = 16, GAP = 4, TOP = 14;  // px
     const height = TOP + ph.bands.length * (BAND + GAP) + 30;
     let s = `<svg class="phases" viewBox="0 0 ${W} ${height}" width="${W}" height="${height}" ` +
@@ -158,10 +179,10 @@
   }
   // A series' value at a fractional step kf (linear between steps).
   function at(y, kf) {
-    const k = Math.min(Math.floor(kf), n - 2), f = kf - k;
+    const k = Math.min(Math.floor(kf), y.length - 2), f = kf - k;
     return f <= 0 ? y[k] : y[k] + (y[k + 1] - y[k]) * f;
   }
-  function figureAt(fig, kf) {
+  function figureAt(S, fig, kf) {
     const leg = fig.leg_m;
     const aFoot = at(S.alpha_foot_rad, kf);
     const aCalf = aFoot - at(S.q_ankle_rad, kf), aThigh = aCalf - at(S.q_knee_rad, kf);
@@ -200,26 +221,33 @@
     return f;
   }
 
-  function motion(fig) {
-    const m = fig.n, ext = fig.extent_mm;
-    let peak = 0;  // N, the arrows' scale: the peak normal force is 250 mm long
+  // What the film strip and the animation share: the run's figure, its
+  // steps m, the arrows' scale (the peak normal force, N, is 250 mm long),
+  // the COM path and the ground.
+  function scene(r) {
+    const S = r.S, fig = r.data.figure, m = fig.n;
+    let peak = 0;  // N
     for (let k = 0; k < m; ++k) {
       for (const f of [S.f_heel_n_N[k], S.f_toe_n_N[k]]) if (Number.isFinite(f)) peak = Math.max(peak, f);
     }
-    const mmPerN = peak > 0 ? 250 / peak : 0;
     const comPath = '<polyline points="' + frames(m).filter(k => Number.isFinite(S.com_x_m[k]))
       .map(k => pt([S.com_x_m[k], S.com_z_m[k]])).join(' ') + '" class="m-com"/>';
-    const ground = b => `<line x1="${Math.round(b.x0)}" x2="${Math.round(b.x1)}" y1="0" y2="0" class="m-ground"/>`;
+    return { S, t: r.t, fig, m, ext: fig.extent_mm, peak, mmPerN: peak > 0 ? 250 / peak : 0, comPath };
+  }
+  const ground = b => `<line x1="${Math.round(b.x0)}" x2="${Math.round(b.x1)}" y1="0" y2="0" class="m-ground"/>`;
 
-    // The film strip: the key frames at one scale.
-    const keys = fig.keys, box = viewBox(ext, 0.06, 150);
+  // The film strip: the key frames at one scale (pxPerM px per m of the
+  // plane), each frame's label led by `name` (a comparison's run).
+  function filmHtml(r, pxPerM, name) {
+    const { S, t, fig, peak, mmPerN, comPath } = scene(r);
+    const keys = fig.keys, box = viewBox(fig.extent_mm, 0.06, pxPerM);
     const panels = [['start', keys.start], ['deepest crouch', keys.crouch]];
     if (keys.takeoff >= 0) panels.push(['take-off', keys.takeoff]);
     panels.push(['apex', keys.apex], ['end', keys.end]);
     let film = '<div class="film">';
-    for (const [name, k] of panels) {
-      const f = figureAt(fig, k), label = `${name}, t = ${t[k].toFixed(3)} s`;
-      film += `<figure class="frame"><svg ${box.attrs} role="img" aria-label="${esc('The leg at ' + label)}">` +
+    for (const [what, k] of panels) {
+      const f = figureAt(S, fig, k), label = `${what}, t = ${t[k].toFixed(3)} s`;
+      film += `<figure class="frame"><svg ${box.attrs} role="img" aria-label="${esc((name ? name + ': ' : '') + 'The leg at ' + label)}">` +
         ground(box) + comPath;
       if (fig.spring && S.spring_engaged[k] > 0.5) film += `<path d="${springPath(f)}" class="m-spring"/>`;
       film += `<polygon points="${footPoints(f)}" class="m-foot"/><polyline points="${legPoints(f)}" class="m-leg"/>`;
@@ -231,15 +259,18 @@
       }
       film += `</svg><figcaption>${esc(label)}</figcaption></figure>`;
     }
-    document.getElementById('film').innerHTML = film + '</div><p class="legend">One scale in every ' +
-      'frame (150 px per m): the leg (blue), the COM (orange dot) and its path over the motion (dashed), ' +
+    return film + '</div><p class="legend">One scale in every ' +
+      `frame (${pxPerM} px per m): the leg (blue), the COM (orange dot) and its path over the motion (dashed), ` +
       'the spring while engaged (green), the heel and toe normal forces (red arrows, ' +
       `${peak.toFixed(0)} N, the motion's peak, is 25 cm); the ground is z = 0.</p>`;
+  }
 
-    // The animation: every step in a loop at 1/slow_motion speed, interpolated between steps.
+  // The animation into `box`: every step in a loop at 1/slow_motion speed, interpolated between steps.
+  function animate(r, box) {
+    const { S, t, fig, m, ext, peak, mmPerN, comPath } = scene(r);
     const span = t[m - 1] - t[0], slow = fig.slow_motion, ab = viewBox(ext, 0.08, 320);
     const barY = Math.round(-ab.z0) - 20, barW = Math.round(ab.x1 - ab.x0);
-    document.getElementById('animation').innerHTML =
+    box.innerHTML =
       `<svg class="motion" ${ab.attrs} data-frames="${m}" role="img" aria-label="The motion, ` +
       `${span.toFixed(3)} s played in a loop at 1/${slow} speed"><title>The motion at 1/${slow} speed</title>` +
       ground(ab) + comPath + (fig.spring ? '<path class="m-spring"/>' : '') +
@@ -250,11 +281,11 @@
       `<p class="legend">The whole motion (${span.toFixed(3)} s, ${m} steps) in a loop at 1/${slow} ` +
       'speed: the leg, the spring while engaged (green), the heel and toe normal forces (red, ' +
       `${peak.toFixed(0)} N is 25 cm), the COM (orange) and its path; the grey bar is the time.</p>`;
-    const svg = document.querySelector('#animation svg.motion');
+    const svg = box.querySelector('svg.motion');
     const el = sel => svg.querySelector(sel);
     let lastCom = 0;  // the latest step with a COM: a missing COM holds the dot
     function draw(kf) {
-      const f = figureAt(fig, kf), k = Math.floor(kf);
+      const f = figureAt(S, fig, kf), k = Math.floor(kf);
       el('.m-foot').setAttribute('points', footPoints(f));
       el('.m-leg').setAttribute('points', legPoints(f));
       el('.heel').setAttribute('d', arrowPath(f.heel, at(S.f_heel_n_N, kf), mmPerN));
@@ -278,7 +309,107 @@
     if (m >= 2 && span > 0) requestAnimationFrame(tick);
   }
 
-  if (data.figure) motion(data.figure);
-  if (data.phases) document.getElementById('phases').innerHTML = timelineHtml(data.phases);
-  document.getElementById('plots').innerHTML = PLOTS.map(plotSvg).join('');
+  // ---- the pages ----
+
+  function drawRun(r) {
+    const ax = timeAxis([r.t]);
+    if (r.data.figure) {
+      document.getElementById('film').innerHTML = filmHtml(r, 150, '');
+      animate(r, document.getElementById('animation'));
+    }
+    if (r.data.phases) document.getElementById('phases').innerHTML = timelineHtml(r.data.phases, r.t, ax);
+    document.getElementById('plots').innerHTML = PLOTS.map(p => runPlot(r, p, ax)).join('');
+  }
+
+  // A comparison's plots: a joint quantity each (a line per run), and the COM height.
+  const JOINTS = ['hip', 'knee', 'ankle'];
+  const COMPARED = [].concat(
+    JOINTS.map(j => [`${j[0].toUpperCase() + j.slice(1)} angle`, 'rad', `q_${j}_rad`]),
+    JOINTS.map(j => [`${j[0].toUpperCase() + j.slice(1)} torque`, 'N m', `tau_${j}_Nm`]),
+    JOINTS.map(j => [`${j[0].toUpperCase() + j.slice(1)} power`, 'W', `power_${j}_W`]),
+    [['COM height', 'm', 'com_z_m']]);
+
+  function drawCompare(box, runs, missing) {
+    let s = '';
+    if (missing.length) {
+      s += `<p class="mark">No stored motion for ${missing.map(esc).join(', ')} (no data file ` +
+        'runs/KEY12.js: the run has no time series, or no such run).</p>';
+    }
+    if (runs.length < 2) {
+      box.innerHTML = s + '<p>Choose two or more runs with a stored motion: tick them in the report\'s ' +
+        '<a href="../index.html#runs">All runs</a> table and press its compare button.</p>';
+      return;
+    }
+    const color = i => COLORS[i % COLORS.length];
+    s += '<table class="compare-legend"><caption>The runs compared (a color each)</caption><thead><tr>' +
+      '<th scope="col">line</th><th scope="col">run</th><th scope="col">what</th>' +
+      '<th scope="col">value (m): height or distance, as the task</th></tr></thead><tbody>';
+    runs.forEach((r, i) => {
+      const v = r.data.value_m;  // text, 4 decimals
+      s += `<tr><td><span class="swatch" style="background:${color(i)}"></span></td>` +
+        `<td><a href="../runs/${r.key}.html">${r.key}</a></td><td>${esc(r.data.label)}</td>` +
+        `<td class="value">${v === null ? 'none' : esc(v)}</td></tr>`;
+    });
+    s += '</tbody></table>';
+    const ax = timeAxis(runs.map(r => r.t));
+    s += '<h2>Time series, one time axis</h2><div id="compare-plots">' + COMPARED.map(([title, unit, c]) =>
+      // Earlier runs drawn wider (4.8 px down to 1.2 px), so runs that coincide still show.
+      plotSvg(title, unit, runs.map((r, i) => ({ name: r.key, t: r.t, y: r.S[c],
+        width: (1.2 + 3.6 * (runs.length - 1 - i) / (runs.length - 1)).toFixed(1) })), ax)).join('') + '</div>' +
+      '<h2>The motions, one scale</h2>';
+    runs.forEach((r, i) => {
+      s += `<h3><span class="swatch" style="background:${color(i)}"></span> ` +
+        `<a href="../runs/${r.key}.html">${r.key}</a> ${esc(r.data.label)}</h3>` +
+        (r.data.figure ? filmHtml(r, 100, r.key) : '<p>No figure stored.</p>');
+    });
+    box.innerHTML = s;
+  }
+
+  // Loads each run's data file (a <script> element: file:// allows no
+  // fetch), then draws the comparison in the keys' order.
+  function loadCompare(box) {
+    const keys = (box.dataset.runs || decodeURIComponent(location.hash.slice(1))).split(',')
+      .map(k => k.trim()).filter(k => /^[0-9a-f]{12}$/.test(k))
+      .filter((k, i, all) => all.indexOf(k) === i);
+    let left = keys.length;
+    const done = () => {
+      if (--left > 0) return;
+      drawCompare(box, keys.filter(k => runs[k]).map(k => decoded(k, runs[k])), keys.filter(k => !runs[k]));
+    };
+    if (!keys.length) { left = 1; done(); return; }
+    for (const k of keys) {
+      const el = document.createElement('script');
+      el.src = `../runs/${k}.js`;
+      el.onload = el.onerror = done;
+      document.head.appendChild(el);
+    }
+  }
+
+  // index.html: a box per row of "All runs" and a button opening the comparison of the ticked runs.
+  function chooser(table, box) {
+    const head = table.tHead.rows[0].insertCell(0);
+    head.outerHTML = '<th scope="col">compare</th>';
+    for (const row of table.tBodies[0].rows) {
+      const key = row.querySelector('a').textContent;
+      row.insertCell(0).innerHTML = `<input type="checkbox" value="${esc(key)}" aria-label="compare ${esc(key)}">`;
+    }
+    box.innerHTML = '<button type="button">Compare the ticked runs</button> <span>0 ticked</span>';
+    const ticked = () => Array.from(table.querySelectorAll('input:checked')).map(i => i.value);
+    table.addEventListener('change', () => { box.querySelector('span').textContent = ticked().length + ' ticked'; });
+    box.querySelector('button').addEventListener('click', () => {
+      location.href = 'compare/chosen.html#' + ticked().join(',');
+    });
+  }
+
+  // The runs' data by key12 (the data file's name), as their files arrive (a test reads it too).
+  const runs = window.jumpsweepRuns = {};
+  const compareBox = document.getElementById('compare');
+  window.jumpsweepRun = function (data) {
+    const key = document.currentScript.src.replace(/^.*\//, '').replace(/\.js$/, '');
+    runs[key] = data;
+    if (!compareBox) drawRun(decoded(key, data));
+  };
+  if (compareBox) loadCompare(compareBox);
+  const all = document.getElementById('all-runs');
+  if (all) chooser(all, document.getElementById('chooser'));
 })();
