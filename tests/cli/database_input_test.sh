@@ -114,7 +114,7 @@ POST='! grep -rqs "<svg onload" html_svg'
 dcase keys "report html: a key that is markup" 4 "malformed run key '<svg onload=" report --format html --out html_svg --db svg.db
 dcase keys "report html: a key holding a slash" 4 "malformed run key 'abcdef/ghijk" report --format html --out html_slash --db slash.db
 dcase keys "export: a prefix that resolves to a crafted key" 4 "malformed run key" export abcdef --db slash.db
-POST='[ -s html_good/index.html ] && [ "$(ls html_good/runs | wc -l)" = 2 ]'
+POST='[ -s html_good/index.html ] && [ "$(ls html_good/runs/*.html | wc -l)" = 2 ]'
 dcase keys "report html: a good database (still written)" 0 "wrote .*index.html and 2 run pages" report --format html --out html_good --db good.db
 
 # ---- json: JSON from a database goes through the strict, depth-limited reader ----
