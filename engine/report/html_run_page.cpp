@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,10 +57,11 @@ std::string ValueHtml(const store::Value& v, const std::string& column = "") {
   return HtmlEscape(head) + "… <i>(" + length + ")</i>";
 }
 
-// The note under a compact table: how to read its rows in full.
+// The note under a compact table: how to read its rows in full (the
+// page's tables show reals to 4 significant digits and long texts cut, as
+// the Result section says once).
 std::string FullNote(const std::string& command) {
-  return "<p class=\"note\">Reals to 4 significant digits, long texts cut; in full: <code>" +
-         HtmlEscape(command) + "</code></p>\n";
+  return "<p class=\"note\">In full: <code>" + HtmlEscape(command) + "</code></p>\n";
 }
 
 // A query's rows as an HTML table (a header row, then one row per row).
@@ -123,6 +125,59 @@ std::string ValidationStatus(store::Store& store, const std::string& key) {
   return s;
 }
 
+// The run record without its git_commit when engine_version already names
+// that commit ("0.1.0 (model 4, commit 27ad781abc40)").
+void DropRepeatedCommit(store::Table* run) {
+  int version = -1, commit = -1;
+  for (size_t c = 0; c < run->header.size(); ++c) {
+    if (run->header[c] == "engine_version") version = static_cast<int>(c);
+    if (run->header[c] == "git_commit") commit = static_cast<int>(c);
+  }
+  if (version < 0 || commit < 0 || run->rows.empty()) return;
+  const std::string sha = Text(run->rows[0][commit]);
+  if (sha.empty() || Text(run->rows[0][version]).find("commit " + sha) == std::string::npos) return;
+  run->header.erase(run->header.begin() + commit);
+  run->rows[0].erase(run->rows[0].begin() + commit);
+}
+
+// The search's starts (StartRecords' columns, idx and origin first) in
+// brief, so that a page's size does not grow with its search: the winner
+// (`best`, its idx) and each origin's best feasible start (its first start
+// when none is feasible), in idx order, under a caption counting every
+// origin's starts. The page's note names the query for all of them.
+std::string StartsSummary(const store::Table& starts, double best) {
+  if (starts.header.size() < 6 || starts.header[0] != "idx" || starts.header[1] != "origin" ||
+      starts.header[4] != "feasible" || starts.header[5] != "performance_m") {
+    return HtmlTable(starts, "Every start of the search");
+  }
+  std::vector<std::string> origins;               // in order of first appearance
+  std::map<std::string, int> count, pick;         // per origin: starts, the row shown
+  for (size_t r = 0; r < starts.rows.size(); ++r) {
+    const auto& row = starts.rows[r];
+    const std::string origin = Text(row[1]);
+    if (count[origin]++ == 0) origins.push_back(origin), pick[origin] = static_cast<int>(r);
+    const auto& shown = starts.rows[pick[origin]];
+    const bool feasible = Number(row[4]) != 0, shown_feasible = Number(shown[4]) != 0;
+    if (feasible && (!shown_feasible || Number(row[5]) > Number(shown[5]))) pick[origin] = static_cast<int>(r);
+  }
+  std::set<size_t> rows;
+  for (const auto& [origin, r] : pick) rows.insert(static_cast<size_t>(r));
+  for (size_t r = 0; r < starts.rows.size(); ++r) {
+    if (Number(starts.rows[r][0]) == best) rows.insert(r);
+  }
+  store::Table shown;
+  shown.header = starts.header;
+  for (size_t r : rows) shown.rows.push_back(starts.rows[r]);
+  std::string caption = std::to_string(starts.rows.size()) + " starts (";
+  for (size_t i = 0; i < origins.size(); ++i) {
+    caption += (i ? ", " : "") + origins[i] + " " + std::to_string(count[origins[i]]);
+  }
+  caption += "); shown: the winner";
+  if (std::isfinite(best)) caption += " (idx " + std::to_string(static_cast<int64_t>(best)) + ")";
+  caption += " and each origin's best; a cross-seed start links its donor run";
+  return HtmlTable(shown, caption);
+}
+
 // The keys of a canonical spec that differ from their defaults (run_keys.h),
 // in its order: what sets this run apart.
 store::Table SpecAwayFromDefaults(const json& spec) {
@@ -131,7 +186,7 @@ store::Table SpecAwayFromDefaults(const json& spec) {
   if (!spec.is_object()) return t;
   for (const auto& [k, v] : spec.items()) {
     const RunKeyDef* def = FindRunKey(k);
-    if (def && !def->default_value.is_null() && def->default_value == v) continue;
+    if (def && def->default_value == v && (!v.is_null() || def->default_doc.empty())) continue;
     t.rows.push_back({k, v.is_string() ? v.get<std::string>() : v.dump()});
   }
   return t;
@@ -168,9 +223,10 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
 
   const store::Table sweeps = store.SweepMemberships(key);
   body << "<h2>Run</h2>\n";
-  store::Table meta = run;
+  store::Table meta = run;  // less its spec (below)
   meta.header.pop_back();
   meta.rows[0].pop_back();
+  DropRepeatedCommit(&meta);
   body << KeyValueTable(meta, "The run") << HtmlTable(sweeps, "Sweeps holding it");
 
   body << "<h2>Spec</h2>\n"
@@ -178,30 +234,35 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
        << "<p class=\"note\">The whole canonical spec (" << (j.is_object() ? j.size() : 0)
        << " keys): <code>jumpsweep export " << k12 << " --format json --db DB</code></p>\n";
 
-  body << "<h2>Result</h2>\n";
+  body << "<h2>Result</h2>\n<p class=\"note\">The tables below show reals to 4 significant "
+          "digits and long texts cut; the command under each gives its rows in full.</p>\n";
   if (result.rows.empty()) {
     body << "<p>No result stored.</p>\n";
   } else {
-    store::Table scalars = result;  // the run key is the page's
-    if (!scalars.header.empty() && scalars.header[0] == "run_key") {
-      scalars.header.erase(scalars.header.begin());
-      scalars.rows[0].erase(scalars.rows[0].begin());
+    // Less the run key (the page's) and what the summary card shows.
+    std::set<std::string> left_out(CardColumns().begin(), CardColumns().end());
+    left_out.insert("run_key");
+    store::Table scalars;
+    scalars.rows.emplace_back();
+    for (size_t c = 0; c < result.header.size(); ++c) {
+      if (left_out.count(result.header[c])) continue;
+      scalars.header.push_back(result.header[c]);
+      scalars.rows[0].push_back(result.rows[0][c]);
     }
-    body << KeyValueTable(scalars, std::string("The winner's scalars (") +
-                                       (ok ? "feasible" : "not feasible") + ")")
+    body << KeyValueTable(scalars, std::string("The winner's other scalars (") +
+                                       (ok ? "feasible" : "not feasible") + "; the summary card has the rest)")
          << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("results", key) + "\" --db DB");
   }
 
   body << "<h2>Search</h2>\n"
-       << HtmlTable(store.StartRecords(key),
-                    "Every start of the search: its origin and, for a cross-seed start, the donor run")
+       << StartsSummary(store.StartRecords(key), Number(ResultColumn(result, "best_start")))
        << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("starts", key) + "\" --db DB");
 
   body << "<h2 id=\"time-series\">Time series</h2>\n";
   if (data.is_object()) {
-    body << "<div id=\"phases\"></div>\n<div id=\"plots\"></div>\n<p class=\"note\">Plotted "
-         << "rounded to " << kPlotDigits << " significant digits of each series' peak; every "
-         << "stored column in full: <code>jumpsweep export " << k12 << " --format csv --db DB"
+    body << "<div id=\"phases\"></div>\n<div id=\"plots\"></div>\n<p class=\"note\">Plotted to "
+         << kPlotDigits << " significant digits of each series' peak; in full: <code>jumpsweep export "
+         << k12 << " --format csv --db DB"
          << "</code></p>\n<noscript><p class=\"mark\">The motion and the plots need "
             "assets/report.js.</p></noscript>\n";
   } else {

@@ -45,6 +45,16 @@ store::Value ResultColumn(const store::Table& result, const std::string& name) {
   return nullptr;
 }
 
+const std::vector<std::string>& CardColumns() {
+  static const std::vector<std::string> columns = {
+      "performance_m",         "takeoff_time_s",        "peak_torque_hip_Nm",
+      "peak_torque_knee_Nm",   "peak_torque_ankle_Nm",  "spring_engaged",
+      "engage_time_s",         "peak_spring_tension_N", "peak_spring_energy_J",
+      "torque_ratio",          "violations_json",       "jumps",
+      "design_json"};
+  return columns;
+}
+
 std::array<double, 3> TorqueLimits(const json& spec) {
   std::array<double, 3> lim{20, 20, 20};
   const auto it = spec.is_object() ? spec.find("limits.torque") : spec.end();

@@ -8,6 +8,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/store/store.h"
 
@@ -20,6 +21,10 @@ store::Value ResultColumn(const store::Table& result, const std::string& name);
 // The torque limit of each joint (hip, knee, ankle) from a canonical spec's
 // limits.torque (one number or three), N m; 20 N m when absent.
 std::array<double, 3> TorqueLimits(const nlohmann::json& spec);
+
+// The results columns the card shows (full precision in its tooltips), in
+// results order; the page's Result table shows the others.
+const std::vector<std::string>& CardColumns();
 
 // The card (a <section class="card">). `status`: the run's; `validation`:
 // the validation status as HTML (already escaped). The value is in an

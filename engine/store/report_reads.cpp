@@ -65,8 +65,10 @@ std::string Store::RunRowsSql(const std::string& table, const std::string& key) 
   if (table != "results" && table != "starts" && table != "validation") {
     throw std::invalid_argument("RunRowsSql: no table '" + table + "'");
   }
-  return "SELECT * FROM " + table + " WHERE run_key = '" + CheckedRunKey(key) + "'" +
-         (table == "starts" ? " ORDER BY idx" : "");
+  // The key's first 12 digits, as the report names its pages (a run key is
+  // 64 hex digits, so the pattern holds no quote or wildcard).
+  return "SELECT * FROM " + table + " WHERE run_key LIKE '" + CheckedRunKey(key).substr(0, 12) +
+         "%'" + (table == "starts" ? " ORDER BY idx" : "");
 }
 
 Table Store::StartRecords(const std::string& key) const {

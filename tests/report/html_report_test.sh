@@ -55,6 +55,32 @@ grep -q -E '(src|href)="(https?:)?//' "$tmp/html/index.html" "$tmp/html/runs/"*.
 t3=$(sed -n 's|.*<div id="compare" data-runs="\([^"]*\)">.*|\1|p' "$tmp/html/compare/table3-row1.html" 2>/dev/null | tr ',' '\n' | wc -l)
 [ "$t3" -eq 3 ] && ok "compare/table3-row1.html compares Table III's three robots" ||
   bad "Table III's comparison page lists $t3 runs"
+# The run page of the run with the most starts. Its "in full" notes: each
+# `jumpsweep sql` command it names gives that run's rows of its table (the
+# page shows them cut).
+k12=$(sqlite3 "$tmp/s.db" "select substr(s.run_key, 1, 12) from starts s join results r on r.run_key = s.run_key group by s.run_key order by count(*) desc, s.run_key limit 1")
+page="$tmp/html/runs/$k12.html"
+notes=0
+while IFS= read -r q; do
+  q=${q//&#39;/\'}
+  table=$(sed -n 's/.* FROM \([a-z]*\) .*/\1/p' <<<"$q")
+  got=$("$bin" sql "$q" --db "$tmp/s.db" --format json 2>/dev/null |
+        /usr/bin/python3 -c 'import json, sys; print(len(json.load(sys.stdin)))' 2>/dev/null || echo 0)
+  want=$(sqlite3 "$tmp/s.db" "select count(*) from $table where substr(run_key, 1, 12) = '$k12'")
+  [ "$got" -eq "$want" ] && [ "$want" -ge 1 ] && notes=$((notes + 1)) ||
+    bad "the note's '$q' gives $got rows, the run has $want in $table"
+done < <(sed -n 's|.*<code>jumpsweep sql &quot;\(.*\)&quot; --db DB</code>.*|\1|p' "$page")
+[ "$notes" -ge 2 ] && ok "a run page's $notes 'jumpsweep sql' notes give its rows in full" ||
+  bad "$notes working 'jumpsweep sql' notes on $page"
+# Its search table in brief: the caption counts every start, and the winner's
+# row (results.best_start) is shown.
+n_starts=$(sed -n 's|.*<caption>\([0-9]*\) starts (.*|\1|p' "$page")
+want_starts=$(sqlite3 "$tmp/s.db" "select count(*) from starts where substr(run_key, 1, 12) = '$k12'")
+best=$(sqlite3 "$tmp/s.db" "select best_start from results where substr(run_key, 1, 12) = '$k12'")
+[ "$n_starts" = "$want_starts" ] && grep -q "the winner (idx $best)" "$page" &&
+  sed -n '/ starts (/,/<\/table>/p' "$page" | grep -q "^<tr><td>$best</td>" &&
+  ok "the search table counts its $want_starts starts and shows the winner (idx $best)" ||
+  bad "the search table: '$n_starts' starts of $want_starts, the winner idx $best"
 heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
 [ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
 $check static "$tmp/html" && ok "no network reference, scripts only the shared assets/report.js and the data, run pages within bounds" ||
