@@ -148,9 +148,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   HtmlReportStats stats;
   for (const auto& [name, text] : BuiltInReportAssets()) WriteFile(dir / "assets" / name, text, &stats.bytes);
   body << "<h2 id=\"runs\">All runs</h2>\n<p>Tick two or more runs to compare their motions "
-          "overlaid (assets/report.js adds the boxes and the button).</p>\n<div id=\"chooser\"></div>\n"
+          "overlaid (assets/report.js adds the button).</p>\n<div id=\"chooser\"></div>\n"
           "<table id=\"all-runs\">\n<caption>Every run in the database</caption>\n"
-          "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
+          "<thead><tr><th scope=\"col\">compare</th><th scope=\"col\">run</th><th scope=\"col\">status</th>"
           "<th scope=\"col\">task</th><th scope=\"col\">robot</th>"
           "<th scope=\"col\">value (m): height or distance, as the task</th>"
           "</tr></thead>\n<tbody>\n";
@@ -158,7 +158,10 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
     // The task's performance J_perf: the jump height of a vertical run, the
     // distance of a broad one (a broad run also stores its height).
     const auto& value = r.performance_m;
-    body << "<tr><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)
+    // The box is in the page, not made by the script: 10,000 rows parse in
+    // about 1 s, and the script inserting them took 2.5 s more.
+    body << "<tr><td><input type=\"checkbox\" value=\"" << Key12(r.key) << "\" aria-label=\"compare "
+         << Key12(r.key) << "\"></td><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)
          << "</a></td><td>" << HtmlEscape(StatusName(r.status)) << "</td><td>"
          << HtmlEscape(r.spec.value("task", "")) << "</td><td>" << HtmlEscape(r.spec.value("robot", ""))
          << "</td><td class=\"value\">" << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "")

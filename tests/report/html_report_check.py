@@ -337,6 +337,31 @@ def check_figure(driver, page, db, key12, failures):
     con.close()
 
 
+def check_chooser(driver, index, db, failures):
+    """index.html's chooser: a box on every row of "All runs"; ticking the
+    first two ok runs and pressing the button opens compare/chosen.html with
+    those two, which check_compare then checks as any comparison page."""
+    driver.get("file://" + os.path.abspath(index))
+    rows, boxes, keys = driver.execute_script(
+        "const rows = Array.from(document.querySelectorAll('#all-runs tbody tr'));"
+        "const ok = rows.filter(tr => tr.cells[2] && tr.cells[2].textContent === 'ok');"
+        "return [rows.length, document.querySelectorAll('#all-runs tbody input[type=checkbox]').length,"
+        "        ok.slice(0, 2).map(tr => tr.querySelector('input').value)];")
+    if boxes != rows:
+        failures.append(f"All runs: {boxes} boxes for {rows} rows")
+    if len(keys) < 2:
+        return
+    for key in keys:
+        driver.find_element("css selector", f'#all-runs input[value="{key}"]').click()
+    driver.find_element("css selector", "#chooser button").click()
+    time.sleep(0.5)
+    url = driver.current_url
+    if not url.endswith("compare/chosen.html#" + ",".join(keys)):
+        failures.append(f"the chooser with {keys} ticked opened {url}")
+        return
+    check_compare(driver, os.path.join(os.path.dirname(index), "compare", "chosen.html"), db, failures)
+
+
 def check_compare(driver, page, db, failures):
     """A comparison page: a legend row per run listed, each value the run's
     performance_m (with DB), a line per run in every plot, a film strip per
@@ -508,6 +533,7 @@ def check_browser(html_dir, screenshot, db=None):
             for entry in driver.get_log("browser"):
                 if entry["level"] in ("SEVERE", "ERROR"):
                     failures.append(f"{page}: console: {entry['message']}")
+        check_chooser(driver, os.path.join(html_dir, "index.html"), db, failures)
         size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(html_dir) for f in fs)
         print(f"browser: {len(pages)} pages, {images} images loaded, "
               f"index.html rendered in {render_ms:.0f} ms; report {size} bytes; screenshot {screenshot}; "

@@ -385,14 +385,8 @@
     }
   }
 
-  // index.html: a box per row of "All runs" and a button opening the comparison of the ticked runs.
+  // index.html: "All runs" has a box per row; a button opens the comparison of the ticked runs.
   function chooser(table, box) {
-    const head = table.tHead.rows[0].insertCell(0);
-    head.outerHTML = '<th scope="col">compare</th>';
-    for (const row of table.tBodies[0].rows) {
-      const key = row.querySelector('a').textContent;
-      row.insertCell(0).innerHTML = `<input type="checkbox" value="${esc(key)}" aria-label="compare ${esc(key)}">`;
-    }
     box.innerHTML = '<button type="button">Compare the ticked runs</button> <span>0 ticked</span>';
     const ticked = () => Array.from(table.querySelectorAll('input:checked')).map(i => i.value);
     table.addEventListener('change', () => { box.querySelector('span').textContent = ticked().length + ' ticked'; });
