@@ -160,8 +160,9 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
     const auto& value = r.performance_m;
     // The box is in the page, not made by the script: 10,000 rows parse in
     // about 1 s, and the script inserting them took 2.5 s more.
-    body << "<tr><td><input type=\"checkbox\" value=\"" << Key12(r.key) << "\" aria-label=\"compare "
-         << Key12(r.key) << "\"></td><td><a href=\"runs/" << Key12(r.key) << ".html\">" << Key12(r.key)
+    // (Its column's header names it for assistive technology.)
+    body << "<tr><td><input type=\"checkbox\" value=\"" << Key12(r.key) << "\"></td><td><a href=\"runs/"
+         << Key12(r.key) << ".html\">" << Key12(r.key)
          << "</a></td><td>" << HtmlEscape(StatusName(r.status)) << "</td><td>"
          << HtmlEscape(r.spec.value("task", "")) << "</td><td>" << HtmlEscape(r.spec.value("robot", ""))
          << "</td><td class=\"value\">" << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "")

@@ -272,7 +272,7 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
   const store::Table validation = store.ValidationSummary(key);
   body << "<h2>Validation</h2>\n";
   if (validation.rows.empty()) {
-    body << "<p>Not validated (no rows in the validation table).</p>\n";
+    body << "<p>Not validated (<code>jumpsweep validate</code>).</p>\n";
   } else {
     body << "<p>" << ValidationStatus(store, key) << "</p>\n";
     body << HtmlTable(validation, "Re-simulations of the stored optimum (jumpsweep validate)");
