@@ -11,6 +11,7 @@
 
 #include "engine/report/html_run_data.h"
 #include "engine/report/html_text.h"
+#include "engine/report/stored_value.h"
 #include "engine/store/stored_input.h"
 #include "engine/result/status.h"
 
@@ -97,10 +98,6 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
         << Fixed(hi, 4) << " m</span><span>(the best cell outlined; grey: no feasible motion)</span></div>\n";
   }
   return out.str() + note;
-}
-
-std::string Text(const store::Value& v) {
-  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
 }
 
 std::string ValueText(const json& v) {

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/report/stored_value.h"
 #include "engine/spec/design.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep::report {
 namespace {
-
-double Num(const store::Value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
 
 // The extent of every figure point and the COM over the motion, with the
 // ground at z = 0 in view, m.
@@ -46,11 +41,11 @@ std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::stri
   std::vector<MotionSample> out;
   for (const auto& r : t.rows) {
     MotionSample s;
-    s.t_s = Num(r[0]), s.x_m = Num(r[1]), s.z_m = Num(r[2]), s.alpha_foot_rad = Num(r[3]);
-    s.q_hip_rad = Num(r[4]), s.q_knee_rad = Num(r[5]), s.q_ankle_rad = Num(r[6]);
-    s.com_x_m = Num(r[7]), s.com_z_m = Num(r[8]);
-    s.f_heel_n_N = Num(r[9]), s.f_toe_n_N = Num(r[10]), s.spring_tension_N = Num(r[11]);
-    s.spring_engaged = Num(r[12]) > 0.5;
+    s.t_s = Number(r[0]), s.x_m = Number(r[1]), s.z_m = Number(r[2]), s.alpha_foot_rad = Number(r[3]);
+    s.q_hip_rad = Number(r[4]), s.q_knee_rad = Number(r[5]), s.q_ankle_rad = Number(r[6]);
+    s.com_x_m = Number(r[7]), s.com_z_m = Number(r[8]);
+    s.f_heel_n_N = Number(r[9]), s.f_toe_n_N = Number(r[10]), s.spring_tension_N = Number(r[11]);
+    s.spring_engaged = Number(r[12]) > 0.5;
     // A row without a pose cannot be drawn; the figure stops before it.
     if (!std::isfinite(s.t_s) || !std::isfinite(s.x_m) || !std::isfinite(s.z_m) ||
         !std::isfinite(s.alpha_foot_rad) || !std::isfinite(s.q_hip_rad) ||

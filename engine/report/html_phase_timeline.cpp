@@ -7,18 +7,13 @@
 
 #include "engine/report/format.h"
 #include "engine/report/html_run_summary.h"
+#include "engine/report/stored_value.h"
 #include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
 namespace {
 
 using nlohmann::json;
-
-double Num(const store::Value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
 
 // limits.* of a canonical spec per joint (one number or three), `fallback` when absent.
 std::array<double, 3> PerJoint(const json& spec, const char* key, double fallback) {
@@ -69,7 +64,7 @@ json PhaseTimeline(store::Store& store, const std::string& key, const json& spec
   if (t.rows.size() < 2) return nullptr;
   const size_t n = t.rows.size();
   std::vector<double> time(n);
-  for (size_t k = 0; k < n; ++k) time[k] = Num(t.rows[k][0]);
+  for (size_t k = 0; k < n; ++k) time[k] = Number(t.rows[k][0]);
 
   const std::string robot = spec.is_object() ? spec.value("robot", "") : "";
   const bool linear = spec.is_object() && spec.value("limits.motor", "box") == "linear";
@@ -82,14 +77,14 @@ json PhaseTimeline(store::Store& store, const std::string& key, const json& spec
   for (const char* j : joints) bands.push_back({std::string(j) + " at torque limit", "#d62728", {}});
   for (size_t k = 0; k + 1 < n; ++k) {
     const auto& r = t.rows[k];
-    const double heel = Num(r[1]), toe = Num(r[2]);
+    const double heel = Number(r[1]), toe = Number(r[2]);
     size_t b = 0;
     bands[b++].on.push_back(heel > 0);
     bands[b++].on.push_back(toe > 0);
     bands[b++].on.push_back(heel == 0 && toe == 0);
-    if (robot != "conventional") bands[b++].on.push_back(Num(r[3]) > 0.5);
+    if (robot != "conventional") bands[b++].on.push_back(Number(r[3]) > 0.5);
     for (int j = 0; j < 3; ++j) {
-      const double tau = Num(r[4 + j]), qd = Num(r[7 + j]);
+      const double tau = Number(r[4 + j]), qd = Number(r[7 + j]);
       const double bound = TorqueBound(tau_s[j], linear, omega0[j], tau, std::isfinite(qd) ? qd : 0);
       bands[b++].on.push_back(std::isfinite(tau) && std::fabs(tau) >= kAtLimit * bound);
     }

@@ -8,21 +8,12 @@
 #include "engine/report/html_motion.h"
 #include "engine/report/html_phase_timeline.h"
 #include "engine/report/html_run_summary.h"
+#include "engine/report/stored_value.h"
 
 namespace jumpsweep::report {
 namespace {
 
 using nlohmann::json;
-
-double Num(const store::Value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
-
-std::string Text(const store::Value& v) {
-  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
-}
 
 // The columns plotted (assets/report.js: which plot, its title, unit and
 // legend) and those the figure is drawn from (stick_figure.h's MotionSample).
@@ -104,13 +95,13 @@ json RunPageData(store::Store& store, const std::string& key, const json& spec,
 
   json data;
   data["label"] = RunLabel(spec);
-  const double value = Num(ResultColumn(result, "performance_m"));
+  const double value = Number(ResultColumn(result, "performance_m"));
   data["value_m"] = std::isfinite(value) ? json(Fixed(value, 4)) : json();
   json series = json::object();
   for (size_t c = 0; c < cols.size(); ++c) {
     std::vector<double> y;
     y.reserve(t.rows.size());
-    for (const auto& row : t.rows) y.push_back(Num(row[c]));
+    for (const auto& row : t.rows) y.push_back(Number(row[c]));
     if (c == 0) {
       data["t"] = EncodeSeries(y);
     } else {
@@ -123,7 +114,7 @@ json RunPageData(store::Store& store, const std::string& key, const json& spec,
   data["figure"] = nullptr;
   if (samples.size() >= 2) {
     const RobotModel m = FigureModel(spec, Text(ResultColumn(result, "design_json")));
-    const KeyFrames keys = FindKeyFrames(samples, Num(ResultColumn(result, "takeoff_time_s")));
+    const KeyFrames keys = FindKeyFrames(samples, Number(ResultColumn(result, "takeoff_time_s")));
     data["figure"] = MotionData(m, samples, keys);
   }
   data["phases"] = PhaseTimeline(store, key, spec, Text(ResultColumn(result, "touchdowns_json")),

@@ -11,6 +11,7 @@
 #include "engine/report/html_run_data.h"
 #include "engine/report/html_run_summary.h"
 #include "engine/report/html_text.h"
+#include "engine/report/stored_value.h"
 #include "engine/spec/run_keys.h"
 #include "engine/store/stored_input.h"
 #include "engine/report/format.h"
@@ -20,16 +21,6 @@ namespace jumpsweep::report {
 namespace {
 
 using nlohmann::json;
-
-std::string Text(const store::Value& v) {
-  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
-}
-
-double Number(const store::Value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
 
 // One stored value for reading, compact (full precision and whole texts
 // stay in the database; each table's note says how to get them): a real

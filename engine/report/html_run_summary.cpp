@@ -7,6 +7,7 @@
 #include "engine/report/format.h"
 #include "engine/report/html_codesign.h"
 #include "engine/report/html_text.h"
+#include "engine/report/stored_value.h"
 #include "engine/store/stored_input.h"
 #include "engine/result/status.h"
 
@@ -14,16 +15,6 @@ namespace jumpsweep::report {
 namespace {
 
 using nlohmann::json;
-
-double Number(const store::Value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
-
-std::string Text(const store::Value& v) {
-  return std::holds_alternative<std::nullptr_t>(v) ? "" : store::ValueToString(v);
-}
 
 // `v` with `digits` decimals, its full value in a tooltip.
 std::string Rounded(double v, int digits) {

@@ -51,6 +51,8 @@ std::optional<double> ValueToDouble(const Value& v) {
   return std::nullopt;
 }
 
+double ValueToNumber(const Value& v) { return ValueToDouble(v).value_or(NAN); }
+
 std::string ValueToString(const Value& v) {
   if (std::holds_alternative<std::nullptr_t>(v)) return "";
   if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);

@@ -61,6 +61,8 @@ std::string ValueToString(const Value& v);
 
 // A number (an integer widened), else nullopt (NULL or text).
 std::optional<double> ValueToDouble(const Value& v);
+// The same, NaN for NULL or text.
+double ValueToNumber(const Value& v);
 
 // Unix time, s.
 double NowUnix();
