@@ -78,8 +78,15 @@ add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
             engine/search/global_search.cpp engine/search/initial_guess.cpp)
 target_link_libraries(js_search PUBLIC js_spec)
 
-add_library(js_opt engine/opt/jump_cost.cpp engine/opt/optimizer.cpp)
-target_link_libraries(js_opt PUBLIC js_result js_search Ceres::ceres)
+# The penalty problem and its LM solve (the Jet translation units).
+add_library(js_opt engine/opt/jump_cost.cpp engine/opt/lm_solve.cpp engine/opt/gradient_check.cpp)
+target_link_libraries(js_opt PUBLIC js_spec Ceres::ceres)
+
+# One run's pipeline: its Judge, the search's score, the stages, the winner.
+add_library(js_pipeline engine/pipeline/judge.cpp engine/pipeline/search_score.cpp
+            engine/pipeline/row_judge.cpp engine/pipeline/local_solve.cpp engine/pipeline/winner.cpp
+            engine/pipeline/optimize.cpp)
+target_link_libraries(js_pipeline PUBLIC js_opt js_search js_result)
 
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)
@@ -87,10 +94,10 @@ include(engine/store/targets.cmake)
 include(engine/validate/targets.cmake)
 
 add_library(js_sched engine/sched/scheduler.cpp)
-target_link_libraries(js_sched PUBLIC js_store js_sweep js_opt TBB::tbb)
+target_link_libraries(js_sched PUBLIC js_store js_sweep js_pipeline TBB::tbb)
 
 add_library(js_crossseed engine/crossseed/cross_seed.cpp engine/crossseed/stored_starts.cpp)
-target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_opt TBB::tbb)
+target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_pipeline TBB::tbb)
 
 include(engine/report/embedded.cmake)  # JS_REPORT_EMBEDDED_CPP: paper values, tables' sweeps
 add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
@@ -118,13 +125,13 @@ add_library(js_run engine/run/simulate_run.cpp engine/run/optimize_run.cpp
 add_dependencies(js_run js_git_commit)
 target_include_directories(js_run PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(js_run PRIVATE JUMPSWEEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(js_run PUBLIC js_opt js_sched js_crossseed js_store js_sweep TBB::tbb)
+target_link_libraries(js_run PUBLIC js_pipeline js_sched js_crossseed js_store js_sweep TBB::tbb)
 
 add_library(js_cli engine/cli/command_line.cpp engine/cli/simulate_command.cpp engine/cli/optimize_command.cpp
             engine/cli/run_command.cpp engine/cli/db_commands.cpp engine/cli/report_command.cpp
             engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
             engine/cli/keys_command.cpp engine/cli/validate_command.cpp engine/cli/checked_stdout.cpp)
-target_link_libraries(js_cli PUBLIC js_run js_sim js_opt js_sched js_crossseed js_store js_sweep js_report js_validate
+target_link_libraries(js_cli PUBLIC js_run js_sim js_pipeline js_sched js_crossseed js_store js_sweep js_report js_validate
                       js_validation_report TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)

@@ -9,7 +9,7 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/motion_print.h"
 #include "engine/common/output_file.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/run/optimize_run.h"
 #include "engine/sim/timeseries.h"
 

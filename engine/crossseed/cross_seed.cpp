@@ -11,12 +11,10 @@
 #include <mutex>
 #include <set>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/local_solve.h"
+#include "engine/pipeline/search_score.h"
+#include "engine/pipeline/winner.h"
 #include "engine/spec/design.h"
-#include "engine/spec/run_motion.h"
-#include "engine/search/motion_score.h"
-#include "engine/sim/simulate_double.h"
-#include "engine/sim/timeseries.h"
 
 namespace jumpsweep::crossseed {
 namespace {
@@ -38,7 +36,7 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   rec.after = self;
   const RunSpec& spec = run.spec;
   // Replays are judged as the run's own rows are: on the final ladder h .. h/64.
-  const search::ScoreContext ctx(spec, FinalLadder());
+  const ScoreContext ctx(spec, FinalLadder());
   struct Replay {
     const store::Winner* donor;
     search::MotionScore score;
@@ -62,7 +60,7 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     std::vector<double> x = d->free_points;
     const std::vector<double> design = donor_design(d);
     for (size_t i = 0; i < design.size(); ++i) x.push_back(ToSearchUnits(ctx.design[i], design[i]));
-    const search::MotionScore s = search::ScoreMotion(ctx, x);
+    const search::MotionScore s = ScoreMotion(ctx, x);
     if (s.feasible) feasible.push_back({d, s, design});
   }
   rec.feasible_replays = static_cast<int>(feasible.size());

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::crossseed {

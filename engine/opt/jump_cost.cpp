@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "engine/search/initial_guess.h"
+#include "engine/model/robot_model.h"
 #include "engine/sim/simulate_double.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"

@@ -47,7 +47,7 @@
 
 namespace jumpsweep {
 
-// What the cost needs of a run (JumpCostParamsOf in optimizer.h builds it
+// What the cost needs of a run (JumpCostParamsOf in pipeline/local_solve.h builds it
 // from a RunSpec).
 struct JumpCostParams {
   Task task = Task::kVertical;

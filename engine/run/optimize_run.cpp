@@ -10,7 +10,7 @@
 
 #include "engine/common/host.h"
 #include "engine/crossseed/stored_starts.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/run/versions.h"
 #include "engine/store/store.h"
 

@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "engine/common/host.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 
 namespace jumpsweep::sched {
 namespace {

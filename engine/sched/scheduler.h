@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/store/store.h"
 #include "engine/sweep/sweep.h"
 

@@ -33,7 +33,7 @@ bool Better(const MotionScore& a, const MotionScore& b) {
 // violation); the others above `best` that were not verified keep their
 // rank but may not become a best (`eligible` false).
 template <class Runner>
-void Verify(const ScoreContext& ctx, int count, RestartRecord& rec,
+void Verify(const Fitness& fitness, int count, RestartRecord& rec,
             const std::vector<std::vector<double>>& xs, std::vector<MotionScore>& scores,
             std::vector<char>& eligible, const Runner& run_batch) {
   const double bar = rec.best.score.feasible ? rec.best.score.performance : -INFINITY;
@@ -45,7 +45,7 @@ void Verify(const ScoreContext& ctx, int count, RestartRecord& rec,
                    [&](int a, int b) { return scores[a].performance > scores[b].performance; });
   const int verified = std::min<int>(count, above.size());
   std::vector<MotionScore> final_scores(verified);
-  run_batch(verified, [&](int i) { final_scores[i] = VerifyMotion(ctx, xs[above[i]]); });
+  run_batch(verified, [&](int i) { final_scores[i] = fitness.verify(xs[above[i]]); });
   rec.verified += verified;
   for (int i = 0; i < static_cast<int>(above.size()); ++i) {
     if (i >= verified) {
@@ -59,13 +59,12 @@ void Verify(const ScoreContext& ctx, int count, RestartRecord& rec,
 
 }  // namespace
 
-GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, uint64_t seed,
-                                const BatchRunner& for_each) {
+GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
+                                uint64_t seed, const BatchRunner& for_each) {
   GlobalSearchResult result;
-  const SearchSettings& g = spec.search;
-  const SplineLayout& layout = spec.sim.layout;
-  const int F = layout.num_free, n = 3 * F + static_cast<int>(ctx.design.size());
-  const std::vector<double> nominal = NominalDesign(spec);
+  const SplineLayout& layout = p.layout;
+  const SearchBox& box = p.box;
+  const int F = layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
   result.best.score.fitness = INFINITY;
   const auto start = std::chrono::steady_clock::now();
   double best_feasible = -INFINITY;
@@ -89,23 +88,21 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
                                  : guess_index == 1 ? InitialGuess::kSequenced
                                                     : InitialGuess::kLinear;
       rec.start = guess_index < 0 ? "countermovement" : InitialGuessName(guess);
-      const auto x0 = guess_index < 0 ? CountermovementGuess(spec.Model(), layout, spec.sim.q_start,
-                                                             spec.sim.q_final)
-                                      : MakeInitialGuess(guess, layout, spec.sim.q_start, spec.sim.q_final);
+      const auto x0 = guess_index < 0 ? CountermovementGuess(p.model, layout, p.q_start, p.q_final)
+                                      : MakeInitialGuess(guess, layout, p.q_start, p.q_final);
       for (int i = 0; i < 3 * F; ++i) mean(i) = x0[i];
-      for (size_t d = 0; d < nominal.size(); ++d) {
-        mean(3 * F + d) = ToSearchUnits(ctx.design[d], nominal[d]);
-      }
+      for (size_t d = 0; d < p.design_start.size(); ++d) mean(3 * F + d) = p.design_start[d];
     } else {
       rec.start = "uniform";
       Rng rng(rseed ^ 0x5851F42D4C957F2Dull);
       for (int i = 0; i < 3 * F; ++i) {
         const int j = i / F;
-        const double lo = std::max(std::min(spec.sim.q_start[j], spec.sim.q_final[j]) - g.sigma0, ctx.lower[i]);
-        const double hi = std::min(std::max(spec.sim.q_start[j], spec.sim.q_final[j]) + g.sigma0, ctx.upper[i]);
+        const double lo = std::max(std::min(p.q_start[j], p.q_final[j]) - g.sigma0, box.lower[i]);
+        const double hi = std::min(std::max(p.q_start[j], p.q_final[j]) + g.sigma0, box.upper[i]);
         mean(i) = lo + (hi - lo) * rng.Uniform();
       }
-      for (int i = 3 * F; i < n; ++i) mean(i) = kDesignSpan * rng.Uniform();
+      // Other coordinates: uniform in their bounds.
+      for (int i = 3 * F; i < n; ++i) mean(i) = box.lower[i] + (box.upper[i] - box.lower[i]) * rng.Uniform();
     }
     CmaesOptions opt;
     const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
@@ -114,7 +111,7 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
     rec.lambda = es.lambda();
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
     std::vector<MotionScore> scores(es.lambda());
-    std::vector<double> fitness(es.lambda());
+    std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
     std::vector<char> eligible(es.lambda(), true);
     while (es.stop().empty()) {
       if (result.evaluations + es.lambda() > g.evaluations) {
@@ -129,12 +126,12 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
       for (int k = 0; k < es.lambda(); ++k) {
         for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
       }
-      run_batch(es.lambda(), [&](int k) { scores[k] = ScoreMotion(ctx, xs[k]); });
+      run_batch(es.lambda(), [&](int k) { scores[k] = fitness.score(xs[k]); });
       std::fill(eligible.begin(), eligible.end(), true);
-      if (g.verify > 0) Verify(ctx, g.verify, rec, xs, scores, eligible, run_batch);
+      if (g.verify > 0) Verify(fitness, g.verify, rec, xs, scores, eligible, run_batch);
       for (int k = 0; k < es.lambda(); ++k) {
         if (!eligible[k]) {
-          fitness[k] = scores[k].fitness;
+          told[k] = scores[k].fitness;
           continue;
         }
         if (scores[k].feasible && scores[k].performance > best_feasible) {
@@ -144,17 +141,17 @@ GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& ctx, ui
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                best_feasible});
         }
-        fitness[k] = scores[k].fitness;
+        told[k] = scores[k].fitness;
         if (Better(scores[k], rec.best.score)) {
           if (rec.best.score.feasible) {
             rec.history.push_back(rec.best);
             if (static_cast<int>(rec.history.size()) > kHistory) rec.history.erase(rec.history.begin());
           }
           rec.best.score = scores[k];
-          rec.best.x = ClampToLimits(ctx, xs[k]);
+          rec.best.x = Clamp(box, xs[k]);
         }
       }
-      es.Tell(fitness);
+      es.Tell(told);
       result.evaluations += es.lambda();
       rec.evaluations += es.lambda();
     }

@@ -1,7 +1,10 @@
 // The global stage of a run's search: IPOP-CMA-ES (Auger & Hansen, "A
 // restart CMA evolution strategy with increasing population size", CEC
 // 2005) over the 3 x num_free free control points, on the double
-// simulation, ranked by MotionScore (feasibility first, then J_perf).
+// simulation, ranked by MotionScore (feasibility first, then J_perf). The
+// search knows its settings, the problem's shape (SearchProblem) and a
+// fitness callback; what a point is worth is the caller's (the run's judge,
+// engine/pipeline/search_score.h).
 //
 // Restart r runs CMA-ES with population lambda_0 2^r from mean m_r and step
 // sigma0 until a termination criterion of Cmaes holds or the evaluation
@@ -16,12 +19,16 @@
 // same for any number of threads.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "engine/model/robot_model.h"
 #include "engine/search/motion_score.h"
+#include "engine/spec/search_settings.h"
+#include "engine/spline/joint_splines.h"
 
 namespace jumpsweep::search {
 
@@ -68,7 +75,25 @@ struct GlobalSearchResult {
   std::vector<ProgressPoint> progress;
 };
 
-GlobalSearchResult GlobalSearch(const RunSpec& spec, const ScoreContext& context, uint64_t seed,
+// What is searched: x = [3 x num_free control points (rad, joint-major),
+// then any design coordinates (normalized units)].
+struct SearchProblem {
+  SplineLayout layout;                  // the free control points' layout
+  std::array<double, 3> q_start{}, q_final{};  // the task's postures, rad
+  RobotModel model;                     // the countermovement guess's
+  SearchBox box;                        // every coordinate's bounds
+  std::vector<double> design_start;     // the guess restarts' design coordinates
+};
+
+// The fitness of a point (thread-safe); `verify`, the final judge's, for
+// settings.verify > 0.
+struct Fitness {
+  std::function<MotionScore(const std::vector<double>&)> score;
+  std::function<MotionScore(const std::vector<double>&)> verify;
+};
+
+GlobalSearchResult GlobalSearch(const SearchSettings& settings, const SearchProblem& problem,
+                                const Fitness& fitness, uint64_t seed,
                                 const BatchRunner& for_each = {});
 
 // Up to `count` restart bests in rank order, each at least `min_distance`

@@ -1,7 +1,7 @@
 // Settings of the local stage (MODEL.md §6): the penalty weights of the
 // least-squares cost, what its velocity residuals bound, and the Ceres
 // solver's limits. Plain data: the run spec holds them, JumpCost and
-// LocalSolve read them.
+// the LM solve (engine/opt/lm_solve.h) read them.
 #pragma once
 
 namespace jumpsweep {

@@ -12,6 +12,7 @@
 //   violation    = the sum of their graded violations (0 iff feasible).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,8 +31,8 @@ struct MotionVerdict {
   std::string error;               // the first failure
   LadderJudgement nominal;         // the nominal model's ladder
   // Robust objective: the nominal J_perf and where the worst case is
-  // ("nominal" or a scenario name); empty for a plain run.
-  double nominal_performance = 0;
+  // ("nominal" or a scenario name); NaN and empty for a plain run.
+  double nominal_performance = std::numeric_limits<double>::quiet_NaN();
   std::string worst_scenario;
 };
 

@@ -9,7 +9,8 @@
 // Weights, SolverSettings, SearchSettings), each declared in a header of its
 // own layer that holds no code. The components take their own settings (the
 // simulation SimSettings, Summarize FeasibilityLimits, JumpCost
-// JumpCostParams); only the run-level entry points (Optimize, ScoreContext,
+// JumpCostParams; SolveLm SolverSettings; GlobalSearch SearchSettings); only
+// the run-level entry points (engine/pipeline/: Optimize, Judge, ScoreContext;
 // the store) take a RunSpec.
 #pragma once
 

@@ -28,8 +28,8 @@
 #include <iostream>
 #include <map>
 
-#include "engine/opt/optimizer.h"
-#include "engine/search/motion_score.h"
+#include "engine/pipeline/optimize.h"
+#include "engine/pipeline/search_score.h"
 #include "engine/spec/motion_judge.h"
 
 using namespace jumpsweep;
@@ -142,9 +142,9 @@ int BestKnown(const std::vector<std::string>& args) {
   // vertical winner replayed on a broad cell is a motion of that cell too).
   for (size_t c = 0; c < cells.size(); ++c) {
     if (!Selected(cells[c], only)) continue;
-    const search::ScoreContext ctx(ResolveRunSpec(cells[c].keys), FinalLadder());
+    const ScoreContext ctx(ResolveRunSpec(cells[c].keys), FinalLadder());
     for (const Winner& w : winners) {
-      const search::MotionScore s = search::ScoreMotion(ctx, w.x);
+      const search::MotionScore s = ScoreMotion(ctx, w.x);
       if (s.feasible && s.performance > best[c].value) {
         best[c] = {s.performance, w.x, "replay of " + w.source};
       }

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/run/simulate_run.h"
 #include "engine/sim/timeseries.h"
 #include "engine/sched/scheduler.h"

@@ -8,7 +8,7 @@
 
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
-#include "engine/search/motion_score.h"
+#include "engine/pipeline/search_score.h"
 #include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
 
@@ -48,12 +48,12 @@ double WorstReplayGap(const std::vector<SweepRun>& runs, const std::vector<store
   double worst = 0;
   *beaten = 0;
   for (size_t c = 0; c < runs.size(); ++c) {
-    const search::ScoreContext ctx(runs[c].spec);
+    const ScoreContext ctx(runs[c].spec);
     bool is_beaten = false;
     for (size_t d = 0; d < runs.size(); ++d) {
       if (d == c || winners[d].free_points.empty()) continue;
       if (crossseed::GroupKey(runs[c].canonical) != crossseed::GroupKey(runs[d].canonical)) continue;
-      const search::MotionScore s = search::ScoreMotion(ctx, winners[d].free_points);
+      const search::MotionScore s = ScoreMotion(ctx, winners[d].free_points);
       if (!s.feasible) continue;
       const double gap = s.performance - ValueOf(winners[c]);
       worst = std::max(worst, gap);
@@ -232,7 +232,7 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   fixed["spring.stiffness"] = k, fixed["spring.activation_angle_deg"] = theta;
   fixed["spline.free_points"] = w[codesign].free_points;
   const RunSpec replay = ResolveRunSpec(fixed);
-  const search::MotionScore s = search::ScoreMotion(search::ScoreContext(replay), w[codesign].free_points);
+  const search::MotionScore s = ScoreMotion(ScoreContext(replay), w[codesign].free_points);
   CHECK(s.feasible);
   CHECK(s.performance == doctest::Approx(std::get<double>(row.rows[0][1])).epsilon(1e-12));
 }

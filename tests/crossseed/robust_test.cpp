@@ -13,10 +13,10 @@
 #include <cmath>
 
 #include "engine/crossseed/cross_seed.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/sched/scheduler.h"
 #include "engine/search/initial_guess.h"
-#include "engine/search/motion_score.h"
+#include "engine/pipeline/search_score.h"
 #include "engine/spec/robust.h"
 #include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
@@ -92,15 +92,15 @@ TEST_CASE("robust judge = validate's worst case, for the final judge and the sea
     const std::vector<double> x = MakeStart(guess, 7, kStartPerturbationRad, plain.sim.layout,
                                             plain.sim.q_start, plain.sim.q_final);
     const auto [worst, feasible] = IndependentWorstCase(plain, x, names);
-    const StartResult judged = ReplayCandidate(robust, x, 0);
+    const StartResult judged = ReplayCandidate(robust, x, 0, {});
     CHECK(judged.performance == doctest::Approx(worst).epsilon(1e-12));
     CHECK(judged.feasible == feasible);
-    const StartResult nominal = ReplayCandidate(plain, x, 0);
+    const StartResult nominal = ReplayCandidate(plain, x, 0, {});
     CHECK(judged.nominal_performance == doctest::Approx(nominal.performance).epsilon(1e-12));
     // The search's ranking judges the same worst case; on the final ladder
     // (without the search's margins) it gives the same verdict too.
     const search::MotionScore score =
-        search::ScoreMotion(search::ScoreContext(robust, FinalLadder()), x);
+        ScoreMotion(ScoreContext(robust, FinalLadder()), x);
     CHECK(score.performance == doctest::Approx(worst).epsilon(1e-12));
     CHECK(score.feasible == feasible);
     feasible_seen += feasible;

@@ -6,7 +6,7 @@
 
 #include "engine/crossseed/cross_seed.h"
 #include "engine/crossseed/stored_starts.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/sim/step_ladder.h"
 #include "engine/spec/motion_judge.h"
 #include "tests/crossseed/sweep_fixture.h"

@@ -1,6 +1,7 @@
 """The layering rules of docs/architecture.md: a folder of engine/ (or
 python/) includes only folders of lower layers, as the doc's ```layers
-block lists them; and the store owns the schema: no SQL statement, no
+block lists them; opt/ and search/ read of spec/ only their own settings
+headers; and the store owns the schema: no SQL statement, no
 Statement and no Select() outside engine/store/, and no run-status literal
 outside engine/result/ and engine/store/. Fails naming each include
 that points up or sideways, each folder the block does not place, and each
@@ -50,6 +51,16 @@ for name, path in sorted(folders.items()):
         if target != name and (target not in layer or layer[target] >= layer[name]):
             problems.append(f"{os.path.relpath(file, root)}:{n}: {name} (layer {layer[name]}) "
                             f"includes {target} (layer {layer.get(target, '?')})")
+# opt/ and search/ know nothing of a run: of spec/ they read only their own
+# settings (plain structs the spec composes), never RunSpec or its judge.
+own_settings = {"opt": {"cost_settings.h"}, "search": {"search_settings.h"}}
+spec_include = re.compile(r'^\s*#\s*include\s+"engine/spec/([a-z_]+\.h)"')
+for name, allowed in sorted(own_settings.items()):
+    for file, n, text in source_lines(folders[name]):
+        m = spec_include.match(text)
+        if m and m.group(1) not in allowed:
+            problems.append(f"{os.path.relpath(file, root)}:{n}: {name}/ includes spec/{m.group(1)}; "
+                            f"of spec/ it reads only {', '.join(sorted(allowed))}")
 # The schema's owner: SQL text, prepared statements and Select() stay in engine/store/.
 sql = re.compile(r'"\s*(SELECT|INSERT|UPDATE|DELETE|CREATE|DROP|ALTER|PRAGMA|WITH)\s|\bStatement\b|\.Select\(')
 for name, path in sorted(folders.items()):
@@ -74,5 +85,6 @@ for p in problems:
     print("layering_test:", p)
 if problems:
     sys.exit(1)
-print(f"layering_test: {len(folders)} folders, every include points down, SQL only in engine/store/, "
+print(f"layering_test: {len(folders)} folders, every include points down, opt/ and search/ read only "
+      "their settings of spec/, SQL only in engine/store/, "
       "status text only in engine/result/ and engine/store/")

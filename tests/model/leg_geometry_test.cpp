@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/spec/design.h"
 #include "engine/spec/motion_judge.h"
 #include "engine/search/initial_guess.h"

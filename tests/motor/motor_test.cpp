@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/motor/motor.h"
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/search/initial_guess.h"
 #include "engine/spec/run_motion.h"
 

@@ -3,7 +3,7 @@
 
 #include <thread>
 
-#include "engine/opt/optimizer.h"
+#include "engine/pipeline/optimize.h"
 #include "engine/search/initial_guess.h"
 #include "engine/spec/motion_judge.h"
 #include "engine/spec/run_motion.h"

@@ -7,6 +7,7 @@
 #include "engine/search/cmaes.h"
 #include "engine/search/global_search.h"
 #include "engine/search/initial_guess.h"
+#include "engine/pipeline/search_score.h"
 
 using namespace jumpsweep;
 using namespace jumpsweep::search;
@@ -98,13 +99,13 @@ TEST_CASE("a seeded global search of a jump reproduces itself on any number of t
                                        {"search.penalty", 0}, {"search.popsize", 12},
                                        {"limits.jumps", 2}});
   const ScoreContext ctx(spec);
-  const GlobalSearchResult a = GlobalSearch(spec, ctx, 123);
-  const GlobalSearchResult b = GlobalSearch(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {
+  const GlobalSearchResult a = GlobalSearchOf(spec, ctx, 123);
+  const GlobalSearchResult b = GlobalSearchOf(spec, ctx, 123, [](int n, const std::function<void(int)>& fn) {
     std::vector<std::thread> ts;  // every candidate on its own thread, in reverse order
     for (int i = n - 1; i >= 0; --i) ts.emplace_back(fn, i);
     for (auto& t : ts) t.join();
   });
-  const GlobalSearchResult c = GlobalSearch(spec, ctx, 124);
+  const GlobalSearchResult c = GlobalSearchOf(spec, ctx, 124);
   REQUIRE(a.restarts.size() >= 2);
   CHECK(a.evaluations <= 1200);
   CHECK(a.evaluations == b.evaluations);
@@ -146,7 +147,7 @@ TEST_CASE("with a penalty the search still keeps only feasible motions as its be
   const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
   REQUIRE(spec.search.penalty > 0);
   const ScoreContext ctx(spec);
-  const GlobalSearchResult r = GlobalSearch(spec, ctx, 5);
+  const GlobalSearchResult r = GlobalSearchOf(spec, ctx, 5);
   REQUIRE(r.best.score.feasible);
   CHECK(ScoreMotion(ctx, r.best.x).feasible);
   for (size_t i = 1; i < r.progress.size(); ++i) {
@@ -160,7 +161,7 @@ TEST_CASE("with a penalty the search still keeps only feasible motions as its be
 TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, improving") {
   const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
   const ScoreContext ctx(spec);
-  const GlobalSearchResult r = GlobalSearch(spec, ctx, 5);
+  const GlobalSearchResult r = GlobalSearchOf(spec, ctx, 5);
   int with_history = 0;
   for (const RestartRecord& rec : r.restarts) {
     CHECK(static_cast<int>(rec.history.size()) <= kHistory);
@@ -185,8 +186,8 @@ TEST_CASE("search.verify: only motions the final judge accepts become bests, on 
   const ScoreContext ctx(spec);
   REQUIRE(ctx.final_judge);
   const ScoreContext final_ctx(spec, FinalLadder());
-  const GlobalSearchResult a = GlobalSearch(spec, ctx, 5);
-  const GlobalSearchResult b = GlobalSearch(spec, ctx, 5, [](int n, const std::function<void(int)>& fn) {
+  const GlobalSearchResult a = GlobalSearchOf(spec, ctx, 5);
+  const GlobalSearchResult b = GlobalSearchOf(spec, ctx, 5, [](int n, const std::function<void(int)>& fn) {
     std::vector<std::thread> ts;
     for (int i = n - 1; i >= 0; --i) ts.emplace_back(fn, i);
     for (auto& t : ts) t.join();
@@ -240,12 +241,12 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
   const RunSpec spec = ResolveRunSpec({{"search.countermovement", 1}, {"search.evaluations", 96},
                                        {"search.restart_budget", 24}, {"search.popsize", 12},
                                        {"search.population_growth", 1}});
-  const GlobalSearchResult r = GlobalSearch(spec, ScoreContext(spec), 7);
+  const GlobalSearchResult r = GlobalSearchOf(spec, ScoreContext(spec), 7);
   REQUIRE(r.restarts.size() >= 4);
   CHECK(r.restarts[0].start == "countermovement");
   CHECK(r.restarts[1].start == "hold-extend");
   CHECK(r.restarts[2].start == "sequenced");
   CHECK(r.restarts[3].start == "linear");
   const RunSpec plain = ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}});
-  CHECK(GlobalSearch(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
+  CHECK(GlobalSearchOf(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
 }

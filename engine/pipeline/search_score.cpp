@@ -1,0 +1,97 @@
+#include "engine/pipeline/search_score.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/search/initial_guess.h"
+
+namespace jumpsweep {
+
+std::vector<int> SearchLadder(const RunSpec& spec) {
+  switch (spec.search.ladder) {
+    case SearchSettings::Ladder::kH: return {1};
+    case SearchSettings::Ladder::kHAndFinest: return {1, FullLadder().back()};
+    case SearchSettings::Ladder::kFull: break;
+  }
+  return FullLadder();
+}
+
+ScoreContext::ScoreContext(const RunSpec& spec)
+    : ScoreContext(spec, Judge(spec, SearchLadder(spec),
+                               spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff : INFINITY,
+                               SearchMargins(spec))) {}
+
+ScoreContext::ScoreContext(const RunSpec& spec, const std::vector<int>& divisors)
+    : ScoreContext(spec, Judge(spec, divisors)) {}
+
+ScoreContext::ScoreContext(const RunSpec& spec, Judge j)
+    : judge(std::move(j)),
+      penalty(spec.search.penalty),
+      design(judge.design()),
+      num_motion(3 * spec.sim.layout.num_free) {
+  if (spec.search.verify > 0) final_judge = std::make_shared<const Judge>(spec, FinalLadder());
+  const int F = spec.sim.layout.num_free;
+  for (int i = 0; i < num_motion; ++i) {
+    box.lower.push_back(kJointLower[i / F]);
+    box.upper.push_back(kJointUpper[i / F]);
+  }
+  for (size_t d = 0; d < design.size(); ++d) {
+    box.lower.push_back(0.0);
+    box.upper.push_back(kDesignSpan);
+  }
+}
+
+SplitPoint Split(const ScoreContext& c, const std::vector<double>& x) {
+  const std::vector<double> clamped = search::Clamp(c.box, x);
+  SplitPoint p;
+  p.motion.assign(clamped.begin(), clamped.begin() + c.num_motion);
+  for (size_t d = 0; d < c.design.size(); ++d) {
+    p.design.push_back(FromSearchUnits(c.design[d], clamped[c.num_motion + d]));
+  }
+  return p;
+}
+
+namespace {
+
+search::MotionScore ScoreWith(const ScoreContext& c, const Judge& judge, const std::vector<double>& x) {
+  // Reused per thread: this is the search's inner loop.
+  thread_local std::vector<double> clamped;
+  thread_local std::vector<double> design;
+  clamped.assign(x.begin(), x.end());
+  double box = 0;  // sum_i |x_i - clamp(x_i)|
+  for (size_t i = 0; i < x.size(); ++i) {
+    clamped[i] = std::clamp(x[i], c.box.lower[i], c.box.upper[i]);
+    box += std::abs(x[i] - clamped[i]);
+  }
+  design.resize(c.design.size());
+  for (size_t d = 0; d < design.size(); ++d) {
+    design[d] = FromSearchUnits(c.design[d], clamped[c.num_motion + d]);
+  }
+  const MotionVerdict v = judge(clamped.data(), design, /*describe=*/false);
+  return search::RankMotion(v.feasible, v.performance, v.violation, box, c.penalty);
+}
+
+}  // namespace
+
+search::MotionScore ScoreMotion(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, c.judge, x);
+}
+
+search::MotionScore VerifyMotion(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, *c.final_judge, x);
+}
+
+search::GlobalSearchResult GlobalSearchOf(const RunSpec& spec, const ScoreContext& context,
+                                          uint64_t seed, const search::BatchRunner& for_each) {
+  search::SearchProblem problem{spec.sim.layout, spec.sim.q_start, spec.sim.q_final, spec.Model(),
+                                context.box, {}};
+  const std::vector<double> nominal = NominalDesign(spec);
+  for (size_t d = 0; d < nominal.size(); ++d) {
+    problem.design_start.push_back(ToSearchUnits(context.design[d], nominal[d]));
+  }
+  search::Fitness fitness{[&](const std::vector<double>& x) { return ScoreMotion(context, x); },
+                          [&](const std::vector<double>& x) { return VerifyMotion(context, x); }};
+  return search::GlobalSearch(spec.search, problem, fitness, seed, for_each);
+}
+
+}  // namespace jumpsweep
