@@ -20,7 +20,7 @@ add_test(NAME lcp_test COMMAND lcp_test)
 # Benchmarks (Google Benchmark): built, run by hand (`build/tests/jumpsweep_bench`).
 find_package(benchmark REQUIRED)
 add_executable(jumpsweep_bench bench/lcp_bench.cpp bench/sim_bench.cpp)
-target_link_libraries(jumpsweep_bench PRIVATE js_run js_opt js_sched benchmark::benchmark)
+target_link_libraries(jumpsweep_bench PRIVATE js_run js_pipeline js_sched benchmark::benchmark)
 
 jumpsweep_test(spline_test spline/bspline_test.cpp js_spline)
 jumpsweep_test(dynamics_test dynamics/dynamics_test.cpp js_sim)
@@ -45,10 +45,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/store/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sched/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/validate/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
-jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_opt)
-jumpsweep_test(motor_test motor/motor_test.cpp js_opt)
+jumpsweep_test(optimizer_test opt/optimizer_test.cpp js_pipeline)
+jumpsweep_test(motor_test motor/motor_test.cpp js_pipeline)
 jumpsweep_test(robot_model_test model/robot_model_test.cpp js_model)
-jumpsweep_test(leg_geometry_test model/leg_geometry_test.cpp js_opt)
+jumpsweep_test(leg_geometry_test model/leg_geometry_test.cpp js_pipeline)
 jumpsweep_test(run_result_test result/run_result_test.cpp js_result)
 jumpsweep_test(output_file_test common/output_file_test.cpp js_common)
 jumpsweep_test(report_test report/report_test.cpp js_report)
@@ -73,14 +73,15 @@ add_test(NAME html_report_test
 set_tests_properties(html_report_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.sh $<TARGET_FILE:jumpsweep>)
 set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
-jumpsweep_test(search_test search/search_test.cpp js_search)
+jumpsweep_test(search_test search/search_test.cpp js_pipeline)
+jumpsweep_test(judge_test pipeline/judge_test.cpp js_pipeline)
 jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sched)
 jumpsweep_test(stored_starts_test crossseed/stored_starts_test.cpp js_crossseed js_sched)
 jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_validate)
 
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
-target_link_libraries(jumpsweep_search_bench PRIVATE js_opt TBB::tbb)
+target_link_libraries(jumpsweep_search_bench PRIVATE js_pipeline TBB::tbb)
 jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 # Documentation checks: docs/run-keys.md's table is `jumpsweep keys` verbatim, and every
@@ -130,7 +131,7 @@ endif()
 # `scripts/test.sh` runs every tier; `scripts/test.sh fast` runs unit and
 # integration. A test in no list (or in two) stops the configuration.
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
-    spec_test design_test progress_test sweep_test store_test motor_test html_test search_test
+    spec_test design_test progress_test sweep_test store_test motor_test html_test search_test judge_test
     report_test best_known_test fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
     replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test
