@@ -29,6 +29,7 @@ struct ReportArgs {
   std::string paper_values;
   std::string sweeps_dir;  // table3.json ... table8.json: the tables' cells
   double drift_threshold = 0.02;  // validation tables: flag relative changes above this
+  int runs_per_page = report::kRunsPerPage;  // html: "All runs" on pages of this many
 };
 
 bool Contains(const std::vector<std::string>& names, const std::string& name) {
@@ -126,7 +127,7 @@ int RunHtmlReport(const ReportArgs& a) {
   if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
   store::Store store = store::Store::Open(path, /*read_only=*/true);
   const report::HtmlReportStats stats =
-      report::WriteHtmlReport(store, a.out_dir, paper, a.sweeps_dir, EngineVersion());
+      report::WriteHtmlReport(store, a.out_dir, paper, a.sweeps_dir, EngineVersion(), a.runs_per_page);
   std::cout << "wrote " << (std::filesystem::path(a.out_dir) / "index.html").string() << " and "
             << stats.runs << " run pages, " << stats.comparisons + 1 << " comparison pages ("
             << stats.bytes << " bytes)\n";
@@ -196,6 +197,11 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--out", args->out_dir, "Write one file per table (table3.md, ...) into DIR; html: DIR/index.html and DIR/runs/");
   cmd->add_option("--drift-threshold", args->drift_threshold,
                   "Validation tables: flag a cell whose value moves by more than this (relative)")
+      ->capture_default_str();
+  cmd->add_option("--runs-per-page", args->runs_per_page,
+                  "html: \"All runs\" in index.html up to this many runs, else on pages of this many "
+                  "(all-runs/1.html, ...)")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--paper-values", args->paper_values,
                   "The paper's values (JSON; default: reports/paper_values.json as built in)");

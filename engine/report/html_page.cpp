@@ -106,9 +106,41 @@ std::string GridHtml(const Grid& g, const std::string& id) {
   return out.str() + "</ul>\n";
 }
 
+// Rows [begin, end) of "All runs" with their compare boxes and the chooser's
+// place (assets/report.js adds its button); `root` leads from the page's
+// folder to the report's ("" or "../").
+std::string AllRunsTable(const std::vector<RunRow>& runs, size_t begin, size_t end,
+                         const std::string& root) {
+  std::ostringstream out;
+  out << "<p>Tick two or more runs to compare their motions overlaid.</p>\n<div id=\"chooser\" "
+         "data-compare=\""
+      << root << "compare/chosen.html\"></div>\n<table id=\"all-runs\">\n<caption>Every run in the "
+      << "database" << (begin > 0 || end < runs.size() ? ", " + std::to_string(begin + 1) + " to " +
+                                                             std::to_string(end)
+                                                       : std::string())
+      << "</caption>\n<thead><tr><th scope=\"col\">compare</th><th scope=\"col\">run</th><th "
+         "scope=\"col\">status</th><th scope=\"col\">task</th><th scope=\"col\">robot</th>"
+         "<th scope=\"col\">value (m): height or distance, as the task</th></tr></thead>\n<tbody>\n";
+  for (size_t i = begin; i < end; ++i) {
+    const RunRow& r = runs[i];
+    // The task's performance J_perf: the jump height of a vertical run, the
+    // distance of a broad one (a broad run also stores its height). The box
+    // is in the page, not made by the script: the script inserting 10,000
+    // of them took 2.5 s more. (Its column's header names it.)
+    const auto& value = r.performance_m;
+    out << "<tr><td><input type=\"checkbox\" value=\"" << Key12(r.key) << "\"></td><td><a href=\""
+        << root << "runs/" << Key12(r.key) << ".html\">" << Key12(r.key) << "</a></td><td>"
+        << HtmlEscape(StatusName(r.status)) << "</td><td>" << HtmlEscape(r.spec.value("task", ""))
+        << "</td><td>" << HtmlEscape(r.spec.value("robot", "")) << "</td><td class=\"value\">"
+        << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "") << "</td></tr>\n";
+  }
+  return out.str() + "</tbody>\n</table>\n";
+}
+
 HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
                                 const nlohmann::json& paper_values, const std::string& sweeps_dir,
-                                const std::string& engine_version) {
+                                const std::string& engine_version, int runs_per_page) {
+  if (runs_per_page < 1) throw std::invalid_argument("runs per page must be at least 1");
   const PaperValues paper(paper_values);
   const std::vector<RunRow> runs = LoadRuns(store);
   std::ostringstream tables, heat, toc;
@@ -147,28 +179,30 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
   CreateOutputDirectory((dir / "compare").string(), "the report");
   HtmlReportStats stats;
   for (const auto& [name, text] : BuiltInReportAssets()) WriteFile(dir / "assets" / name, text, &stats.bytes);
-  body << "<h2 id=\"runs\">All runs</h2>\n<p>Tick two or more runs to compare their motions "
-          "overlaid (assets/report.js adds the button).</p>\n<div id=\"chooser\"></div>\n"
-          "<table id=\"all-runs\">\n<caption>Every run in the database</caption>\n"
-          "<thead><tr><th scope=\"col\">compare</th><th scope=\"col\">run</th><th scope=\"col\">status</th>"
-          "<th scope=\"col\">task</th><th scope=\"col\">robot</th>"
-          "<th scope=\"col\">value (m): height or distance, as the task</th>"
-          "</tr></thead>\n<tbody>\n";
-  for (const RunRow& r : runs) {
-    // The task's performance J_perf: the jump height of a vertical run, the
-    // distance of a broad one (a broad run also stores its height).
-    const auto& value = r.performance_m;
-    // The box is in the page, not made by the script: 10,000 rows parse in
-    // about 1 s, and the script inserting them took 2.5 s more.
-    // (Its column's header names it for assistive technology.)
-    body << "<tr><td><input type=\"checkbox\" value=\"" << Key12(r.key) << "\"></td><td><a href=\"runs/"
-         << Key12(r.key) << ".html\">" << Key12(r.key)
-         << "</a></td><td>" << HtmlEscape(StatusName(r.status)) << "</td><td>"
-         << HtmlEscape(r.spec.value("task", "")) << "</td><td>" << HtmlEscape(r.spec.value("robot", ""))
-         << "</td><td class=\"value\">" << (value && r.status == RunStatus::kOk ? Fixed(*value, 4) : "")
-         << "</td></tr>\n";
+  body << "<h2 id=\"runs\">All runs</h2>\n";
+  if (runs.size() <= static_cast<size_t>(runs_per_page)) {
+    body << AllRunsTable(runs, 0, runs.size(), "") << "<script src=\"assets/report.js\"></script>\n";
+  } else {
+    // Pages of runs_per_page rows: a 10,000-row table with its boxes takes
+    // about 1.8 s to load on its own, and the index stays quick to open.
+    CreateOutputDirectory((dir / "all-runs").string(), "the report");
+    body << "<p>" << runs.size() << " runs, in pages of " << runs_per_page << ":</p>\n<ul class=\"pages\">\n";
+    for (size_t begin = 0, page = 1; begin < runs.size(); begin += runs_per_page, ++page) {
+      const size_t end = std::min(runs.size(), begin + static_cast<size_t>(runs_per_page));
+      const std::string name = std::to_string(page) + ".html";
+      const std::string title = "runs " + std::to_string(begin + 1) + "-" + std::to_string(end);
+      body << "<li><a href=\"all-runs/" << name << "\">" << title << "</a></li>\n";
+      WriteFile(dir / "all-runs" / name,
+                HtmlPage("jumpsweep report: " + title,
+                         "<p><a href=\"../index.html#runs\">Back to the report</a></p>\n<h1>All runs: " +
+                             title + " of " + std::to_string(runs.size()) + "</h1>\n" +
+                             AllRunsTable(runs, begin, end, "../") +
+                             "<script src=\"../assets/report.js\"></script>\n",
+                         "../"),
+                &stats.bytes);
+    }
+    body << "</ul>\n";
   }
-  body << "</tbody>\n</table>\n<script src=\"assets/report.js\"></script>\n";
   for (const std::string& key : keys) {
     const RunPage page = RenderRunPage(store, key);
     WriteFile(dir / "runs" / (Key12(key) + ".html"), page.html, &stats.bytes);

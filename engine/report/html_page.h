@@ -31,12 +31,16 @@ struct HtmlReportStats {
   size_t bytes = 0;    // of all files written, the assets included
 };
 
-// Writes index.html, runs/*.html and *.js, compare/*.html and assets/* into `out_dir` (created). The arguments
+// Writes index.html, runs/*.html and *.js, compare/*.html, all-runs/*.html
+// (below) and assets/* into `out_dir` (created). The arguments
 // are RenderReport's (report.h). Throws as RenderReport does, and
 // OutputError / OutputPathError (engine/common/output_file.h) when a file
 // cannot be written; each file is written whole or not at all.
+// "All runs" is in index.html up to `runs_per_page` runs, else on pages
+// all-runs/1.html, 2.html, ... of that many rows each, which the index lists.
+inline constexpr int kRunsPerPage = 1000;
 HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
                                 const nlohmann::json& paper_values, const std::string& sweeps_dir,
-                                const std::string& engine_version);
+                                const std::string& engine_version, int runs_per_page = kRunsPerPage);
 
 }  // namespace jumpsweep::report

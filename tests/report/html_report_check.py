@@ -16,6 +16,8 @@ html_report_check.py static HTML_DIR
     src="[../]assets/report.js" or src="<key12>.js", relative and present),
     links only the shared style sheet, and every run page with its data file
     is at most RUN_PAGE_BYTES (24 KB).
+html_report_check.py paged HTML_DIR PER_PAGE DB
+    A report written with --runs-per-page PER_PAGE: see check_paged.
 html_report_check.py browser HTML_DIR SCREENSHOT [DB]
     Opens index.html and every run page in headless chromium (selenium):
     no console errors, every <img> loaded (naturalWidth > 0), a screenshot
@@ -337,10 +339,11 @@ def check_figure(driver, page, db, key12, failures):
     con.close()
 
 
-def check_chooser(driver, index, db, failures):
-    """index.html's chooser: a box on every row of "All runs"; ticking the
-    first two ok runs and pressing the button opens compare/chosen.html with
-    those two, which check_compare then checks as any comparison page."""
+def check_chooser(driver, index, db, failures, chosen="compare/chosen.html"):
+    """index.html's chooser (or an all-runs page's, its comparison page at
+    `chosen`): a box on every row of "All runs"; ticking the first two ok
+    runs and pressing the button opens the comparison page with those two,
+    which check_compare then checks as any comparison page."""
     driver.get("file://" + os.path.abspath(index))
     rows, boxes, keys = driver.execute_script(
         "const rows = Array.from(document.querySelectorAll('#all-runs tbody tr'));"
@@ -356,10 +359,11 @@ def check_chooser(driver, index, db, failures):
     driver.find_element("css selector", "#chooser button").click()
     time.sleep(0.5)
     url = driver.current_url
-    if not url.endswith("compare/chosen.html#" + ",".join(keys)):
+    target = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(index)), chosen))
+    if url != "file://" + target + "#" + ",".join(keys):
         failures.append(f"the chooser with {keys} ticked opened {url}")
         return
-    check_compare(driver, os.path.join(os.path.dirname(index), "compare", "chosen.html"), db, failures)
+    check_compare(driver, target, db, failures)
 
 
 def check_compare(driver, page, db, failures):
@@ -549,7 +553,84 @@ def check_browser(html_dir, screenshot, db=None):
     return 1 if failures else 0
 
 
+def check_paged(html_dir, per_page, db):
+    """A report written with --runs-per-page PER_PAGE below its run count:
+    index.html lists the pages all-runs/N.html instead of the table; each
+    page holds at most PER_PAGE rows, together every run of DB once, each
+    link an existing run page; in headless chromium the chooser of a page with two ok runs
+    opens ../compare/chosen.html with the two runs ticked, drawn as any
+    comparison page."""
+    failures = []
+    with open(os.path.join(html_dir, "index.html"), encoding="utf-8") as f:
+        index = f.read()
+    listed = re.findall(r'<li><a href="(all-runs/[0-9]+\.html)">', index)
+    inline = 'id="all-runs"' in index
+    if inline or not listed:
+        failures.append(f"index.html: {len(listed)} pages of runs listed, the table inline: {inline}")
+    seen, pages = [], {}
+    for rel in listed:
+        path = os.path.join(html_dir, rel)
+        if not os.path.isfile(path):
+            failures.append(f"{rel}: listed, not written")
+            continue
+        with open(path, encoding="utf-8") as f:
+            page = f.read()
+        rows = re.findall(r'<tr><td><input type="checkbox" value="([0-9a-f]{12})"></td><td><a href="\.\./runs/([0-9a-f]{12})\.html">', page)
+        if not 0 < len(rows) <= per_page:
+            failures.append(f"{rel}: {len(rows)} rows, at most {per_page}")
+        for box, link in rows:
+            if box != link or not os.path.isfile(os.path.join(html_dir, "runs", link + ".html")):
+                failures.append(f"{rel}: the row of {link} (box {box}) has no run page")
+            seen.append(link)
+        pages[rel] = [link for _, link in rows]
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    status = {k[:12]: s for k, s in con.execute("SELECT key, status FROM runs")}
+    con.close()
+    want = sorted(status)
+    if sorted(seen) != want:
+        failures.append(f"the pages list {len(seen)} runs ({len(set(seen))} distinct), the database {len(want)}")
+    # The chooser on a page with two ok runs (check_chooser ticks the first two).
+    page = next((rel for rel, keys in pages.items() if sum(status.get(k) == "ok" for k in keys) >= 2), None)
+    if not failures and page is None:
+        failures.append("no page of runs holds two ok runs to compare")
+    if not failures:
+        got = check_browser_page(lambda driver, f: check_chooser(
+            driver, os.path.join(html_dir, page), db, f, "../compare/chosen.html"))
+        if got == 77:
+            return 77
+        failures += got
+    for f in failures:
+        print("FAIL:", f)
+    print(f"paged: {len(listed)} pages of at most {per_page} runs, {len(seen)} runs; the chooser of {page}")
+    return 1 if failures else 0
+
+
+def check_browser_page(check):
+    """Runs check(driver, failures) in headless chromium; the failures, or 77
+    without chromium, chromedriver or selenium."""
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        return 77
+    if not (os.access("/usr/bin/chromium", os.X_OK) and os.access("/usr/bin/chromedriver", os.X_OK)):
+        return 77
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = "/usr/bin/chromium"
+    for a in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1280,2000"):
+        opts.add_argument(a)
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    failures = []
+    try:
+        check(driver, failures)
+    finally:
+        driver.quit()
+    return failures
+
+
 if __name__ == "__main__":
+    if len(sys.argv) == 5 and sys.argv[1] == "paged":
+        sys.exit(check_paged(sys.argv[2], int(sys.argv[3]), sys.argv[4]))
     if len(sys.argv) == 4 and sys.argv[1] == "numbers":
         sys.exit(check_numbers(sys.argv[2], sys.argv[3]))
     if len(sys.argv) == 3 and sys.argv[1] == "static":

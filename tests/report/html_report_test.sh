@@ -81,6 +81,16 @@ best=$(sqlite3 "$tmp/s.db" "select best_start from results where substr(run_key,
   sed -n '/ starts (/,/<\/table>/p' "$page" | grep -q "^<tr><td>$best</td>" &&
   ok "the search table counts its $want_starts starts and shows the winner (idx $best)" ||
   bad "the search table: '$n_starts' starts of $want_starts, the winner idx $best"
+# "All runs" in pages (--runs-per-page below the run count): the index
+# lists them, together they hold every run once, the last page's chooser
+# works; shown to fail with a page's row removed.
+"$bin" report --format html --out "$tmp/paged" --db "$tmp/s.db" --runs-per-page 3 >/dev/null ||
+  bad "report --runs-per-page 3"
+$check paged "$tmp/paged" 3 "$tmp/s.db" && ok "All runs in pages of 3 rows" || bad "All runs in pages"
+sed -i '0,/<tr><td><input type="checkbox"/s//<tr class="gone"><td><input type="radio"/' "$tmp/paged/all-runs/1.html"
+$check paged "$tmp/paged" 3 "$tmp/s.db" >/dev/null && bad "a page's missing run passed" || ok "a page's missing run fails"
+"$bin" report --format html --out "$tmp/p0" --db "$tmp/s.db" --runs-per-page 0 >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/p0" ] && ok "--runs-per-page 0 exits 2, nothing written" || bad "--runs-per-page 0 exited $rc"
 heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
 [ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
 $check static "$tmp/html" && ok "no network reference, scripts only the shared assets/report.js and the data, run pages within bounds" ||

@@ -391,7 +391,7 @@
     const ticked = () => Array.from(table.querySelectorAll('input:checked')).map(i => i.value);
     table.addEventListener('change', () => { box.querySelector('span').textContent = ticked().length + ' ticked'; });
     box.querySelector('button').addEventListener('click', () => {
-      location.href = 'compare/chosen.html#' + ticked().join(',');
+      location.href = box.getAttribute('data-compare') + '#' + ticked().join(',');
     });
   }
 
