@@ -25,13 +25,6 @@ std::vector<double> Guess(const RunSpec& s, InitialGuess g) {
   return MakeInitialGuess(g, s.sim.layout, s.sim.q_start, s.sim.q_final);
 }
 
-std::vector<double> Hold(const RunSpec& s) {
-  std::vector<double> x;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < s.sim.layout.num_free; ++i) x.push_back(s.sim.q_start[j]);
-  return x;
-}
-
 // Free points at q_start; with q_final = q_start too, the joints never move.
 std::vector<double> Hold(RunSpec* s) { return testing::HoldMotion(s); }
 
