@@ -64,7 +64,7 @@ void PrintHuman(const RunSpec& spec, const RunResult& r, const OptimizeArgs& arg
   std::cout << "starts:\n  #  origin  guess                                status      perf_m    cost        iters "
                "termination      time_s\n";
   for (const auto& st : r.starts) {
-    std::cout << "  " << std::setw(2) << st.index << " " << std::left << std::setw(7) << st.origin
+    std::cout << "  " << std::setw(2) << st.index << " " << std::left << std::setw(7) << OriginName(st.origin)
               << " " << std::setw(36) << st.guess
               << " " << std::setw(11) << StatusName(st.status) << std::right << std::setw(8) << st.performance
               << "  " << std::scientific << std::setprecision(3) << st.final_cost << std::fixed

@@ -74,14 +74,14 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     const store::Winner* d = feasible[i].donor;
     StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()),
                                          feasible[i].design);
-    replay.origin = "cross-seed";
+    replay.origin = StartOrigin::kCrossSeed;
     replay.guess = "replay of " + d->key.substr(0, 12);
     replay.donor_key = d->key;
     replay.pass = pass;
     rows.push_back(replay);
     StartResult polished = PolishCandidate(spec, d->free_points, static_cast<int>(rows.size()),
                                            "replay of " + d->key.substr(0, 12), feasible[i].design);
-    polished.origin = "cross-seed";
+    polished.origin = StartOrigin::kCrossSeed;
     polished.donor_key = d->key;
     polished.pass = pass;
     rows.push_back(polished);

@@ -107,7 +107,7 @@ StartResult LocalSolve(const RunSpec& spec, std::vector<double> x, StartResult s
 StartResult OptimizeStart(const RunSpec& spec, int index) {
   StartResult s;
   s.index = index;
-  s.origin = "local";
+  s.origin = StartOrigin::kLocal;
   s.guess = GuessName(index);
   std::vector<double> x;
   if (index == 0 && spec.free_points) {
@@ -124,7 +124,7 @@ StartResult PolishCandidate(const RunSpec& spec, const std::vector<double>& x, i
                             const std::string& what, const std::vector<double>& design) {
   StartResult s;
   s.index = index;
-  s.origin = "polish";
+  s.origin = StartOrigin::kPolish;
   s.guess = "polish of " + what;
   // The plain run of the design (the spec itself without design keys).
   const RunSpec designed = DesignedSpec(spec, design);

@@ -23,7 +23,7 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
   for (const auto& r : global.restarts) {
     StartResult s;
     s.index = static_cast<int>(starts->size());
-    s.origin = "global";
+    s.origin = StartOrigin::kGlobal;
     s.guess = "cmaes restart " + std::to_string(r.restart) + " (lambda " + std::to_string(r.lambda) +
               ", from " + r.start + ")";
     s.evaluations = r.evaluations;
@@ -79,7 +79,7 @@ void StoredRows(const RunSpec& spec, const std::vector<StoredStart>& stored, con
   for (size_t i = 0; i < stored.size(); ++i) {
     StartResult& s = replays[i];
     s.index = static_cast<int>(starts->size());
-    s.origin = "stored";
+    s.origin = StartOrigin::kStored;
     s.guess = "replay of " + stored[i].run_key.substr(0, 12);
     s.donor_key = stored[i].run_key;
     if (s.status == RunStatus::kOk) feasible_replays.push_back(static_cast<int>(i));
@@ -96,7 +96,7 @@ void StoredRows(const RunSpec& spec, const std::vector<StoredStart>& stored, con
     const StoredStart& d = stored[feasible_replays[j]];
     StartResult s = PolishCandidate(spec, d.free_points, first_polish + j,
                                     "replay of " + d.run_key.substr(0, 12), nominal);
-    s.origin = "stored";
+    s.origin = StartOrigin::kStored;
     s.donor_key = d.run_key;
     (*starts)[first_polish + j] = std::move(s);
   });

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/report/format.h"
+#include "engine/result/start_origin.h"
 #include "engine/result/status.h"
 
 namespace jumpsweep::report {
@@ -175,7 +176,7 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
     ++ok;
     one_jump += r->jumps.value_or(-1) == 1;
     unweighting += r->unweightings.value_or(0) > 0;
-    cross += r->best_origin == "cross-seed";
+    cross += ParseStartOrigin(r->best_origin) == StartOrigin::kCrossSeed;
     tension = std::max(tension, r->peak_tension_N.value_or(0));
     if (r->min_clearance_m && *r->min_clearance_m < lowest) {
       lowest = *r->min_clearance_m;

@@ -70,7 +70,7 @@ nlohmann::json LadderJson(const LadderJudgement& ladder) {
 
 nlohmann::json StartToJson(const StartResult& s) {
   return {{"index", s.index},
-          {"origin", s.origin},
+          {"origin", OriginName(s.origin)},
           {"guess", s.guess},
           {"evaluations", s.evaluations},
           {"donor_key", s.donor_key.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.donor_key)},

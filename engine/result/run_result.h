@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/result/start_origin.h"
 #include "engine/result/status.h"
 #include "engine/sim/step_ladder.h"
 #include "engine/sim/summary.h"
@@ -22,7 +23,7 @@ namespace jumpsweep {
 // winner, with where it came from.
 struct StartResult {
   int index = 0;
-  std::string origin = "local"; // global | local | polish | stored | cross-seed
+  StartOrigin origin = StartOrigin::kLocal;
   std::string guess;            // what it started from: linear, hold-extend, sequenced,
                                 // perturbed:<base>, cmaes restart r, polish of start i, ...
   int64_t evaluations = 0;      // double simulations (global) or Ceres iterations + 1 (LM)

@@ -260,7 +260,7 @@ class InputMerger {
   // wall time, in index order.
   bool SameOwnSearch(const std::string& key) {
     const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
-        "AND origin <> 'stored' ORDER BY idx";
+        "AND origin <> '" + std::string(OriginName(StartOrigin::kStored)) + "' ORDER BY idx";
     Statement a(in_, sql), b(out_, sql);
     a.Bind(1, key);
     b.Bind(1, key);

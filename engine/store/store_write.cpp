@@ -87,7 +87,7 @@ class ResultWriter {
     base.Bind(1, key);
     base.Step();
     const int first = static_cast<int>(base.ColumnInt64(0));
-    const std::string origin = r.starts.at(r.best_start).origin;
+    const std::string origin = OriginName(r.starts.at(r.best_start).origin);
     for (StartResult& s : r.starts) s.index += first;
     r.best_start += first;
     Statement run(db_, "UPDATE runs SET status = 'ok', error = NULL WHERE key = ?");
@@ -129,7 +129,7 @@ class ResultWriter {
     insert_result_.Bind(i++, r.summary.min_clearance_point);
     insert_result_.Bind(i++, FlightsJson(r.summary).dump());
     if (origin.empty() && r.best_start >= 0 && r.best_start < static_cast<int>(r.starts.size())) {
-      origin = r.starts[r.best_start].origin;
+      origin = OriginName(r.starts[r.best_start].origin);
     }
     insert_result_.BindTextOrNull(i++, origin);
     insert_result_.BindTextOrNull(i++, r.design.empty() ? "" : DesignJson(r.design).dump());
@@ -147,7 +147,7 @@ class ResultWriter {
     st.Bind(9, s.jump_height_m).Bind(10, s.jump_distance_m).Bind(11, s.feasible ? 1 : 0);
     st.Bind(12, s.iterations).Bind(13, s.termination).Bind(14, s.message);
     st.Bind(15, s.wall_time_s).Bind(16, s.lcp_fallbacks);
-    st.Bind(17, nlohmann::json(s.free_points).dump()).Bind(18, s.origin).Bind(19, s.evaluations);
+    st.Bind(17, nlohmann::json(s.free_points).dump()).Bind(18, OriginName(s.origin)).Bind(19, s.evaluations);
     st.BindTextOrNull(20, s.donor_key).Bind(21, s.pass).Bind(22, s.violation);
     st.BindTextOrNull(23, s.design.empty() ? "" : DesignJson(s.design).dump()).Run();
   }

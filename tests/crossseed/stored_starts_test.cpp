@@ -84,7 +84,7 @@ TEST_CASE("a run starts from the stored winners of its group and keeps the best 
   int rows = 0;
   const StartResult* replay = nullptr;
   for (const StartResult& s : reused.starts) {
-    if (s.origin != "stored") continue;
+    if (s.origin != StartOrigin::kStored) continue;
     ++rows;
     CHECK(s.donor_key == first.key);
     if (s.guess == "replay of " + first.key.substr(0, 12)) replay = &s;
@@ -101,7 +101,7 @@ TEST_CASE("a run starts from the stored winners of its group and keeps the best 
   CHECK(reused.summary.performance >= v.performance);
   // Without stored starts the rows are the run's own search; with them the
   // own search comes first, row for row the same (merge relies on it).
-  for (const StartResult& s : alone.starts) CHECK(s.origin != "stored");
+  for (const StartResult& s : alone.starts) CHECK(s.origin != StartOrigin::kStored);
   REQUIRE(reused.starts.size() == alone.starts.size() + static_cast<size_t>(rows));
   for (size_t i = 0; i < alone.starts.size(); ++i) {
     CHECK(reused.starts[i].guess == alone.starts[i].guess);

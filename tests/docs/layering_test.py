@@ -2,8 +2,8 @@
 python/) includes only folders of lower layers, as the doc's ```layers
 block lists them; opt/ and search/ read of spec/ only their own settings
 headers; and the store owns the schema: no SQL statement, no
-Statement and no Select() outside engine/store/, and no run-status literal
-outside engine/result/ and engine/store/. Fails naming each include
+Statement and no Select() outside engine/store/, and no run-status or
+start-origin literal outside engine/result/ and engine/store/. Fails naming each include
 that points up or sideways, each folder the block does not place, and each
 line of SQL elsewhere.
 
@@ -81,10 +81,20 @@ for name, path in sorted(folders.items()):
         if status.search(text.split("//")[0]):
             problems.append(f"{os.path.relpath(file, root)}:{n}: a status literal outside "
                             f"engine/result/ and engine/store/: {text.strip()[:80]}")
+# A start's origin is a StartOrigin (engine/result/start_origin.h) the same
+# way: its text is compared or assigned only in result/ and store/.
+origin = re.compile(r'\.(best_)?origin\s*(==|!=|=)\s*"|"(global|local|polish|stored|cross-seed)"\s*[=!]=')
+for name, path in sorted(folders.items()):
+    if name in ("store", "result"):
+        continue
+    for file, n, text in source_lines(path):
+        if origin.search(text.split("//")[0]):
+            problems.append(f"{os.path.relpath(file, root)}:{n}: an origin literal outside "
+                            f"engine/result/ and engine/store/: {text.strip()[:80]}")
 for p in problems:
     print("layering_test:", p)
 if problems:
     sys.exit(1)
 print(f"layering_test: {len(folders)} folders, every include points down, opt/ and search/ read only "
       "their settings of spec/, SQL only in engine/store/, "
-      "status text only in engine/result/ and engine/store/")
+      "status and origin text only in engine/result/ and engine/store/")
