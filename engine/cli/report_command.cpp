@@ -30,6 +30,7 @@ struct ReportArgs {
   std::string sweeps_dir;  // table3.json ... table8.json: the tables' cells
   double drift_threshold = 0.02;  // validation tables: flag relative changes above this
   int runs_per_page = report::kRunsPerPage;  // html: "All runs" on pages of this many
+  bool runs_per_page_given = false;
 };
 
 bool Contains(const std::vector<std::string>& names, const std::string& name) {
@@ -145,6 +146,9 @@ void CheckOutDir(const std::string& dir) {
 
 int RunReport(const ReportArgs& a) {
   CheckOutDir(a.out_dir);
+  if (a.runs_per_page_given && a.format != "html") {
+    throw UsageError("--runs-per-page is for --format html (the HTML report's \"All runs\" pages)");
+  }
   if (a.table == "validation" || Contains(report::ValidationTableNames(), a.table)) {
     return RunValidationReport(a);
   }
@@ -202,6 +206,7 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
                   "html: \"All runs\" in index.html up to this many runs, else on pages of this many "
                   "(all-runs/1.html, ...)")
       ->check(CLI::Range(1, 1000000))
+      ->each([args](const std::string&) { args->runs_per_page_given = true; })
       ->capture_default_str();
   cmd->add_option("--paper-values", args->paper_values,
                   "The paper's values (JSON; default: reports/paper_values.json as built in)");

@@ -91,6 +91,9 @@ sed -i '0,/<tr><td><input type="checkbox"/s//<tr class="gone"><td><input type="r
 $check paged "$tmp/paged" 3 "$tmp/s.db" >/dev/null && bad "a page's missing run passed" || ok "a page's missing run fails"
 "$bin" report --format html --out "$tmp/p0" --db "$tmp/s.db" --runs-per-page 0 >/dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] && [ ! -e "$tmp/p0" ] && ok "--runs-per-page 0 exits 2, nothing written" || bad "--runs-per-page 0 exited $rc"
+"$bin" report --format md --out "$tmp/pmd" --db "$tmp/s.db" --runs-per-page 3 >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/pmd" ] && ok "--runs-per-page with --format md exits 2, nothing written" ||
+  bad "--runs-per-page with --format md exited $rc"
 heat=$(grep -c '<caption>Heat map: sweep html_small' "$tmp/html/index.html")
 [ "$heat" -eq 1 ] && ok "a heat map of the 2-D sweep" || bad "no heat map of the 2-D sweep"
 $check static "$tmp/html" && ok "no network reference, scripts only the shared assets/report.js and the data, run pages within bounds" ||
