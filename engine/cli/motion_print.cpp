@@ -24,10 +24,10 @@ void PrintMotionSummary(std::ostream& os, const RunSpec& spec, const MotionSumma
   const char* names[3] = {"hip", "knee", "ankle"};
   for (int j = 0; j < 3; ++j) {
     os << "  " << std::setw(5) << names[j] << ": peak torque " << std::setw(8) << s.peak_torque_Nm[j]
-       << " / " << spec.motors.torque_Nm[j] << " N m, peak velocity " << std::setw(8)
-       << s.peak_velocity_radps[j] << " / " << spec.velocity_limit_radps << " rad/s\n";
+       << " / " << spec.limits.motors.torque_Nm[j] << " N m, peak velocity " << std::setw(8)
+       << s.peak_velocity_radps[j] << " / " << spec.limits.velocity_radps << " rad/s\n";
   }
-  if (!spec.motors.IsBox()) {
+  if (!spec.limits.motors.IsBox()) {
     os << "motor scale needed (max |tau| over the motors' range at speed): "
        << s.feasibility.torque_ratio << " (feasible at <= 1.01)\n";
   }

@@ -185,7 +185,7 @@ void PrintValidation(const validate::StoredRun& run, const validate::RunValidati
     if (ladder && ladder->ok) {
       std::cout << "  ladder: " << (*ladder->feasible ? "converged" : "NOT converged") << ", drift "
                 << std::setprecision(2) << 100 * ladder->details.value("drift", 0.0) << " % (limit "
-                << 100 * LimitsOf(run.spec).step_drift << " %)\n";
+                << 100 * run.spec.limits.step_drift << " %)\n";
       for (const auto& why : ladder->violations) std::cout << "    ladder: " << why << "\n";
       std::cout << std::setprecision(4);
     }

@@ -46,11 +46,11 @@ JumpCostParams JumpCostParamsOf(const RunSpec& spec) {
   // point riding them at h is still within the judge's at h/2 .. h/8
   // (MODEL.md §6, §8).
   const double f = 1.0 - spec.search.margin;
-  p.motors = spec.motors.Scaled(f);
-  p.velocity_limit_radps = f * spec.velocity_limit_radps;
+  p.motors = spec.limits.motors.Scaled(f);
+  p.velocity_limit_radps = f * spec.limits.velocity_radps;
   p.velocity_on = spec.velocity_on;
-  p.touchdown_speed_mps = f * spec.touchdown_speed_mps;
-  p.touchdown_zone_m = spec.touchdown_zone_m / f;
+  p.touchdown_speed_mps = f * spec.limits.touchdown_speed_mps;
+  p.touchdown_zone_m = spec.limits.touchdown_zone_m / f;
   return p;
 }
 

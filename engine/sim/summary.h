@@ -66,7 +66,7 @@ struct Feasibility {
 };
 
 // The §7 rules and their tolerances (a run's limits.* keys set them; see
-// LimitsOf in engine/spec/run_spec.h).
+// RunSpec::limits in engine/spec/run_spec.h).
 struct FeasibilityLimits {
   Motors motors;                      // the torque bound (engine/motor/motor.h)
   double velocity_radps = 20;

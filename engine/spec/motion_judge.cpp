@@ -26,7 +26,7 @@ JudgeMargins SearchMargins(const RunSpec& spec) {
 
 MotionJudge::MotionJudge(const RunSpec& spec, std::vector<int> divisors, double stop_above,
                          JudgeMargins margins)
-    : limits_(Tightened(LimitsOf(spec), margins)),
+    : limits_(Tightened(spec.limits, margins)),
       stop_above_(stop_above),
       nominal_{"nominal", spec.Model(), StepLadder(spec.sim, divisors)} {
   for (const auto& [name, rs] : RobustSpecs(spec)) {

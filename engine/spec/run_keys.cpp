@@ -118,10 +118,15 @@ std::vector<RunKeyDef> MakeTable() {
   const Range weight{0.0, 1e9};
   const Range tolerance{0.0, 1.0, true};
   std::vector<RunKeyDef> t;
-  t.push_back(Choice<Task>("task", {{"vertical", Task::kVertical}, {"broad", Task::kBroad}},
-                           "the jump: highest vertical (J = z_com(t_f) - z_stand) or longest broad "
-                           "(J = x_com(t_f) - x_com(0))",
-                           [](auto& s) -> auto& { return s.task; }));
+  RunKeyDef task = Choice<Task>("task", {{"vertical", Task::kVertical}, {"broad", Task::kBroad}},
+                                "the jump: highest vertical (J = z_com(t_f) - z_stand) or longest broad "
+                                "(J = x_com(t_f) - x_com(0))",
+                                [](auto& s) -> auto& { return s.task; });
+  task.set = [set = task.set](const json& v, RunSpec* s) {
+    set(v, s);
+    s->limits.broad = s->task == Task::kBroad;  // the broad jump's rule on z_com(t_f)
+  };
+  t.push_back(task);
   t.push_back(Choice<Variant>("robot",
                               {{"conventional", Variant::kConventional},
                                {"monoarticular", Variant::kMonoarticular},
@@ -244,21 +249,21 @@ std::vector<RunKeyDef> MakeTable() {
       "the motors' torque bound: |tau| <= limits.torque at any speed (the paper's box), or the "
       "torque-speed line tau_s (1 - |qdot| / limits.no_load_speed) when driving and tau_s when "
       "braking",
-      [](auto& s) -> auto& { return s.motors.model; })));
+      [](auto& s) -> auto& { return s.limits.motors.model; })));
   t.push_back(PerJoint("limits.torque", "N m", {0.0, 1e6, true},
                        "motor torque limit tau_max (box), the stall torque tau_s (linear); one "
                        "number or [hip, knee, ankle]",
-                       [](auto& s) -> auto& { return s.motors.torque_Nm; }));
+                       [](auto& s) -> auto& { return s.limits.motors.torque_Nm; }));
   t.push_back(OmittedAtDefault(PerJoint(
       "limits.no_load_speed", "rad/s", {0.0, 1e6, true},
       "linear motor: the joint speed omega_0 at which the line's driving torque reaches zero "
       "(unused by the box); one number or [hip, knee, ankle]",
-      [](auto& s) -> auto& { return s.motors.no_load_speed_radps; })));
+      [](auto& s) -> auto& { return s.limits.motors.no_load_speed_radps; })));
   t.push_back(OmittedAtDefault(PerJoint(
       "limits.power", "W", {0.0, 1e9},
       "peak mechanical power when driving, |tau qdot| <= this (0: none); one number or [hip, "
       "knee, ankle]",
-      [](auto& s) -> auto& { return s.motors.power_W; })));
+      [](auto& s) -> auto& { return s.limits.motors.power_W; })));
   t.push_back(OmittedAtDefault(PerJoint(
       "motor.rotor_inertia", "kg m^2", {0.0, 100.0},
       "rotor inertia reflected through the gear (N^2 I_rotor): each motor torque gains I_r "
@@ -266,7 +271,7 @@ std::vector<RunKeyDef> MakeTable() {
       [](auto& s) -> auto& { return s.rotor_inertia_kgm2; })));
   t.push_back(Number("limits.velocity", "rad/s", {0.0, 1e6, true},
                      "joint velocity limit qdot_max",
-                     [](auto& s) -> auto& { return s.velocity_limit_radps; }));
+                     [](auto& s) -> auto& { return s.limits.velocity_radps; }));
   t.push_back(Choice<VelocityOn>(
       "limits.velocity_on",
       {{"spline", VelocityOn::kSpline}, {"control_points", VelocityOn::kControlPoints}},
@@ -276,22 +281,22 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Integer("limits.jumps", {-1, 100},
                       "feasible: exactly this many jumps (flights >= 20 ms entered moving up); "
                       "-1: any number",
-                      [](auto& s) -> auto& { return s.jumps; }));
+                      [](auto& s) -> auto& { return s.limits.jumps; }));
   t.push_back(Number("limits.body_clearance_m", "m", {-10.0, 10.0},
                      "feasible: ankle, knee, hip and trunk top at or above this height",
-                     [](auto& s) -> auto& { return s.body_clearance_m; }));
+                     [](auto& s) -> auto& { return s.limits.body_clearance_m; }));
   t.push_back(Number("limits.touchdown_speed", "m/s", {0.0, 10.0, true},
                      "feasible: a heel or toe approaching the ground (touching down, or without "
                      "contact within limits.touchdown_zone_m of it) moves down at most this fast "
                      "(no impact), at every step of the ladder",
-                     [](auto& s) -> auto& { return s.touchdown_speed_mps; }));
+                     [](auto& s) -> auto& { return s.limits.touchdown_speed_mps; }));
   t.push_back(Number("limits.touchdown_zone_m", "m", {0.0, 1.0},
                      "a heel or toe without contact this close to the ground is approaching it",
-                     [](auto& s) -> auto& { return s.touchdown_zone_m; }));
+                     [](auto& s) -> auto& { return s.limits.touchdown_zone_m; }));
   t.push_back(Number("limits.step_drift", "", {0.0, 1.0, true},
                      "feasible: J_perf spreads (max - min) by at most this fraction of its value "
                      "at h over the step ladder",
-                     [](auto& s) -> auto& { return s.step_drift; }));
+                     [](auto& s) -> auto& { return s.limits.step_drift; }));
   t.push_back(Integer("spline.free", {1, 30}, "free control points per joint",
                       [](auto& s) -> auto& { return s.sim.layout.num_free; }));
   t.push_back(Integer("spline.clamp_start", {3, 10},

@@ -8,7 +8,7 @@ Trajectory<double> SimulateMotion(const RunSpec& spec, const std::vector<double>
 
 MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
                         bool describe) {
-  return Summarize(LimitsOf(spec), model, tr, describe);
+  return Summarize(spec.limits, model, tr, describe);
 }
 
 }  // namespace jumpsweep

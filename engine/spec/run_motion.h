@@ -14,7 +14,7 @@ namespace jumpsweep {
 // Simulates `free` (3 x spec.sim.layout.num_free, joint-major, rad).
 Trajectory<double> SimulateMotion(const RunSpec& spec, const std::vector<double>& free);
 
-// Summarize(LimitsOf(spec), model, tr, describe).
+// Summarize(spec.limits, model, tr, describe).
 MotionSummary Summarize(const RunSpec& spec, const RobotModel& model, const Trajectory<double>& tr,
                         bool describe = true);
 

@@ -73,19 +73,6 @@ void CheckStartPosture(RunSpec* s, std::vector<SpecIssue>* issues) {
 
 }  // namespace
 
-FeasibilityLimits LimitsOf(const RunSpec& spec) {
-  FeasibilityLimits lim;
-  lim.motors = spec.motors;
-  lim.velocity_radps = spec.velocity_limit_radps;
-  lim.broad = spec.task == Task::kBroad;
-  lim.jumps = spec.jumps;
-  lim.body_clearance_m = spec.body_clearance_m;
-  lim.touchdown_speed_mps = spec.touchdown_speed_mps;
-  lim.touchdown_zone_m = spec.touchdown_zone_m;
-  lim.step_drift = spec.step_drift;
-  return lim;
-}
-
 RunSpec ResolveRunSpec(const json& given) {
   std::vector<SpecIssue> issues = CheckRunKeys(given);
   if (!issues.empty()) throw SpecError(issues);

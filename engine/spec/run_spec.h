@@ -55,17 +55,14 @@ struct RunSpec {
   // the one that puts the COM where Table I's squat has it along the foot
   // (SquatFootFraction).
   bool stable_squat = false;
-  // The joint motors (engine/motor/motor.h): the torque bound's model, the
-  // stall torque tau_s (the box's bound), no-load speed and peak power.
-  Motors motors;
+  // The §7 rules (engine/sim/summary.h), as the limits.* keys set them: the
+  // joint motors (engine/motor/motor.h: the torque bound's model, the stall
+  // torque tau_s, no-load speed and peak power), the velocity limit, the
+  // jump count, body clearance, approach speed and zone, the step drift;
+  // `broad` follows `task`.
+  FeasibilityLimits limits;
   std::array<double, 3> rotor_inertia_kgm2{};  // reflected rotor inertia per joint, kg m^2
-  double velocity_limit_radps = 20.0;
   VelocityOn velocity_on = VelocityOn::kSpline;
-  int jumps = 1;                      // feasible: exactly this many jumps (MODEL.md §7); -1: any
-  double body_clearance_m = 0.0;      // feasible: non-contact body points at or above this height
-  double touchdown_speed_mps = 1e-4;  // feasible: every approach's speed at most this
-  double touchdown_zone_m = 1e-4;     // a free heel or toe this close to the ground is approaching it
-  double step_drift = 0.01;           // feasible: J_perf spreads at most this (relative to J(h)) over the step ladder
   std::optional<std::vector<double>> free_points;  // 3 x num_free, joint-major, rad
   int starts = 3;                     // LM starts from the three initial guesses and perturbations
   int seed = 0;
@@ -105,7 +102,5 @@ void ApplyDesignArgument(const std::string& arg, nlohmann::json* keys);
 // COM (0.869); a leg's stable squat puts its COM there.
 double SquatFootFraction();
 
-// The §7 rules of this run (its limits.* keys and its task).
-FeasibilityLimits LimitsOf(const RunSpec& spec);
 
 }  // namespace jumpsweep

@@ -3,7 +3,7 @@
 namespace jumpsweep::validate {
 
 std::array<TorqueRange, 3> MotorTorqueRange(const RunSpec& spec, const std::array<double, 3>& qdot) {
-  const FeasibilityLimits lim = LimitsOf(spec);
+  const FeasibilityLimits lim = spec.limits;
   const Motors judged = lim.motors.Scaled(lim.limit_slack);
   std::array<TorqueRange, 3> out;
   for (int j = 0; j < 3; ++j) {

@@ -210,7 +210,7 @@ MujocoReplay ReplayOnce(const RunSpec& spec, const std::vector<double>& free,
   // normal force below airborne_force_N). Per MuJoCo step the soft contact
   // flickers at lift-off and touchdown (contacts of well under 1 N coming
   // and going for tens of us), which would count as dozens of flights.
-  const FeasibilityLimits lim = LimitsOf(spec);
+  const FeasibilityLimits lim = spec.limits;
   const auto grid_airborne = [&](int k) {
     return out.normal_force[k][0] + out.normal_force[k][1] < settings.airborne_force_N;
   };

@@ -42,7 +42,7 @@ Verdict JudgeReplay(const RunSpec& spec, const MujocoReplay& limited, double com
       });
     }
   }
-  const double trunk = LimitsOf(spec).trunk_angle_deg;
+  const double trunk = spec.limits.trunk_angle_deg;
   if (!(std::abs(limited.final_trunk_angle_deg) <= trunk)) {
     reason([&](std::ostream& s) {
       s << "trunk at t_f " << limited.final_trunk_angle_deg << " deg is more than " << trunk

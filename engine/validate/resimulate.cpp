@@ -28,7 +28,7 @@ StepStudy StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
                         const std::vector<int>& divisors) {
   StepStudy study;
   const StepLadder ladder(spec.sim, divisors);
-  study.ladder = JudgeOnLadder(spec.Model(), ladder, LimitsOf(spec), free.data());
+  study.ladder = JudgeOnLadder(spec.Model(), ladder, spec.limits, free.data());
   for (int i = 0; i < ladder.size(); ++i) {
     const int div = ladder.divisor(i);
     Resimulation r;

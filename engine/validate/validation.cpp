@@ -150,7 +150,7 @@ ValidationRow ReplayRow(const std::string& scenario, const RunSpec& spec,
   if (mj.torque_limited) {
     row.details["verdict_max_tracking_error_deg"] = options.verdict.max_tracking_error_deg;
     row.details["verdict_value_tolerance"] = options.verdict.value_tolerance;
-    row.details["verdict_trunk_angle_deg"] = LimitsOf(spec).trunk_angle_deg;
+    row.details["verdict_trunk_angle_deg"] = spec.limits.trunk_angle_deg;
   }
   row.replay = rc;
   return row;
@@ -190,7 +190,7 @@ RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& option
     row.details = {{"converged", l.feasible},
                    {"drift", l.drift},
                    {"drift_step", StepName(l.drift_divisor)},
-                   {"step_drift_limit", LimitsOf(spec).step_drift},
+                   {"step_drift_limit", spec.limits.step_drift},
                    {"divisors", l.divisors}};
     v.rows.push_back(row);
   }

@@ -73,7 +73,7 @@ TEST_CASE("the drift is the spread of J over the ladder, not its distance from J
   CHECK(f.drift > 1.2 * farthest / f.performance);
   // A step drift limit between the two is broken by the spread alone.
   RunSpec tight = spec;
-  tight.step_drift = 0.5 * (f.drift + farthest / f.performance);
+  tight.limits.step_drift = 0.5 * (f.drift + farthest / f.performance);
   const MotionVerdict t = MotionJudge(tight, FinalLadder()).Judge(x);
   CHECK_FALSE(t.feasible);
   CHECK(t.violation > 0);

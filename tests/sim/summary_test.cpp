@@ -72,7 +72,7 @@ TEST_CASE("two hops are two jumps, and infeasible") {
   CHECK(Mentions(s.feasibility, "2 jump(s)"));
   // limits.jumps = -1 turns the rule off.
   RunSpec any = spec;
-  any.jumps = -1;
+  any.limits.jumps = -1;
   CHECK_FALSE(Mentions(Summarize(any, any.Model(), tr).feasibility, "jump(s)"));
   // Graded: three hops violate more than two.
   PlantFlight(&tr, 85, 95, 0.3);
@@ -99,7 +99,7 @@ TEST_CASE("an unweighting lift-off plus one jump is one jump and one unweighting
   CHECK(f[2]["kind"] == "hop");
   // limits.jumps = 2 asks for hopping: now one jump is too few.
   RunSpec two = spec;
-  two.jumps = 2;
+  two.limits.jumps = 2;
   CHECK(Mentions(Summarize(two, two.Model(), tr).feasibility, "expected exactly 2"));
 }
 
@@ -126,7 +126,7 @@ TEST_CASE("a knee below the ground is infeasible, with the point and the depth")
   CHECK(Summarize(spec, spec.Model(), tr).feasibility.violation > shallow);
   // limits.body_clearance_m = -0.05 tolerates it.
   RunSpec lax = spec;
-  lax.body_clearance_m = -0.05;
+  lax.limits.body_clearance_m = -0.05;
   tr.q[50](5) = 2.0;
   CHECK_FALSE(Mentions(Summarize(lax, lax.Model(), tr).feasibility, "below the ground"));
 }
@@ -201,11 +201,11 @@ TEST_CASE("a joint velocity that peaks between samples is judged by its exact pe
     if (std::abs(peak.velocity) > sampled * (1 + 1e-4)) {
       between = true;
       // A limit between the samples' maximum and the exact peak is broken.
-      s.velocity_limit_radps = 0.5 * (sampled + std::abs(peak.velocity)) / 1.01;
+      s.limits.velocity_radps = 0.5 * (sampled + std::abs(peak.velocity)) / 1.01;
       const MotionSummary m = Summarize(s, s.Model(), tr);
       CHECK_FALSE(m.feasibility.feasible);
       CHECK(Mentions(m.feasibility, std::string(kJointNames[j]) + " velocity"));
-      s.velocity_limit_radps = 20;
+      s.limits.velocity_radps = 20;
     }
   }
   CHECK(between);  // the motion does peak between samples at some joint

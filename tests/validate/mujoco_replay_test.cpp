@@ -160,7 +160,7 @@ TEST_CASE("a motion inside every limit tracks within 0.1 deg with and without to
   const RunSpec s = ResolveRunSpec({{"robot", "conventional"}});
   const std::vector<double> free = SlowMotion(s);
   const MotionSummary sum = Summarize(s, s.Model(), SimulateMotion(s, free));
-  REQUIRE(MaxOf(sum.peak_torque_Nm) < 0.7 * s.motors.torque_Nm[0]);  // the premise: inside the limits
+  REQUIRE(MaxOf(sum.peak_torque_Nm) < 0.7 * s.limits.motors.torque_Nm[0]);  // the premise: inside the limits
   const MujocoReplay lim = ReplayInMujoco(s, free, Limited());
   const MujocoReplay unl = ReplayInMujoco(s, free);
   REQUIRE_MESSAGE(lim.ok, lim.error);
@@ -206,8 +206,8 @@ TEST_CASE("a hard landing saturates a torque-limited servo and tracks worse than
   CHECK(MaxOf(lim.time_at_limit_s) > 0);
   CHECK(lim.max_tracking_error_rad > slow.max_tracking_error_rad);
   // The servo never exceeds its limit; unlimited, the landing needs more.
-  for (int j = 0; j < 3; ++j) CHECK(lim.peak_servo_torque_Nm[j] <= 1.01 * s.motors.torque_Nm[j] + 1e-9);
-  CHECK(MaxOf(unl.peak_servo_torque_Nm) > 1.01 * s.motors.torque_Nm[0]);
+  for (int j = 0; j < 3; ++j) CHECK(lim.peak_servo_torque_Nm[j] <= 1.01 * s.limits.motors.torque_Nm[j] + 1e-9);
+  CHECK(MaxOf(unl.peak_servo_torque_Nm) > 1.01 * s.limits.motors.torque_Nm[0]);
   CHECK(MaxOf(unl.time_at_limit_s) > 0);  // unlimited: time beyond the motor's range
   // The unweighting flight and its touchdown are counted as jumpsweep counts them.
   CHECK(lim.unweightings >= 1);

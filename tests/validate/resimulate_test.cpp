@@ -86,7 +86,7 @@ TEST_CASE("the step study is the judge's ladder") {
       MakeInitialGuess(InitialGuess::kHoldExtend, s.sim.layout, s.sim.q_start, s.sim.q_final);
   const StepStudy study = StepSizeStudy(s, free);
   const LadderJudgement j =
-      JudgeOnLadder(s.Model(), StepLadder(s.sim, FullLadder()), LimitsOf(s), free.data());
+      JudgeOnLadder(s.Model(), StepLadder(s.sim, FullLadder()), s.limits, free.data());
   REQUIRE(study.steps.size() == 4);
   for (int i = 0; i < 4; ++i) {
     CHECK(study.steps[i].spec.sim.dt_s == s.sim.dt_s / FullLadder()[i]);
