@@ -74,13 +74,6 @@ for name, path in sorted(folders.items()):
 # RunStatus, so no literal names one (display words such as "feasible" are
 # not statuses; "failed" and "infeasible" are checked where compared).
 status = re.compile(r'"(ok|pending|running)"|[=!]=\s*"(failed|infeasible)"|"(failed|infeasible)"\s*[=!]=')
-for name, path in sorted(folders.items()):
-    if name in ("store", "result"):
-        continue
-    for file, n, text in source_lines(path):
-        if status.search(text.split("//")[0]):
-            problems.append(f"{os.path.relpath(file, root)}:{n}: a status literal outside "
-                            f"engine/result/ and engine/store/: {text.strip()[:80]}")
 # A start's origin is a StartOrigin (engine/result/start_origin.h) the same
 # way: its text is compared or assigned only in result/ and store/.
 origin = re.compile(r'\.(best_)?origin\s*(==|!=|=)\s*"|"(global|local|polish|stored|cross-seed)"\s*[=!]=')
@@ -88,9 +81,11 @@ for name, path in sorted(folders.items()):
     if name in ("store", "result"):
         continue
     for file, n, text in source_lines(path):
-        if origin.search(text.split("//")[0]):
-            problems.append(f"{os.path.relpath(file, root)}:{n}: an origin literal outside "
-                            f"engine/result/ and engine/store/: {text.strip()[:80]}")
+        code = text.split("//")[0]
+        for what, literal in (("a status", status), ("an origin", origin)):
+            if literal.search(code):
+                problems.append(f"{os.path.relpath(file, root)}:{n}: {what} literal outside "
+                                f"engine/result/ and engine/store/: {text.strip()[:80]}")
 for p in problems:
     print("layering_test:", p)
 if problems:
