@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/common/check.h"
 #include "engine/report/html_run_data.h"
 #include "engine/report/html_run_summary.h"
 #include "engine/report/html_text.h"
@@ -137,10 +138,9 @@ void DropRepeatedCommit(store::Table* run) {
 // when none is feasible), in idx order, under a caption counting every
 // origin's starts. The page's note names the query for all of them.
 std::string StartsSummary(const store::Table& starts, double best) {
-  if (starts.header.size() < 6 || starts.header[0] != "idx" || starts.header[1] != "origin" ||
-      starts.header[4] != "feasible" || starts.header[5] != "performance_m") {
-    return HtmlTable(starts, "Every start of the search");
-  }
+  JS_CHECK(starts.header.size() >= 6 && starts.header[0] == "idx" && starts.header[1] == "origin" &&
+               starts.header[4] == "feasible" && starts.header[5] == "performance_m",
+           "StartRecords' first columns are idx, origin, guess, status, feasible, performance_m");
   std::vector<std::string> origins;               // in order of first appearance
   std::map<std::string, int> count, pick;         // per origin: starts, the row shown
   for (size_t r = 0; r < starts.rows.size(); ++r) {
