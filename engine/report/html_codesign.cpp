@@ -4,23 +4,12 @@
 #include "engine/report/html_run_summary.h"
 #include "engine/report/html_text.h"
 #include "engine/result/status.h"
+#include "engine/spec/design.h"
 #include "engine/store/stored_input.h"
 
 namespace jumpsweep::report {
-namespace {
 
 using nlohmann::json;
-
-// A design key's unit (engine/spec/design.h).
-std::string Unit(const std::string& key) {
-  if (key == "spring.stiffness") return " N/m";
-  if (key == "spring.activation_angle_deg") return " deg";
-  if (key.rfind("masses.", 0) == 0) return " kg";
-  if (key == "leg.thigh_fraction") return "";
-  return " m";  // spring.r_knee, spring.r_ankle, the leg's lengths
-}
-
-}  // namespace
 
 std::vector<CodesignOptimum> CodesignOptima(store::Store& store, const std::vector<RunRow>& runs) {
   std::vector<CodesignOptimum> out;
@@ -42,7 +31,8 @@ std::string DesignHtml(const json& design) {
   if (!design.is_object()) return "";
   std::string out;
   for (const auto& [k, v] : design.items()) {
-    out += (out.empty() ? "" : ", ") + HtmlEscape(k) + " " + (v.is_number() ? Short(v.get<double>()) : "?") + Unit(k);
+    out += (out.empty() ? "" : ", ") + HtmlEscape(k) + " " + (v.is_number() ? Short(v.get<double>()) : "?") +
+           (DesignUnit(k).empty() ? "" : " " + DesignUnit(k));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/common/check.h"
+#include "engine/spec/run_keys.h"
 
 namespace jumpsweep {
 namespace {
@@ -57,6 +58,13 @@ bool SetSpringOrLegCoordinate(RunSpec* s, const std::string& name, double v) {
 }
 
 }  // namespace
+
+std::string DesignUnit(const std::string& name) {
+  if (name.rfind("masses.", 0) == 0) return "kg";
+  if (name == "leg.foot_length") return "m";
+  const RunKeyDef* key = FindRunKey(name);
+  return key ? key->unit : "";  // leg.thigh_fraction: a ratio
+}
 
 double DesignCoordinateValue(const RunSpec& s, const std::string& name) {
   const LegGeometry& g = s.leg;

@@ -73,6 +73,10 @@ std::vector<std::pair<std::string, double>> DesignValues(const RunSpec& spec,
 // The value of design coordinate `name` in a resolved spec (its unit).
 double DesignCoordinateValue(const RunSpec& spec, const std::string& name);
 
+// The unit of design coordinate `name`: its run key's (run_keys.h), kg for
+// masses.*, m for leg.foot_length, "" for leg.thigh_fraction.
+std::string DesignUnit(const std::string& name);
+
 // `donor`'s values of spec's design coordinates, clamped into spec's bounds:
 // where a replay of donor's winner on spec sits.
 std::vector<double> DesignOfDonor(const RunSpec& spec, const RunSpec& donor);

@@ -137,3 +137,17 @@ TEST_CASE("a stored design is applied only when it gives a number for each coord
   CHECK_FALSE(SpecAtStoredDesign(s, json::array()));                                                   // not an object
   CHECK_FALSE(SpecAtStoredDesign(s, json(nullptr)));
 }
+
+TEST_CASE("a design coordinate's unit: its run key's, kg for a mass, none for a ratio") {
+  CHECK(DesignUnit("spring.stiffness") == "N/m");
+  CHECK(DesignUnit("spring.activation_angle_deg") == "deg");
+  CHECK(DesignUnit("spring.r_knee") == "m");
+  CHECK(DesignUnit("leg.calf") == "m");
+  CHECK(DesignUnit("masses.trunk") == "kg");
+  CHECK(DesignUnit("leg.foot_length") == "m");
+  CHECK(DesignUnit("leg.thigh_fraction").empty());
+  for (const std::string& name : DesignKeyNames()) {
+    CAPTURE(name);
+    if (name != "masses" && name != "leg.thigh_fraction") CHECK_FALSE(DesignUnit(name).empty());
+  }
+}
