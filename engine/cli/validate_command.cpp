@@ -158,9 +158,9 @@ void PrintValidation(const validate::StoredRun& run, const validate::RunValidati
   std::vector<const ValidationRow*> step, robust, mujoco;
   const ValidationRow* ladder = nullptr;
   for (const ValidationRow& r : v.rows) {
-    if (r.kind == "step" && r.scenario == "ladder") ladder = &r;
-    else if (r.kind == "step") step.push_back(&r);
-    else if (r.kind == "robust") robust.push_back(&r);
+    if (r.kind == ValidationKind::kStep && r.scenario == "ladder") ladder = &r;
+    else if (r.kind == ValidationKind::kStep) step.push_back(&r);
+    else if (r.kind == ValidationKind::kRobust) robust.push_back(&r);
     else mujoco.push_back(&r);
   }
   const auto feas = [](const ValidationRow& r) {
@@ -256,11 +256,11 @@ nlohmann::json ValidationJson(const validate::StoredRun& run, const validate::Ru
   j["rows"] = nlohmann::json::array();
   for (const auto& r : v.rows) {
     j["rows"].push_back({{"scenario", r.scenario},
-                         {"kind", r.kind},
+                         {"kind", ValidationKindName(r.kind)},
                          {"dt_s", r.dt_s},
                          {"status", store::ValidationStatusName(r.ok)},
                          {"error", r.error},
-                         {"performance_m", r.ok || r.kind != "mujoco" ? nlohmann::json(r.performance_m) : nlohmann::json(nullptr)},
+                         {"performance_m", r.ok || r.kind != ValidationKind::kMujoco ? nlohmann::json(r.performance_m) : nlohmann::json(nullptr)},
                          {"takeoff_time_s", r.takeoff_time_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.takeoff_time_s)},
                          {"feasible", r.feasible ? nlohmann::json(*r.feasible) : nlohmann::json(nullptr)},
                          {"violations", r.violations},

@@ -31,9 +31,32 @@ struct ReplayColumns {
   std::string verdict;
 };
 
+// What a validation row re-simulates: the run at another time step (and
+// the ladder), under a perturbed model parameter, or in MuJoCo. Its text
+// ("step", "robust", "mujoco") is the validation table's `kind`.
+enum class ValidationKind { kStep, kRobust, kMujoco };
+
+inline const char* ValidationKindName(ValidationKind k) {
+  switch (k) {
+    case ValidationKind::kStep: return "step";
+    case ValidationKind::kRobust: return "robust";
+    case ValidationKind::kMujoco: return "mujoco";
+  }
+  return "unknown";
+}
+
+// nullopt for text that names no kind.
+inline std::optional<ValidationKind> ParseValidationKind(const std::string& text) {
+  for (ValidationKind k : {ValidationKind::kStep, ValidationKind::kRobust, ValidationKind::kMujoco}) {
+    if (text == ValidationKindName(k)) return k;
+  }
+  return std::nullopt;
+}
+
 // One row of the validation table.
 struct ValidationRow {
-  std::string scenario, kind;      // kind: step | robust | mujoco
+  std::string scenario;
+  ValidationKind kind = ValidationKind::kStep;
   double dt_s = 0;
   bool ok = false;                 // reached t_f
   std::string error;

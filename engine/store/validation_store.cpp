@@ -187,11 +187,11 @@ void Store::WriteValidation(const RunValidation& v, const std::string& engine_ve
   const double now = NowUnix();
   for (const ValidationRow& r : v.rows) {
     ins.Reset();
-    ins.Bind(1, v.key).Bind(2, r.scenario).Bind(3, r.kind).Bind(4, r.dt_s);
+    ins.Bind(1, v.key).Bind(2, r.scenario).Bind(3, ValidationKindName(r.kind)).Bind(4, r.dt_s);
     ins.Bind(5, ValidationStatusName(r.ok)).BindTextOrNull(6, r.error);
     // A failed MuJoCo replay has no outcome; a failed jumpsweep re-simulation
     // keeps its partial outcome but is judged infeasible (MODEL.md §7).
-    const bool has_outcome = r.ok || r.kind != "mujoco";
+    const bool has_outcome = r.ok || r.kind != ValidationKind::kMujoco;
     if (has_outcome) {
       ins.Bind(7, r.performance_m).Bind(8, r.jump_height_m);
     } else {
@@ -221,7 +221,9 @@ std::vector<ValidationRow> Store::ReadValidation(const std::string& key,
   for (const auto& c : t.rows) {
     ValidationRow r;
     r.scenario = ValueToString(c[0]);
-    r.kind = ValueToString(c[1]);
+    const std::optional<ValidationKind> kind = ParseValidationKind(ValueToString(c[1]));
+    if (!kind) throw DbError("the database holds an unknown validation kind '" + ValueToString(c[1]) + "'");
+    r.kind = *kind;
     r.dt_s = ValueToDouble(c[2]).value_or(0);
     r.ok = IsValidationOk(ValueToString(c[3]));
     r.error = ValueToString(c[4]);
@@ -234,7 +236,7 @@ std::vector<ValidationRow> Store::ReadValidation(const std::string& key,
     const json det = json::parse(ValueToString(c[10]), nullptr, false);
     if (det.is_object()) r.details = det;
     if (source_performance_m) *source_performance_m = ValueToDouble(c[11]).value_or(std::nan(""));
-    if (r.kind == "mujoco" && ValueToDouble(c[13])) {  // written with schema 10's columns
+    if (r.kind == ValidationKind::kMujoco && ValueToDouble(c[13])) {  // written with schema 10's columns
       ReplayColumns rc;
       size_t i = 12;
       const auto num = [&] { return ValueToDouble(c[i++]).value_or(NAN); };

@@ -9,7 +9,7 @@
 
 namespace jumpsweep::validate {
 
-Resimulation Resimulate(const std::string& scenario, const std::string& kind, const RunSpec& spec,
+Resimulation Resimulate(const std::string& scenario, ValidationKind kind, const RunSpec& spec,
                         const std::vector<double>& free) {
   Resimulation r;
   r.scenario = scenario;
@@ -33,7 +33,7 @@ StepStudy StepSizeStudy(const RunSpec& spec, const std::vector<double>& free,
     const int div = ladder.divisor(i);
     Resimulation r;
     r.scenario = div == 1 ? "nominal" : "dt/" + std::to_string(div);
-    r.kind = "step";
+    r.kind = ValidationKind::kStep;
     r.spec = spec;
     r.spec.sim = ladder.sim(i);
     r.summary = study.ladder.steps[i];

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/result/validation_rows.h"
 #include "engine/spec/robust.h"
 #include "engine/spec/run_spec.h"
 #include "engine/sim/step_ladder.h"
@@ -21,7 +22,7 @@ namespace jumpsweep::validate {
 // One re-simulation of the run's motion.
 struct Resimulation {
   std::string scenario;   // "nominal", "dt/2", "friction=0.4", "mass.trunk+5%", ...
-  std::string kind;       // "step" (time step) or "robust" (model parameter)
+  ValidationKind kind = ValidationKind::kStep;  // a time step, or a model parameter (kRobust)
   RunSpec spec;           // the settings simulated
   bool ok = false;        // the simulation ran to t_f (every LCP solved)
   std::string error;      // why not
@@ -31,7 +32,7 @@ struct Resimulation {
 };
 
 // `free` (3 x num_free, rad) under `spec`, judged on the full step ladder.
-Resimulation Resimulate(const std::string& scenario, const std::string& kind, const RunSpec& spec,
+Resimulation Resimulate(const std::string& scenario, ValidationKind kind, const RunSpec& spec,
                         const std::vector<double>& free);
 
 // The motion at h / d for each divisor d (h = spec.sim.dt_s; 1 first, named

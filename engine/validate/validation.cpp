@@ -82,7 +82,7 @@ ValidationRow ReplayRow(const std::string& scenario, const RunSpec& spec,
                         double comparison_m, const ValidateOptions& options) {
   ValidationRow row;
   row.scenario = scenario;
-  row.kind = "mujoco";
+  row.kind = ValidationKind::kMujoco;
   row.dt_s = spec.sim.dt_s;
   row.ok = mj.ok;
   row.error = mj.error;
@@ -178,7 +178,7 @@ RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& option
     const LadderJudgement& l = study.ladder;
     ValidationRow row;
     row.scenario = "ladder";
-    row.kind = "step";
+    row.kind = ValidationKind::kStep;
     row.dt_s = spec.sim.dt_s;
     row.ok = l.simulated;
     row.error = l.error;
@@ -197,7 +197,7 @@ RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& option
   // Robustness to the uncertain parameters.
   if (options.robustness) {
     for (const auto& [name, s] : RobustnessScenarios(spec, options.robust)) {
-      v.rows.push_back(RowOf(Resimulate(name, "robust", s, free)));
+      v.rows.push_back(RowOf(Resimulate(name, ValidationKind::kRobust, s, free)));
     }
   }
   // Replays in MuJoCo, torque-limited then unlimited, each compared with
