@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/result/enum_names.h"
+
 namespace jumpsweep {
 
 enum class StartOrigin {
@@ -34,10 +36,7 @@ inline const char* OriginName(StartOrigin o) {
 
 // nullopt for text that names no origin.
 inline std::optional<StartOrigin> ParseStartOrigin(const std::string& text) {
-  for (StartOrigin o : kAllStartOrigins) {
-    if (text == OriginName(o)) return o;
-  }
-  return std::nullopt;
+  return ParseName(text, kAllStartOrigins, OriginName);
 }
 
 }  // namespace jumpsweep

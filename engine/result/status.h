@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/result/enum_names.h"
+
 namespace jumpsweep {
 
 enum class RunStatus {
@@ -33,10 +35,7 @@ inline const char* StatusName(RunStatus s) {
 
 // nullopt for text that names no status.
 inline std::optional<RunStatus> ParseRunStatus(const std::string& text) {
-  for (RunStatus s : kAllRunStatuses) {
-    if (text == StatusName(s)) return s;
-  }
-  return std::nullopt;
+  return ParseName(text, kAllRunStatuses, StatusName);
 }
 
 // A result is stored: ok, infeasible or failed.

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/result/enum_names.h"
 #include "engine/spec/run_spec.h"
 
 namespace jumpsweep {
@@ -45,12 +46,12 @@ inline const char* ValidationKindName(ValidationKind k) {
   return "unknown";
 }
 
+inline constexpr ValidationKind kAllValidationKinds[] = {ValidationKind::kStep, ValidationKind::kRobust,
+                                                         ValidationKind::kMujoco};
+
 // nullopt for text that names no kind.
 inline std::optional<ValidationKind> ParseValidationKind(const std::string& text) {
-  for (ValidationKind k : {ValidationKind::kStep, ValidationKind::kRobust, ValidationKind::kMujoco}) {
-    if (text == ValidationKindName(k)) return k;
-  }
-  return std::nullopt;
+  return ParseName(text, kAllValidationKinds, ValidationKindName);
 }
 
 // One row of the validation table.

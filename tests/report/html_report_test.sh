@@ -185,7 +185,7 @@ sed -i 's|<strong class="card-value" data-value-m="\([^"]*\)" title="[^"]*">[^<]
 key=$(sqlite3 "$tmp/s.db" "select substr(r.key, 1, 12) from runs r join results s on s.run_key = r.key where r.status = 'ok' and json_extract(r.spec_json, '$.task') = 'broad' limit 1")
 height=$(sqlite3 "$tmp/s.db" "select printf('%.4f', s.jump_height_m) from results s where substr(s.run_key, 1, 12) = '$key'")
 sed -i "s|\($key</a></td><td>ok</td><td>broad</td><td>[a-z]*</td><td class=\"value\">\)[0-9.-]*<|\1$height<|" "$tmp/broken/index.html"
-sed -i '0,/<td><input type="checkbox"[^>]*><\/td>/s///' "$tmp/broken/index.html"
+sed -i '0,/<td><input type="checkbox"[^>]*><\/td>/s///; s|data-compare="compare/chosen.html"|data-compare="compare/elsewhere.html"|' "$tmp/broken/index.html"
 boxes=$(grep -c '<td><input type="checkbox"' "$tmp/html/index.html")
 out=$($check browser "$tmp/broken" "$tmp/broken.png" "$tmp/s.db"); rc=$?
 [ $rc -ne 0 ] && ok "the broken report fails in the browser" || bad "the broken report passed"
@@ -200,7 +200,8 @@ for want in "${pages[0]##*/}: 0 of 6 plots drawn" "${pages[0]##*/}: console:" \
             "${cmp[2]}.html does not resolve" "table3-row1.html: at 800 px the page is" \
             "heat map Heat map: sweep html_small: HTML report test: a 2 x 2 corner: best cells [], the largest value" \
             "co-design run $codesign: no mark on a heat map" \
-            "All runs: $((boxes - 1)) boxes for $boxes rows"; do
+            "All runs: $((boxes - 1)) boxes for $boxes rows" \
+            "ticked opened file://$tmp/broken/compare/elsewhere.html#"; do
   grep -qF -- "$want" <<<"$out" && ok "fails: $want" || bad "not failed: $want"
 done
 [ $fail -eq 0 ] && echo "html_report_test: OK" || exit 1
