@@ -75,7 +75,8 @@ add_library(js_result engine/result/run_result.cpp)
 target_link_libraries(js_result PUBLIC js_spec)
 
 add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
-            engine/search/global_search.cpp engine/search/initial_guess.cpp)
+            engine/search/global_search.cpp engine/search/initial_guess.cpp
+            engine/search/box_transform.cpp)
 target_link_libraries(js_search PUBLIC js_spec)
 
 # The penalty problem and its LM solve (the Jet translation units).

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/search/box_transform.h"
 #include "engine/search/cmaes.h"
 #include "engine/search/initial_guess.h"
 
@@ -68,6 +69,10 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
   result.best.score.fitness = INFINITY;
   const auto start = std::chrono::steady_clock::now();
   double best_feasible = -INFINITY;
+  struct {
+    int64_t small_evaluations = 0, large_evaluations = 0, last_large_evaluations = 0;
+    int large_restarts = 0, last_large_lambda = 0;
+  } bipop;
   const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
     if (for_each) {
       for_each(count, fn);
@@ -104,27 +109,66 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       // Other coordinates: uniform in their bounds.
       for (int i = 3 * F; i < n; ++i) mean(i) = box.lower[i] + (box.upper[i] - box.lower[i]) * rng.Uniform();
     }
+    if (g.bounds == SearchSettings::Bounds::kTransform) {
+      const std::vector<double> x(mean.data(), mean.data() + n);
+      const std::vector<double> y = FromBox(box, x);
+      for (int i = 0; i < n; ++i) mean(i) = y[i];
+    }
     CmaesOptions opt;
     const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-    opt.lambda = g.population_growth == 2 ? lambda0 << std::min(r, 10) : lambda0;
-    Cmaes es(mean, g.sigma0, rseed, opt);
+    double sigma = g.sigma0;
+    int64_t restart_budget = g.restart_budget;
+    if (g.restarts == SearchSettings::Restarts::kIpop) {
+      opt.lambda = g.population_growth == 2 ? lambda0 << std::min(r, 10) : lambda0;
+    } else {
+      // BIPOP (Hansen 2009): restart 0 and then whichever regime has spent
+      // fewer evaluations. Large: lambda0 2^i, sigma0. Small: lambda0
+      // (lambda_large / (2 lambda0))^(U^2), sigma0 10^(-2U), at most half the
+      // last large restart's evaluations; kBipopBest starts it at the best
+      // feasible point so far.
+      const bool small = r > 0 && bipop.small_evaluations < bipop.large_evaluations;
+      rec.regime = small ? "small" : "large";
+      if (!small) {
+        opt.lambda = lambda0 << std::min(bipop.large_restarts, 10);
+        bipop.last_large_lambda = opt.lambda;
+      } else {
+        Rng rng(rseed ^ 0x2545F4914F6CDD1Dull);
+        const double u = rng.Uniform();
+        opt.lambda = std::max(
+            4, static_cast<int>(std::floor(lambda0 * std::pow(0.5 * bipop.last_large_lambda / lambda0,
+                                                                   u * u))));
+        sigma = g.sigma0 * std::pow(10.0, -2 * u);
+        restart_budget = std::max<int64_t>(opt.lambda, bipop.last_large_evaluations / 2);
+        if (g.restarts == SearchSettings::Restarts::kBipopBest && !result.best.x.empty() &&
+            result.best.score.feasible) {
+          rec.start = "best";
+          const std::vector<double> y = g.bounds == SearchSettings::Bounds::kTransform
+                                            ? FromBox(box, result.best.x)
+                                            : result.best.x;
+          for (int i = 0; i < n; ++i) mean(i) = y[i];
+        }
+      }
+    }
+    Cmaes es(mean, sigma, rseed, opt);
     rec.lambda = es.lambda();
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
     std::vector<MotionScore> scores(es.lambda());
     std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
     std::vector<char> eligible(es.lambda(), true);
+    std::vector<double> best_fitness;  // per generation, the restart's best so far
     while (es.stop().empty()) {
       if (result.evaluations + es.lambda() > g.evaluations) {
         rec.stop = "budget";
         break;
       }
-      if (g.restart_budget > 0 && rec.evaluations + es.lambda() > g.restart_budget) {
+      if (restart_budget > 0 && rec.evaluations + es.lambda() > restart_budget) {
         rec.stop = "restart budget";
         break;
       }
       const auto& pop = es.Ask();
       for (int k = 0; k < es.lambda(); ++k) {
         for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
+        if (g.bounds == SearchSettings::Bounds::kTransform) xs[k] = ToBox(box, xs[k]);
       }
       run_batch(es.lambda(), [&](int k) { scores[k] = fitness.score(xs[k]); });
       std::fill(eligible.begin(), eligible.end(), true);
@@ -154,11 +198,28 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       es.Tell(told);
       result.evaluations += es.lambda();
       rec.evaluations += es.lambda();
+      // search.stagnation: the restart ends when its best fitness has gained
+      // at most stagnation_m over the last stagnation_generations.
+      best_fitness.push_back(std::min(best_fitness.empty() ? INFINITY : best_fitness.back(),
+                                      *std::min_element(told.begin(), told.end())));
+      const int G = g.stagnation_generations;
+      if (g.stagnation_m > 0 && static_cast<int>(best_fitness.size()) > G &&
+          best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= g.stagnation_m) {
+        rec.stop = "stagnation";
+        break;
+      }
     }
     if (rec.stop.empty()) rec.stop = es.stop();
     rec.generations = es.generation();
     rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rec.evaluations == 0) break;  // the budget cannot afford one more generation
+    if (rec.regime == "small") {
+      bipop.small_evaluations += rec.evaluations;
+    } else {
+      bipop.large_evaluations += rec.evaluations;
+      bipop.last_large_evaluations = rec.evaluations;
+      ++bipop.large_restarts;
+    }
     if (Better(rec.best.score, result.best.score)) result.best = rec.best;
     result.restarts.push_back(std::move(rec));
   }

@@ -49,6 +49,7 @@ struct RestartRecord {
   int64_t evaluations = 0;
   std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
   std::string stop;   // Cmaes::stop(), or "budget"
+  std::string regime;  // BIPOP: "large" or "small" ("" under IPOP)
   Candidate best;     // best candidate of this restart
   // The restart's earlier bests that were feasible at the search's ladder,
   // oldest first, the last kHistory of them: the final judge's fallbacks

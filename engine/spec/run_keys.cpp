@@ -403,6 +403,32 @@ std::vector<RunKeyDef> MakeTable() {
       "1: the first restart starts from the countermovement guess (the deepest squat, then "
       "extend), the guesses after it one restart later",
       [](auto& s) -> auto& { return s.search.countermovement; })));
+  t.push_back(OmittedAtDefault(Choice<SearchSettings::Bounds>(
+      "search.bounds",
+      {{"penalty", SearchSettings::Bounds::kPenalty},
+       {"transform", SearchSettings::Bounds::kTransform}},
+      "how the global search meets the joint limits: clamp a point into them and rank it with its "
+      "distance outside (penalty), or map every point into them by a transform that folds back "
+      "at the faces (transform)",
+      [](auto& s) -> auto& { return s.search.bounds; })));
+  t.push_back(OmittedAtDefault(Choice<SearchSettings::Restarts>(
+      "search.restarts",
+      {{"ipop", SearchSettings::Restarts::kIpop},
+       {"bipop", SearchSettings::Restarts::kBipop},
+       {"bipop-best", SearchSettings::Restarts::kBipopBest}},
+      "the global search's restarts: populations growing by search.population_growth (ipop), or "
+      "large ones interleaved with small-population, small-step ones (bipop; bipop-best starts "
+      "those at the best feasible point so far)",
+      [](auto& s) -> auto& { return s.search.restarts; })));
+  t.push_back(OmittedAtDefault(Number(
+      "search.stagnation_m", "m", {0.0, 1.0},
+      "a restart ends when its best fitness has gained at most this over the last "
+      "search.stagnation_generations generations (0: never)",
+      [](auto& s) -> auto& { return s.search.stagnation_m; })));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.stagnation_generations", {1, 100000},
+      "the window of search.stagnation_m, generations",
+      [](auto& s) -> auto& { return s.search.stagnation_generations; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

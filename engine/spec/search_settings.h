@@ -52,6 +52,26 @@ struct SearchSettings {
   // 1: restart 0 starts from the countermovement guess (initial_guess.h),
   // restarts 1-3 from hold-extend, sequenced and linear.
   int countermovement = 0;
+  // How CMA-ES meets the joint limits: a sampled point is clamped into the
+  // box and ranked with its distance outside it (kPenalty), or CMA-ES
+  // searches all of R^n and each point is mapped into the box by a C^1
+  // transform that is the identity inside and folds back at the faces
+  // (kTransform, engine/search/box_transform.h): points on a face are judged
+  // as they are, with no penalty.
+  enum class Bounds { kPenalty, kTransform };
+  Bounds bounds = Bounds::kPenalty;
+  // The restart schedule: IPOP (the population grows by population_growth
+  // each restart) or BIPOP (Hansen 2009: large restarts as IPOP's,
+  // interleaved with small-population, small-step ones that spend as many
+  // evaluations in all; kBipopBest starts the small ones at the best feasible
+  // point so far instead of a guess or a uniform mean).
+  enum class Restarts { kIpop, kBipop, kBipopBest };
+  Restarts restarts = Restarts::kIpop;
+  // A restart ends when its best fitness has gained at most stagnation_m (m)
+  // over the last stagnation_generations generations (0: never), so that the
+  // budget goes to the restarts after it.
+  double stagnation_m = 0;
+  int stagnation_generations = 100;
 };
 
 }  // namespace jumpsweep

@@ -250,3 +250,96 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
   const RunSpec plain = ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}});
   CHECK(GlobalSearchOf(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
 }
+
+namespace {
+
+// A search problem of the default run's shape with a synthetic fitness:
+// every coordinate wants to sit on its box's upper face (as the tallest jumps'
+// hip points do), and every point scored is recorded.
+struct FaceProblem {
+  RunSpec spec = ResolveRunSpec(nlohmann::json::object());
+  ScoreContext ctx{spec};
+  SearchProblem problem{spec.sim.layout, spec.sim.q_start, spec.sim.q_final, spec.Model(), ctx.box, {}};
+  std::vector<std::vector<double>> seen;
+  Fitness fitness{[this](const std::vector<double>& x) {
+                    seen.push_back(x);
+                    double gap = 0, outside = 0;
+                    for (size_t i = 0; i < x.size(); ++i) {
+                      const double c = std::clamp(x[i], ctx.box.lower[i], ctx.box.upper[i]);
+                      gap += ctx.box.upper[i] - c;
+                      outside += std::abs(x[i] - c);
+                    }
+                    return RankMotion(true, -gap, 0, outside, 3);
+                  },
+                  {}};
+};
+
+}  // namespace
+
+TEST_CASE("search.stagnation_m ends a restart that stops gaining, and the budget goes on") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.evaluations = 24 * 200;
+  g.stagnation_m = 1e9;  // any window gains less
+  g.stagnation_generations = 5;
+  const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
+  REQUIRE(r.restarts.size() >= 2);
+  CHECK(r.restarts[0].stop == "stagnation");
+  CHECK(r.restarts[0].generations == 6);
+  g.stagnation_m = 0;  // off: restart 0 runs until its own criteria or the budget
+  const GlobalSearchResult off = GlobalSearch(g, f.problem, f.fitness, 3);
+  CHECK(off.restarts[0].stop != "stagnation");
+}
+
+TEST_CASE("search.restarts = bipop interleaves large and small restarts by evaluations spent") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.evaluations = 24 * 400;
+  g.stagnation_m = 1e9;
+  g.stagnation_generations = 10;
+  g.restarts = SearchSettings::Restarts::kBipop;
+  const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
+  REQUIRE(r.restarts.size() >= 4);
+  int64_t small = 0, large = 0;
+  for (const RestartRecord& rec : r.restarts) {
+    CAPTURE(rec.restart);
+    // Each restart's regime is the one that had spent fewer evaluations.
+    CHECK(rec.regime == (rec.restart > 0 && small < large ? "small" : "large"));
+    (rec.regime == "small" ? small : large) += rec.evaluations;
+    if (rec.regime == "small") CHECK(rec.lambda <= r.restarts[0].lambda * (1 << rec.restart));
+  }
+  CHECK(small > 0);
+  CHECK(r.restarts[0].lambda == 24);
+  CHECK(r.restarts[1].regime == "small");
+  // bipop-best: a small restart starts at the best feasible point so far.
+  g.restarts = SearchSettings::Restarts::kBipopBest;
+  const GlobalSearchResult b = GlobalSearch(g, f.problem, f.fitness, 3);
+  CHECK(b.restarts[1].start == "best");
+}
+
+TEST_CASE("search.bounds = transform: every point scored lies in the box, and faces are reached") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.evaluations = 24 * 100;
+  g.bounds = SearchSettings::Bounds::kTransform;
+  const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
+  int on_face = 0;
+  for (const auto& x : f.seen) {
+    for (size_t i = 0; i < x.size(); ++i) {
+      REQUIRE(x[i] >= f.ctx.box.lower[i]);
+      REQUIRE(x[i] <= f.ctx.box.upper[i]);
+      on_face += f.ctx.box.upper[i] - x[i] < 1e-6;
+    }
+  }
+  CHECK(on_face > 0);
+  // The clamp's points leave the box (and are ranked with the distance).
+  f.seen.clear();
+  g.bounds = SearchSettings::Bounds::kPenalty;
+  GlobalSearch(g, f.problem, f.fitness, 3);
+  bool outside = false;
+  for (const auto& x : f.seen) {
+    for (size_t i = 0; i < x.size(); ++i) outside = outside || x[i] > f.ctx.box.upper[i];
+  }
+  CHECK(outside);
+  CHECK(r.best.score.performance > -1e-3);  // the faces found: gap below 1 mm-rad in all
+}
