@@ -106,7 +106,8 @@ add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
             engine/report/html_page.cpp engine/report/html_heat_map.cpp engine/report/stick_figure.cpp
             engine/report/html_motion.cpp engine/report/html_run_summary.cpp
             engine/report/html_phase_timeline.cpp engine/report/html_compare.cpp
-            engine/report/html_codesign.cpp ${JS_REPORT_EMBEDDED_CPP})
+            engine/report/html_codesign.cpp engine/report/validation_report.cpp
+            ${JS_REPORT_EMBEDDED_CPP})
 target_link_libraries(js_report PUBLIC js_store js_sweep)
 
 # The git commit recorded with every run, read at build time into a
@@ -133,7 +134,7 @@ add_library(js_cli engine/cli/command_line.cpp engine/cli/simulate_command.cpp e
             engine/cli/motion_print.cpp engine/cli/progress.cpp engine/cli/args.cpp
             engine/cli/keys_command.cpp engine/cli/validate_command.cpp engine/cli/checked_stdout.cpp)
 target_link_libraries(js_cli PUBLIC js_run js_sim js_pipeline js_sched js_crossseed js_store js_sweep js_report js_validate
-                      js_validation_report TBB::tbb)
+                      TBB::tbb)
 
 add_executable(jumpsweep engine/cli/main.cpp)
 target_link_libraries(jumpsweep PRIVATE js_cli)

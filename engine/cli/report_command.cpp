@@ -103,7 +103,8 @@ int RunValidationReport(const ReportArgs& a) {
   store::Store store = store::Store::Open(path, /*read_only=*/true);
   const std::vector<std::string> chosen = a.table == "validation" ? names : std::vector<std::string>{a.table};
   for (size_t i = 0; i < chosen.size(); ++i) {
-    const std::string text = report::RenderValidationReport(store, chosen[i], a.format, a.drift_threshold);
+    const std::string text =
+        report::RenderValidationReport(store, chosen[i], a.format, a.drift_threshold, a.sweeps_dir);
     if (a.out_dir.empty()) {
       std::cout << (i ? "\n" : "") << text;
       continue;
@@ -212,7 +213,7 @@ void AddReportCommand(CLI::App& app, CommandFn* run) {
                   "The paper's values (JSON; default: reports/paper_values.json as built in)");
   cmd->add_option("--sweeps", args->sweeps_dir,
                   "Folder of the tables' sweep files (table3.json ... table8.json), which give "
-                  "each table its cells (default: sweeps/ as built in)");
+                  "each table and its validation table their cells (default: sweeps/ as built in)");
   cmd->callback([args, run] { *run = [args] { return RunReport(*args); }; });
 }
 

@@ -34,25 +34,6 @@ int StatusRank(RunStatus status) {
   }
 }
 
-// The run for a cell: the best status among matching runs, then the latest.
-const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
-  const RunRow* best = nullptr;
-  for (const RunRow& r : runs) {
-    if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
-        !TextMatches(r.spec, "masses", w.masses) ||
-        !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
-        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
-        r.spec.contains("design") || r.spec.contains("robust")) {  // co-design, robust: no fixed cell
-      continue;
-    }
-    if (!best || StatusRank(r.status) < StatusRank(best->status) ||
-        (StatusRank(r.status) == StatusRank(best->status) && r.finished_at > best->finished_at)) {
-      best = &r;
-    }
-  }
-  return best;
-}
-
 // What a cell's number means (the README's "A run's value").
 const char* const kValueDefinition =
     "Value: each cell is the best task performance among the motions its search found that are "
@@ -80,6 +61,24 @@ std::string Join(const std::set<std::string>& s) {
 }
 
 }  // namespace
+
+const RunRow* FindCellRun(const std::vector<RunRow>& runs, const CellSpec& w) {
+  const RunRow* best = nullptr;
+  for (const RunRow& r : runs) {
+    if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
+        !TextMatches(r.spec, "masses", w.masses) ||
+        !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
+        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
+        r.spec.contains("design") || r.spec.contains("robust")) {  // co-design, robust: no fixed cell
+      continue;
+    }
+    if (!best || StatusRank(r.status) < StatusRank(best->status) ||
+        (StatusRank(r.status) == StatusRank(best->status) && r.finished_at > best->finished_at)) {
+      best = &r;
+    }
+  }
+  return best;
+}
 
 CellSpec CellSpecOf(const json& canonical) {
   CellSpec c;
@@ -127,7 +126,7 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
 }
 
 Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
-  const RunRow* r = FindRun(runs_, cell);
+  const RunRow* r = FindCellRun(runs_, cell);
   Outcome o;
   if (r) {
     used_.insert(r);

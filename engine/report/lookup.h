@@ -55,6 +55,13 @@ struct RunRow {
 // Every run with a readable spec, with its result if any.
 std::vector<RunRow> LoadRuns(store::Store& store);
 
+// The run of `cell` among `runs`: of those whose spec has the cell's values
+// (co-design and robust runs have no fixed cell), the best status (ok, then
+// infeasible, then failed, then pending or running), then the latest
+// finished; nullptr when none matches. The paper tables' cells and the
+// validation tables' are the runs it finds.
+const RunRow* FindCellRun(const std::vector<RunRow>& runs, const CellSpec& cell);
+
 enum class Metric { kHeight, kDistance };
 
 // The engine's outcome for one cell: a number only when the run is ok.

@@ -93,6 +93,21 @@ CellGrid ToGrid(const Sweep& sweep, const Label& row_of, const Label& col_of) {
   return g;
 }
 
+// The row and column keys of the grid tables.
+const Label kAngle = [](const CellSpec& c) { return Short(c.angle_deg); };
+const Label kStiffness = [](const CellSpec& c) { return Short(c.stiffness); };
+const Label kMasses = [](const CellSpec& c) { return c.masses; };
+const Label kRobot = [](const CellSpec& c) { return RobotLabel(kRobotNames, c); };
+
+// A grid table's cells: Table IV activation angles (rows) by stiffnesses,
+// Table V the other way round, Table VII mass sets by robots.
+CellGrid GridOf(const std::string& table, const Sweep& sweep) {
+  if (table == "table4") return ToGrid(sweep, kAngle, kStiffness);
+  if (table == "table5") return ToGrid(sweep, kStiffness, kAngle);
+  if (table == "table7") return ToGrid(sweep, kMasses, kRobot);
+  throw std::invalid_argument("report table '" + table + "' is not a grid (table4, table5, table7)");
+}
+
 // ---- the tables ----
 
 // Height (or distance) and time rows, one column per run of the sweep; the
@@ -143,23 +158,21 @@ Grid Table8(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
                      "Maximum distance (m)", "jump_distance_m", kRobotNames, v);
 }
 
-// A jump-height grid over the spring: the sweep's activation angles (deg)
-// by its stiffnesses (N/m), or the other way round, plus a row with the best
-// row value per column (engine and paper).
+// A jump-height grid over the spring (GridOf: Table IV's activation angles
+// by stiffnesses, Table V's the other way round), plus a row with the best
+// row value per column (engine and paper). `column_head`: a column's
+// heading from its label.
 Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
                 const std::string& table, const std::string& title, const std::string& corner,
-                bool rows_are_angles, const std::string& best_label,
-                const std::string& engine_version) {
-  const Label angle = [](const CellSpec& c) { return Short(c.angle_deg); };
-  const Label stiffness = [](const CellSpec& c) { return Short(c.stiffness); };
-  const CellGrid cg = rows_are_angles ? ToGrid(sweep, angle, stiffness)
-                                      : ToGrid(sweep, stiffness, angle);
+                const std::function<std::string(const std::string&)>& column_head,
+                const std::string& best_label, const std::string& engine_version) {
+  const CellGrid cg = GridOf(table, sweep);
   const std::vector<std::string>& rows = cg.rows;
   const std::vector<std::string>& cols = cg.cols;
   Grid g;
   g.title = title;
   g.corner = corner;
-  for (const auto& c : cols) g.columns.push_back(rows_are_angles ? "k=" + c : "θ0=" + c + "°");
+  for (const auto& c : cols) g.columns.push_back(column_head(c));
   std::vector<std::vector<Outcome>> got(rows.size());
   std::vector<std::vector<std::optional<double>>> paper_value(rows.size());
   for (size_t r = 0; r < rows.size(); ++r) {
@@ -203,17 +216,16 @@ Grid Table4(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
   return HeightGrid(lk, paper, sweep, "table4",
                     "Table IV: Activation moment angle optimization for selected stiffness "
                     "(jump height, m)",
-                    "Activation angle (°)", /*rows_are_angles=*/true, "Best θ0 (°) per k", v);
+                    "Activation angle (°)", [](const std::string& k) { return "k=" + k; },
+                    "Best θ0 (°) per k", v);
 }
 
 Grid Table5(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
   return HeightGrid(lk, paper, sweep, "table5",
                     "Table V: Stiffness optimization for selected activation angles (jump height, m)",
-                    "Stiffness (N/m)", /*rows_are_angles=*/false, "Best k (N/m) per θ0", v);
+                    "Stiffness (N/m)", [](const std::string& a) { return "θ0=" + a + "°"; },
+                    "Best k (N/m) per θ0", v);
 }
-
-const Label kMasses = [](const CellSpec& c) { return c.masses; };
-const Label kRobot = [](const CellSpec& c) { return RobotLabel(kRobotNames, c); };
 
 // The engine's link masses (kg) of the mass sets Table VII's sweep runs.
 Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v) {
@@ -252,7 +264,7 @@ Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v)
 // Mass sets (rows) by robots (columns), then each spring robot's ratio to
 // the conventional robot.
 Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
-  const CellGrid cg = ToGrid(sweep, kMasses, kRobot);
+  const CellGrid cg = GridOf("table7", sweep);
   Grid g;
   g.title = "Table VII: Maximum height jumps for selected link masses (jump height, m)";
   g.corner = "Link masses set";
@@ -313,6 +325,17 @@ Sweep LoadTableSweep(const std::string& sweeps_dir, const std::string& table) {
 }
 
 bool TableUsesRuns(const std::string& table) { return table != "table6"; }
+
+std::vector<CellSpec> TableCells(const std::string& table, const Sweep& sweep) {
+  if (table == "table3" || table == "table8") return CellsOf(sweep);
+  if (!TableUsesRuns(table)) return {};
+  const CellGrid g = GridOf(table, sweep);
+  std::vector<CellSpec> cells;
+  for (const auto& row : g.rows) {
+    for (const auto& col : g.cols) cells.push_back(g.at.at({row, col}));
+  }
+  return cells;
+}
 
 Grid BuildPaperTable(const std::string& table, const Sweep& sweep, Lookup& lk,
                      const PaperValues& paper, const std::string& engine_version) {

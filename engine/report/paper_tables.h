@@ -33,6 +33,12 @@ Sweep LoadTableSweep(const std::string& sweeps_dir, const std::string& table);
 // Whether the table shows runs (Table VI shows only the engine's mass sets).
 bool TableUsesRuns(const std::string& table);
 
+// The cells of `table`'s runs, taken from `sweep` (loaded from
+// TableSweepFile) as BuildPaperTable lays them out, row by row (Tables III
+// and VIII: the sweep's order; Table VI: none). The validation tables list
+// these cells. Throws as BuildPaperTable does.
+std::vector<CellSpec> TableCells(const std::string& table, const Sweep& sweep);
+
 // `table` from `sweep` (loaded from TableSweepFile), the runs behind `lk`
 // and the paper's values. `engine_version`: the binary rendering the report.
 // Throws std::invalid_argument for an unknown table, SpecError when the

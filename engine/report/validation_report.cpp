@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
-#include "engine/store/stored_input.h"
+
+#include "engine/report/format.h"
+#include "engine/report/lookup.h"
+#include "engine/report/paper_tables.h"
 #include "engine/result/status.h"
+#include "engine/store/stored_input.h"
 #include "engine/store/validation_store.h"
 
 namespace jumpsweep::report {
@@ -19,85 +22,38 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kAny = std::numeric_limits<double>::quiet_NaN();
-
-// The spec values of one cell (as the paper tables find theirs).
-struct Cell {
-  std::string label;
-  std::string task, robot, masses;
-  double stiffness = kAny, angle_deg = kAny;  // kAny: not compared (conventional)
+// The validation tables, each of one paper table: its cells are that
+// table's (TableCells, from its sweep file), in its order.
+struct ValidationTable {
+  std::string name, table, title;
 };
 
-struct TableDef {
-  std::string title;
-  std::vector<Cell> cells;
-};
+const std::vector<ValidationTable>& ValidationTables() {
+  static const std::vector<ValidationTable> tables = {
+      {"validation3", "table3", "Validation of Table III (vertical jump, paper masses)"},
+      {"validation4", "table4", "Validation of Table IV (biarticular, activation angle x stiffness)"},
+      {"validation5", "table5", "Validation of Table V (biarticular, stiffness x activation angle)"},
+      {"validation7", "table7", "Validation of Table VII (mass sets)"},
+      {"validation8", "table8", "Validation of Table VIII (broad jump)"}};
+  return tables;
+}
 
-TableDef Define(const std::string& table) {
-  TableDef t;
-  const auto spring = [](const std::string& robot, double k, double a, const std::string& masses,
-                         const std::string& task = "vertical") {
-    std::ostringstream label;
-    label << robot << " k=" << k << " theta0=" << a;
-    if (masses != "paper") label << " masses " << masses;
-    return Cell{label.str(), task, robot, masses, k, a};
-  };
-  if (table == "validation3") {
-    t.title = "Validation of Table III (vertical jump, paper masses)";
-    t.cells = {{"conventional", "vertical", "conventional", "paper"},
-               spring("monoarticular", 10000, -90, "paper"),
-               spring("biarticular", 10000, -90, "paper")};
-  } else if (table == "validation4") {
-    t.title = "Validation of Table IV (biarticular, activation angle x stiffness)";
-    for (double a : {-70, -80, -90, -100, -110})
-      for (double k : {5000, 10000, 15000}) t.cells.push_back(spring("biarticular", k, a, "paper"));
-  } else if (table == "validation5") {
-    t.title = "Validation of Table V (biarticular, stiffness x activation angle)";
-    for (double k : {5000, 7000, 9000, 11000, 13000})
-      for (double a : {-80, -90, -100}) t.cells.push_back(spring("biarticular", k, a, "paper"));
-  } else if (table == "validation7") {
-    t.title = "Validation of Table VII (mass sets)";
-    for (const char* m : {"I", "II", "III", "IV", "V"}) {
-      t.cells.push_back({std::string("conventional masses ") + m, "vertical", "conventional", m});
-      t.cells.push_back(spring("biarticular", 10000, -90, m));
-    }
-  } else if (table == "validation8") {
-    t.title = "Validation of Table VIII (broad jump)";
-    t.cells = {{"conventional (broad)", "broad", "conventional", "paper"},
-               spring("biarticular", 5000, -80, "paper", "broad")};
-  } else {
-    throw std::invalid_argument("unknown validation table '" + table + "'");
+const ValidationTable& ValidationTableOf(const std::string& name) {
+  for (const ValidationTable& t : ValidationTables()) {
+    if (t.name == name) return t;
   }
-  return t;
+  throw std::invalid_argument("unknown validation table '" + name + "'");
 }
 
-
-struct RunRow {
-  std::string key, status;
-  json spec;
-  double finished_at = 0;
-  std::optional<double> value_m;  // results.performance_m
-};
-
-bool Matches(const RunRow& r, const Cell& c) {
-  const auto text = [&](const char* key, const std::string& want) {
-    const auto it = r.spec.find(key);
-    return it != r.spec.end() && it->is_string() && it->get<std::string>() == want;
-  };
-  const auto number = [&](const char* key, double want) {
-    if (std::isnan(want)) return true;
-    const auto it = r.spec.find(key);
-    return it != r.spec.end() && it->is_number() && std::fabs(it->get<double>() - want) < 1e-9;
-  };
-  return text("task", c.task) && text("robot", c.robot) && text("masses", c.masses) &&
-         number("spring.stiffness", c.stiffness) &&
-         number("spring.activation_angle_deg", c.angle_deg);
-}
-
-// ok before infeasible before failed before anything else.
-int StatusRank(const std::string& s) {
-  const std::optional<RunStatus> st = ParseRunStatus(s);
-  return !st ? 3 : *st == RunStatus::kOk ? 0 : *st == RunStatus::kInfeasible ? 1 : *st == RunStatus::kFailed ? 2 : 3;
+// A cell's label: its robot, the spring's k (N/m) and θ0 (deg) unless it is
+// conventional, a mass set other than the paper's, and "(broad)" on a
+// conventional robot's broad jump (a spring robot's label does not say it).
+std::string CellLabel(const CellSpec& c) {
+  std::string label = c.robot;
+  if (c.robot != "conventional") label += " k=" + Short(c.stiffness) + " theta0=" + Short(c.angle_deg);
+  if (c.masses != "paper") label += " masses " + c.masses;
+  if (c.robot == "conventional" && c.task == "broad") label += " (broad)";
+  return label;
 }
 
 // One validation row as stored; `col` holds every column by name (the
@@ -210,28 +166,23 @@ void MdHeader(std::ostringstream& o, const std::vector<std::string>& header) {
 }  // namespace
 
 const std::vector<std::string>& ValidationTableNames() {
-  static const std::vector<std::string> names = {"validation3", "validation4", "validation5",
-                                                 "validation7", "validation8"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const ValidationTable& t : ValidationTables()) n.push_back(t.name);
+    return n;
+  }();
   return names;
 }
 
 std::string RenderValidationReport(store::Store& store, const std::string& table,
-                                   const std::string& format, double drift_threshold) {
+                                   const std::string& format, double drift_threshold,
+                                   const std::string& sweeps_dir) {
   if (format != "md" && format != "csv") {
     throw std::invalid_argument("validation tables are md or csv, not '" + format + "'");
   }
-  const TableDef def = Define(table);
-  std::vector<RunRow> runs;
-  for (const auto& row : store.RunValues().rows) {
-    RunRow r;
-    r.key = store::ValueToString(row[0]);
-    r.status = store::ValueToString(row[1]);
-    r.spec = store::ParseStoredJsonOrDiscarded(store::ValueToString(row[2]));
-    if (!r.spec.is_object()) continue;
-    r.finished_at = store::ValueToDouble(row[3]).value_or(0);
-    r.value_m = store::ValueToDouble(row[4]);
-    runs.push_back(std::move(r));
-  }
+  const ValidationTable& def = ValidationTableOf(table);
+  const std::vector<CellSpec> cells = TableCells(def.table, LoadTableSweep(sweeps_dir, def.table));
+  const std::vector<RunRow> runs = LoadRuns(store);
 
   const bool md = format == "md";
   std::ostringstream o;
@@ -253,17 +204,11 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
   int flagged = 0, validated = 0, not_performed = 0, judged = 0;
   // The md replay table: (cell, replay, its figures).
   std::vector<std::vector<std::string>> replay_lines;
-  for (const Cell& cell : def.cells) {
-    const RunRow* run = nullptr;
-    for (const RunRow& r : runs) {
-      if (!Matches(r, cell)) continue;
-      if (!run || StatusRank(r.status) < StatusRank(run->status) ||
-          (StatusRank(r.status) == StatusRank(run->status) && r.finished_at > run->finished_at)) {
-        run = &r;
-      }
-    }
+  for (const CellSpec& cell : cells) {
+    const RunRow* run = FindCellRun(runs, cell);
+    const std::string label = CellLabel(cell);
     std::vector<std::string> col(header.size(), "—");
-    col[0] = cell.label;
+    col[0] = label;
     std::vector<std::string> flags;
     const VRow* limited = nullptr;
     const VRow* unlimited = nullptr;
@@ -271,8 +216,8 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
     if (!run) {
       flags.push_back("missing");
     } else {
-      col[1] = run->key.substr(0, 12) + " (" + run->status + ")";
-      col[2] = Num(run->value_m);
+      col[1] = run->key.substr(0, 12) + " (" + StatusName(run->status) + ")";
+      col[2] = Num(run->performance_m);
       std::vector<const VRow*> robust;
       const store::Table rows =
           store.ValidationRecords(run->key);
@@ -301,8 +246,8 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
       } else {
         ++validated;
         const VRow* nominal = v.count("nominal") ? &v["nominal"] : nullptr;
-        if (nominal && run->value_m && nominal->source_m &&
-            std::fabs(*nominal->source_m - *run->value_m) > 1e-9) {
+        if (nominal && run->performance_m && nominal->source_m &&
+            std::fabs(*nominal->source_m - *run->performance_m) > 1e-9) {
           flags.push_back("stale (value changed since validation)");
         }
         const auto step = [&](const char* name) -> std::string {
@@ -405,7 +350,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
       for (const auto& [name, r] : {std::pair<const char*, const VRow*>{"limited", limited},
                                     std::pair<const char*, const VRow*>{"unlimited", unlimited}}) {
         if (!r) continue;
-        std::vector<std::string> line = {cell.label, name};
+        std::vector<std::string> line = {label, name};
         if (r->Num("servo_torque_limit_Nm")) line[1] += " (" + Num(r->Num("servo_torque_limit_Nm"), 2) + " N m)";
         for (auto& x : ReplayFields(r)) line.push_back(x);
         replay_lines.push_back(std::move(line));
@@ -421,7 +366,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
   if (md) {
     char thr[32];
     std::snprintf(thr, sizeof thr, "%.3g%%", 100 * drift_threshold);
-    o << "\n" << validated << " of " << def.cells.size() << " cells validated; " << flagged
+    o << "\n" << validated << " of " << cells.size() << " cells validated; " << flagged
       << " flagged (relative change above " << thr
       << " at h/4 or in MuJoCo, or missing, stale, failed); " << not_performed << " of " << judged
       << " judged not performed by the torque-limited robot. Values are the task performance in m "

@@ -4,7 +4,8 @@
 // h/4 with the observed order of convergence, the worst case over the
 // uncertain parameters, and the MuJoCo replay.
 //
-// Cells are found by their spec values, as the paper tables do (report.h).
+// A validation table's cells are its paper table's (TableCells, from the
+// table's sweep file), each the run the paper table shows (FindCellRun).
 // A cell whose value moves by more than `drift_threshold` (relative) at h/4,
 // or in MuJoCo, is flagged; a cell validated before its stored value
 // changed (cross-seeding improves values in place) is marked stale.
@@ -20,9 +21,12 @@ namespace jumpsweep::report {
 // validation3, validation4, validation5, validation7, validation8.
 const std::vector<std::string>& ValidationTableNames();
 
-// One validation table in `format` (md or csv). Throws std::invalid_argument
-// for an unknown table or format.
+// One validation table in `format` (md or csv). `sweeps_dir` holds the
+// tables' sweep files as for RenderReport (report.h; empty: the copies built
+// into the binary). Throws std::invalid_argument for an unknown table or
+// format, SpecError for a sweep file that cannot be loaded.
 std::string RenderValidationReport(store::Store& store, const std::string& table,
-                                   const std::string& format, double drift_threshold);
+                                   const std::string& format, double drift_threshold,
+                                   const std::string& sweeps_dir);
 
 }  // namespace jumpsweep::report

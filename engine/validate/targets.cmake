@@ -16,8 +16,3 @@ add_library(js_validate
             ${CMAKE_SOURCE_DIR}/engine/validate/validation.cpp)
 target_include_directories(js_validate SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(js_validate PUBLIC js_search js_store PRIVATE ${MUJOCO_LIBRARY})
-
-# The validation tables (`jumpsweep report validation3`, ...): read the
-# validation rows of the store only.
-add_library(js_validation_report ${CMAKE_SOURCE_DIR}/engine/report/validation_report.cpp)
-target_link_libraries(js_validation_report PUBLIC js_store)
