@@ -100,7 +100,7 @@ add_library(js_crossseed engine/crossseed/cross_seed.cpp engine/crossseed/stored
 target_link_libraries(js_crossseed PUBLIC js_store js_sweep js_pipeline TBB::tbb)
 
 include(engine/report/embedded.cmake)  # JS_REPORT_EMBEDDED_CPP: paper values, tables' sweeps
-add_library(js_report engine/report/report.cpp engine/report/lookup.cpp
+add_library(js_report engine/report/report.cpp engine/report/cell.cpp engine/report/lookup.cpp
             engine/report/paper_tables.cpp engine/report/paper_values.cpp engine/report/format.cpp
             engine/report/html_text.cpp engine/report/html_run_data.cpp engine/report/html_run_page.cpp
             engine/report/html_page.cpp engine/report/html_heat_map.cpp engine/report/stick_figure.cpp

@@ -68,6 +68,7 @@ add_test(NAME figures_test
 set_tests_properties(figures_test PROPERTIES SKIP_RETURN_CODE 77)
 jumpsweep_test(html_test report/html_test.cpp js_report)
 jumpsweep_test(validation_report_test report/validation_report_test.cpp js_report)
+jumpsweep_test(cell_test report/cell_test.cpp js_report)
 target_compile_definitions(validation_report_test PRIVATE JUMPSWEEP_SWEEPS_DIR="${CMAKE_SOURCE_DIR}/sweeps")
 add_test(NAME html_report_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/html_report_test.sh $<TARGET_FILE:jumpsweep>
@@ -134,7 +135,8 @@ endif()
 # integration. A test in no list (or in two) stops the configuration.
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
     spec_test design_test progress_test sweep_test store_test motor_test html_test search_test judge_test
-    report_test validation_report_test best_known_test fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
+    report_test validation_report_test cell_test best_known_test
+    fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
     replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test
     readonly_storage_test scheduler_test mujoco_replay_test resimulate_test validate_cli_test

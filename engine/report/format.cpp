@@ -1,15 +1,37 @@
 #include "engine/report/format.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
-
-#include "engine/result/status.h"
 
 namespace jumpsweep::report {
 namespace {
 
-std::string MdCell(const Cell& c) { return c.engine + " (paper " + c.paper + ")"; }
+std::string NumberText(const Entry& e) {
+  return e.digits == kShortest ? Short(e.number) : Fixed(e.number, e.digits);
+}
+
+const char* UnitSuffix(Unit unit) {
+  switch (unit) {
+    case Unit::kSecond: return " s";
+    case Unit::kMinute: return " min";
+    default: return "";  // m, kg: the table's heading says so; a ratio has none
+  }
+}
+
+std::string NotAvailableText(const Entry& e) {
+  switch (e.why) {
+    case Entry::Why::kNoOkCell: return "n/a (no ok cell)";
+    case Entry::Why::kOperand: return "n/a (" + e.operand + " " + KindName(e.operand_kind) + ")";
+    case Entry::Why::kZeroBelow: return "n/a (" + e.operand + " is 0)";
+    default: return "n/a";  // the paper gives none
+  }
+}
+
+std::string MdCell(const Cell& c) {
+  return EntryText(c.engine) + " (paper " + EntryText(c.paper) + ")";
+}
 
 std::string RenderMd(const Grid& g) {
   std::ostringstream out;
@@ -47,7 +69,9 @@ std::string RenderCsv(const Grid& g) {
   out << "\n";
   for (size_t r = 0; r < g.row_labels.size(); ++r) {
     out << CsvField(g.row_labels[r]);
-    for (const Cell& c : g.cells[r]) out << "," << CsvField(c.engine) << "," << CsvField(c.paper);
+    for (const Cell& c : g.cells[r]) {
+      out << "," << CsvField(EntryText(c.engine)) << "," << CsvField(EntryText(c.paper));
+    }
     out << "\n";
   }
   return out.str();
@@ -103,16 +127,19 @@ std::string Render(const Grid& g, const std::string& format) {
   throw std::invalid_argument("unknown report format '" + format + "' (md, csv or tex)");
 }
 
-bool IsMark(const std::string& engine) {
-  const std::optional<RunStatus> s = ParseRunStatus(engine);
-  return engine == kMissing || (s && (*s == RunStatus::kInfeasible || *s == RunStatus::kFailed)) ||
-         engine.rfind("n/a", 0) == 0;
+std::string EntryText(const Entry& e) {
+  switch (e.kind) {
+    case Entry::Kind::kNumber:
+      return NumberText(e) + UnitSuffix(e.unit) + (e.not_performed ? " (not performed)" : "");
+    case Entry::Kind::kBest:
+      return e.at + " at " + NumberText(e) +
+             (e.ok < e.of ? ", of " + std::to_string(e.ok) + "/" + std::to_string(e.of) : "");
+    case Entry::Kind::kNotAvailable: return NotAvailableText(e);
+    default: return KindName(e.kind);  // missing, infeasible, failed
+  }
 }
 
-bool IsNotPerformed(const std::string& engine) {
-  const std::string np = kNotPerformed;
-  return engine.size() > np.size() && engine.compare(engine.size() - np.size(), np.size(), np) == 0;
-}
+double ShownNumber(const Entry& e) { return std::strtod(NumberText(e).c_str(), nullptr); }
 
 std::string Fixed(double v, int digits) {
   char buf[64];

@@ -1,18 +1,14 @@
-// A paper table as rows of cells (each the engine's text beside the paper's),
-// and its rendering as Markdown, CSV or LaTeX.
+// A paper table as rows of cells (each the engine's entry beside the
+// paper's, typed: cell.h), and its rendering as Markdown, CSV or LaTeX: the
+// one place, with the HTML report, where an entry becomes text.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace jumpsweep::report {
+#include "engine/report/cell.h"
 
-// One cell: display text (the engine's is a mark such as `missing` when the
-// run has no value).
-struct Cell {
-  std::string engine, paper;
-  std::string run;  // the run key behind the engine's text ("" if none, e.g. a ratio)
-};
+namespace jumpsweep::report {
 
 struct Grid {
   std::string title, corner;                // corner: the row labels' heading
@@ -29,14 +25,18 @@ const std::vector<std::string>& FormatNames();  // md, csv, tex
 // `tex` (a tabular, then the notes). Throws std::invalid_argument otherwise.
 std::string Render(const Grid& g, const std::string& format);
 
-// The engine's text of a cell without a value: kMissing (no run, or no
-// value stored), the status name of a run that ended without one
-// (infeasible, failed), or "n/a..."; IsNotPerformed: a value the torque-limited robot did not
-// perform (its text ends in kNotPerformed).
-inline constexpr const char* kMissing = "missing";
-inline constexpr const char* kNotPerformed = " (not performed)";
-bool IsMark(const std::string& engine);
-bool IsNotPerformed(const std::string& engine);
+// An entry as text: a number with its digits and its unit's suffix ("12.5
+// s", "38.7 min"; none for m, kg and ratios), then " (not performed)" for a
+// value the torque-limited robot does not perform; a best as "-100 at
+// 0.1333" (", of 1/5" when chosen among fewer ok cells than the column
+// has); a kind without a number by its name (KindName: missing, infeasible,
+// failed), n/a with its reason ("n/a (biarticular missing)", "n/a
+// (conventional is 0)", "n/a (no ok cell)").
+std::string EntryText(const Entry& e);
+
+// An entry's number as its text shows it (rounded to its digits): what a
+// heat map colours, so that cells that read alike are coloured alike.
+double ShownNumber(const Entry& e);
 
 // Numbers in cells: `digits` decimals ("%.*f"), or the shortest "%g" form.
 std::string Fixed(double v, int digits);

@@ -20,13 +20,15 @@ namespace {
 
 using nlohmann::json;
 
-// The engine's number of a cell, if it is one (a value marked "(not
-// performed)" is still the engine's value).
+// A run's value in m in a cell, as the cell shows it (ShownNumber), if it
+// has one (a value marked not performed is still the engine's value; a
+// best, a time or a ratio is no cell's value).
 bool CellNumber(const Cell& c, double* v) {
-  if (c.run.empty() || IsMark(c.engine)) return false;
-  char* end = nullptr;
-  *v = std::strtod(c.engine.c_str(), &end);
-  return end != c.engine.c_str() && (*end == '\0' || std::string(end) == kNotPerformed);
+  if (c.run.empty() || c.engine.kind != Entry::Kind::kNumber || c.engine.unit != Unit::kMetre) {
+    return false;
+  }
+  *v = ShownNumber(c.engine);
+  return true;
 }
 
 // White (lowest) to blue (highest).
@@ -86,7 +88,7 @@ std::string HeatTable(const std::string& caption, const std::string& corner,
       const double f = number && hi > lo ? (v - lo) / (hi - lo) : 1.0;
       out << "<td" << (&c == best ? " class=\"best\" title=\"the best cell\"" : "")
           << " style=\"background:" << (number ? HeatColor(f) : std::string("#ddd"))
-          << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(c.engine)
+          << "\"><a href=\"runs/" << Key12(c.run) << ".html\">" << HtmlEscape(EntryText(c.engine))
           << "</a>" << marked << "</td>";
     }
     out << "</tr>\n";
@@ -167,20 +169,20 @@ std::string SweepHeatMaps(store::Store& store, const std::vector<CodesignOptimum
   struct Run {
     std::string key, status;
     json spec;
-    std::string value;  // the performance, or the status when not ok
+    Entry value;  // the performance, or why there is none
   };
   std::map<std::string, std::vector<Run>> sweeps;
   std::map<std::string, std::string> titles;
   for (const auto& row : t.rows) {
-    Run r{Text(row[2]), Text(row[3]), store::ParseStoredJsonOrDiscarded(Text(row[4])), ""};
+    Run r{Text(row[2]), Text(row[3]), store::ParseStoredJsonOrDiscarded(Text(row[4])), {}};
     if (!r.spec.is_object()) continue;
     const auto* perf = std::get_if<double>(&row[5]);
-    // A value for an ok run with one; kMissing for one without, or not
+    // A value for an ok run with one; missing for one without, or not
     // finished; else the status (infeasible, failed).
     const std::optional<RunStatus> st = ParseRunStatus(r.status);
-    r.value = st && *st == RunStatus::kOk && perf ? Fixed(*perf, 4)
-              : st && *st != RunStatus::kOk && IsFinished(*st) ? r.status
-                                                              : kMissing;
+    r.value = st && *st == RunStatus::kOk && perf ? Entry::Metres(*perf)
+              : st                                 ? Entry::Without(*st)
+                                                   : Entry::Without(Entry::Kind::kMissing);
     titles[Text(row[0])] = Text(row[1]);
     sweeps[Text(row[0])].push_back(std::move(r));
   }
@@ -204,7 +206,7 @@ std::string SweepHeatMaps(store::Store& store, const std::vector<CodesignOptimum
                         b = ValueText(r.spec.value(axes[1], json()));
       if (std::find(rows.begin(), rows.end(), a) == rows.end()) rows.push_back(a);
       if (std::find(cols.begin(), cols.end(), b) == cols.end()) cols.push_back(b);
-      at.emplace(std::make_pair(a, b), Cell{r.value, "", r.key});
+      at.emplace(std::make_pair(a, b), Cell{r.value, Entry::NotAvailable(), r.key});  // no paper value
     }
     std::vector<std::vector<Cell>> cells(rows.size(), std::vector<Cell>(cols.size()));
     for (size_t i = 0; i < rows.size(); ++i) {

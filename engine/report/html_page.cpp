@@ -20,15 +20,17 @@
 namespace jumpsweep::report {
 namespace {
 
+// The engine's entry is marked when it stands in for a number, or is a
+// value the torque-limited robot does not perform.
 std::string CellHtml(const Cell& c) {
-  const bool mark = IsMark(c.engine) || IsNotPerformed(c.engine);
+  const bool mark = !c.engine.HasNumber() || c.engine.not_performed;
   std::string engine = "<span class=\"engine" + std::string(mark ? " mark" : "") +
-                       "\">" + HtmlEscape(c.engine) + "</span>";
+                       "\">" + HtmlEscape(EntryText(c.engine)) + "</span>";
   if (!c.run.empty()) {
     engine = "<a href=\"runs/" + Key12(c.run) + ".html\">" + engine + "</a>";
   }
   return engine + " <span class=\"paper\">(paper <span class=\"paper-value\">" +
-         HtmlEscape(c.paper) + "</span>)</span>";
+         HtmlEscape(EntryText(c.paper)) + "</span>)</span>";
 }
 
 std::string StatusSection(store::Store& store) {

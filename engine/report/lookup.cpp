@@ -132,21 +132,15 @@ Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
     used_.insert(r);
     o.key = r->key;
   }
-  if (!r || StatusRank(r->status) == 3) {
-    o.mark = kMissing;
-  } else if (r->status != RunStatus::kOk) {
-    o.mark = StatusName(r->status);
-  } else {
-    const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m;
-    if (!v) {
-      o.mark = kMissing;
-    } else {
-      o.value = *v;
+  if (r && r->status == RunStatus::kOk) {
+    if (const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m) {
+      o.value = Entry::Metres(*v, r->performed && !*r->performed);
       o.wall_time_s = r->wall_time_s.value_or(0);
-      o.not_performed = r->performed && !*r->performed;
     }
+  } else if (r) {
+    o.value = Entry::Without(r->status);
   }
-  counts_[o.ok() ? StatusName(RunStatus::kOk) : o.mark]++;
+  counts_[KindName(o.value.kind)]++;
   return o;
 }
 
@@ -223,7 +217,7 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
   }
   std::string cells = "Cells:";
   for (const char* s : {StatusName(RunStatus::kOk), StatusName(RunStatus::kInfeasible),
-                        StatusName(RunStatus::kFailed), kMissing}) {
+                        StatusName(RunStatus::kFailed), KindName(Entry::Kind::kMissing)}) {
     const auto it = counts_.find(s);
     cells += std::string(" ") + s + " " + std::to_string(it == counts_.end() ? 0 : it->second);
   }

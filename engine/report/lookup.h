@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/report/cell.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::report {
@@ -66,12 +67,13 @@ enum class Metric { kHeight, kDistance };
 
 // The engine's outcome for one cell: a number only when the run is ok.
 struct Outcome {
-  std::string mark;  // "" (value valid), missing, failed, infeasible
-  double value = 0;  // m: jump height or distance
+  // The jump height or distance in m (Entry::Metres, marked not performed
+  // when the torque-limited replay does not perform it), or missing,
+  // infeasible, failed.
+  Entry value = Entry::Without(Entry::Kind::kMissing);
   double wall_time_s = 0;
-  std::string key;   // the run found ("" when none matched)
-  bool not_performed = false;  // ok, but the torque-limited replay does not perform it
-  bool ok() const { return mark.empty(); }
+  std::string key;  // the run found ("" when none matched)
+  bool ok() const { return value.kind == Entry::Kind::kNumber; }
 };
 
 // Looks cells up and collects the runs a table used, for its notes.

@@ -14,28 +14,20 @@
 namespace jumpsweep::report {
 namespace {
 
-// ---- cell text ----
+// ---- derived entries ----
 
-std::string EngineText(const Outcome& o, int digits = 4) {
-  if (!o.ok()) return o.mark;
-  return Fixed(o.value, digits) + (o.not_performed ? kNotPerformed : "");
+// a / b, or why not.
+Entry Ratio(const Outcome& a, const Outcome& b, const std::string& a_name,
+            const std::string& b_name) {
+  using Why = Entry::Why;
+  if (!a.ok()) return Entry::NotAvailable(Why::kOperand, a_name, a.value.kind);
+  if (!b.ok()) return Entry::NotAvailable(Why::kOperand, b_name, b.value.kind);
+  if (b.value.number == 0) return Entry::NotAvailable(Why::kZeroBelow, b_name);
+  return Entry::Number(a.value.number / b.value.number, Unit::kRatio);
 }
 
-std::string PaperText(const std::optional<double>& v, int digits = 4) {
-  return v ? Fixed(*v, digits) : "n/a";
-}
-
-// a / b as text, or why not.
-std::string Ratio(const Outcome& a, const Outcome& b, const std::string& a_name,
-                  const std::string& b_name) {
-  if (!a.ok()) return "n/a (" + a_name + " " + a.mark + ")";
-  if (!b.ok()) return "n/a (" + b_name + " " + b.mark + ")";
-  if (b.value == 0) return "n/a (" + b_name + " is 0)";
-  return Fixed(a.value / b.value, 4);
-}
-
-std::string PaperRatio(const std::optional<double>& a, const std::optional<double>& b) {
-  return a && b && *b != 0 ? Fixed(*a / *b, 4) : "n/a";
+Entry PaperRatio(const std::optional<double>& a, const std::optional<double>& b) {
+  return a && b && *b != 0 ? Entry::Number(*a / *b, Unit::kRatio) : Entry::NotAvailable();
 }
 
 // ---- the sweep's cells ----
@@ -129,20 +121,22 @@ Grid RobotsTable(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     g.columns.push_back(RobotLabel(robot_names, rc));
     const Outcome o = lk.Get(rc, metric);
     got[rc.robot] = o;
-    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.robot})), o.key});
-    const auto paper_min = paper.At({table, "optimization_time_min", rc.robot});
-    g.cells[1].push_back({o.ok() ? Fixed(o.wall_time_s, 1) + " s" : o.mark,
-                          paper_min ? Short(*paper_min) + " min" : "n/a", o.key});
+    g.cells[0].push_back({o.value, Entry::Paper(paper.At({table, value_key, rc.robot})), o.key});
+    g.cells[1].push_back({o.ok() ? Entry::Number(o.wall_time_s, Unit::kSecond, 1) : o.value,
+                          Entry::Paper(paper.At({table, "optimization_time_min", rc.robot}),
+                                       Unit::kMinute, kShortest),
+                          o.key});
   }
   g.notes = lk.SettingsNotes(engine_version);
   const std::string what = metric == Metric::kHeight ? "height" : "distance";
   for (const CellSpec& rc : robots) {
     if (rc.robot == "conventional") continue;
-    g.notes.push_back("Ratio " + rc.robot + "/conventional (" + what + "): engine " +
-                      Ratio(got[rc.robot], got["conventional"], rc.robot, "conventional") +
-                      ", paper " +
-                      PaperRatio(paper.At({table, value_key, rc.robot}),
-                                 paper.At({table, value_key, "conventional"})));
+    g.notes.push_back(
+        "Ratio " + rc.robot + "/conventional (" + what + "): engine " +
+        EntryText(Ratio(got[rc.robot], got["conventional"], rc.robot, "conventional")) +
+        ", paper " +
+        EntryText(PaperRatio(paper.At({table, value_key, rc.robot}),
+                             paper.At({table, value_key, "conventional"}))));
   }
   return g;
 }
@@ -182,7 +176,7 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
       got[r].push_back(lk.Get(cg.at.at({rows[r], c}), Metric::kHeight));
       paper_value[r].push_back(paper.At({table, rows[r], c}));
       g.cells[r].push_back(
-          {EngineText(got[r].back()), PaperText(paper_value[r].back()), got[r].back().key});
+          {got[r].back().value, Entry::Paper(paper_value[r].back()), got[r].back().key});
     }
   }
   g.row_labels.push_back(best_label);
@@ -192,19 +186,17 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     for (size_t r = 0; r < rows.size(); ++r) {
       if (got[r][c].ok()) {
         ++ok;
-        if (eb < 0 || got[r][c].value > got[eb][c].value) eb = static_cast<int>(r);
+        if (eb < 0 || got[r][c].value.number > got[eb][c].value.number) eb = static_cast<int>(r);
       }
       if (paper_value[r][c] && (pb < 0 || *paper_value[r][c] > *paper_value[pb][c])) {
         pb = static_cast<int>(r);
       }
     }
     Cell cell;
-    cell.engine = eb < 0 ? "n/a (no ok cell)"
-                         : rows[eb] + " at " + Fixed(got[eb][c].value, 4) +
-                               (ok < static_cast<int>(rows.size())
-                                    ? ", of " + std::to_string(ok) + "/" + std::to_string(rows.size())
-                                    : "");
-    cell.paper = pb < 0 ? "n/a" : rows[pb] + " at " + Fixed(*paper_value[pb][c], 4);
+    cell.engine = eb < 0 ? Entry::NotAvailable(Entry::Why::kNoOkCell)
+                         : Entry::Best(rows[eb], got[eb][c].value.number, ok,
+                                       static_cast<int>(rows.size()));
+    cell.paper = pb < 0 ? Entry::NotAvailable() : Entry::Best(rows[pb], *paper_value[pb][c]);
     if (eb >= 0) cell.run = got[eb][c].key;
     g.cells.back().push_back(cell);
   }
@@ -247,13 +239,15 @@ Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v)
       const auto p = paper.At({"table6", g.columns[s], links[l].second});
       engine_total[s] += e;
       paper_total[s] += p.value_or(0);
-      g.cells.back().push_back({Short(e), p ? Short(*p) : "n/a"});
+      g.cells.back().push_back(
+          {Entry::Number(e, Unit::kKilogram, kShortest), Entry::Paper(p, Unit::kKilogram, kShortest)});
     }
   }
   g.row_labels.push_back("Total");
   g.cells.emplace_back();
   for (size_t s = 0; s < sets.size(); ++s) {
-    g.cells.back().push_back({Short(engine_total[s]), Short(paper_total[s])});
+    g.cells.back().push_back({Entry::Number(engine_total[s], Unit::kKilogram, kShortest),
+                              Entry::Number(paper_total[s], Unit::kKilogram, kShortest)});
   }
   g.notes = {"Engine: the mass sets the engine uses (masses = \"" + g.columns.front() + "\" ... \"" +
                  g.columns.back() + "\"); no runs involved",
@@ -288,8 +282,7 @@ Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
       const std::string robot = robot_of(col);
       got[col] = lk.Get(cg.at.at({set, col}), Metric::kHeight);
       paper_value[col] = paper.At({"table7", set, robot});
-      g.cells.back().push_back(
-          {EngineText(got[col]), PaperText(paper_value[col]), got[col].key});
+      g.cells.back().push_back({got[col].value, Entry::Paper(paper_value[col]), got[col].key});
     }
     for (const auto& col : ratios) {
       g.cells.back().push_back({Ratio(got[col], got[*conventional], robot_of(col), "conventional"),

@@ -1,10 +1,11 @@
 // Paper-comparison reports: each of the paper's Tables III-VIII in its own
 // layout, every cell showing the engine's value beside the paper's value.
 //
-//   lookup.h        the runs in the database behind each cell (marks, notes)
+//   lookup.h        the runs in the database behind each cell (outcomes, notes)
 //   paper_tables.h  the tables, their cells and axes taken from sweeps/tableN.json
 //   paper_values.h  the paper's numbers (reports/paper_values.json)
-//   format.h        Markdown, CSV and LaTeX
+//   cell.h          a cell's entries, typed: a number in its unit, or why there is none
+//   format.h        Markdown, CSV and LaTeX, and an entry's text
 //
 // A cell whose run is absent, pending or running is `missing`; one whose run
 // failed or is infeasible is `failed` / `infeasible`; those cells never show

@@ -9,6 +9,7 @@
 #include "engine/dynamics/kinematics.h"
 #include "engine/report/html_codesign.h"
 #include "engine/report/html_compare.h"
+#include "engine/report/html_heat_map.h"
 #include "engine/report/html_motion.h"
 #include "engine/report/html_page.h"
 #include "engine/report/html_phase_timeline.h"
@@ -128,6 +129,11 @@ namespace {
 
 std::string RunKey(char c) { return std::string(64, c); }
 
+// A cell of `run` showing `m` metres beside no paper value.
+Cell At(const std::string& run, double m = 0.3) {
+  return {Entry::Metres(m), Entry::NotAvailable(), run};
+}
+
 }  // namespace
 
 TEST_CASE("Comparison groups: each row and column with two or more distinct runs, once") {
@@ -137,7 +143,7 @@ TEST_CASE("Comparison groups: each row and column with two or more distinct runs
   t3.columns = {"Conventional", "Mono", "Bi"};
   t3.row_labels = {"Maximum jump height (m)", "Optimization time"};
   for (int r = 0; r < 2; ++r) {
-    t3.cells.push_back({{"0.3", "", RunKey('a')}, {"0.3", "", RunKey('b')}, {"0.3", "", RunKey('c')}});
+    t3.cells.push_back({At(RunKey('a')), At(RunKey('b')), At(RunKey('c'))});
   }
   const std::vector<CompareGroup> g3 = CompareGroups(t3, "table3");
   REQUIRE(g3.size() == 1);  // the time row repeats the runs; a column has one run
@@ -151,9 +157,10 @@ TEST_CASE("Comparison groups: each row and column with two or more distinct runs
   t4.corner = "θ0";
   t4.columns = {"k=5000", "k=10000"};
   t4.row_labels = {"-90", "-100", "Best θ0"};
-  t4.cells = {{{"0.3", "", RunKey('a')}, {"0.3", "", RunKey('b')}},
-              {{"missing", "", ""}, {"0.3", "", RunKey('d')}},
-              {{"-90 at 0.3", "", RunKey('a')}, {"-100 at 0.3", "", RunKey('d')}}};
+  t4.cells = {{At(RunKey('a')), At(RunKey('b'))},
+              {{Entry::Without(Entry::Kind::kMissing), Entry::NotAvailable(), ""}, At(RunKey('d'))},
+              {{Entry::Best("-90", 0.3), Entry::NotAvailable(), RunKey('a')},
+               {Entry::Best("-100", 0.3), Entry::NotAvailable(), RunKey('d')}}};
   const std::vector<CompareGroup> g4 = CompareGroups(t4, "table4");
   std::vector<std::string> names;
   for (const auto& g : g4) names.push_back(g.name);
@@ -207,7 +214,8 @@ TEST_CASE("GridHtml links cells with a run and marks the rest") {
   g.columns = {"a", "b"};
   g.row_labels = {"r"};
   const std::string key = "0123456789ab" + std::string(52, 'c');  // a run key: 64 hex digits
-  g.cells = {{{"0.3000", "0.2500", key}, {"missing", "0.1000", ""}}};
+  g.cells = {{{Entry::Metres(0.3), Entry::Metres(0.25), key},
+              {Entry::Without(Entry::Kind::kMissing), Entry::Metres(0.1), ""}}};
   const std::string html = GridHtml(g, "t1");
   CHECK(html.find("href=\"runs/0123456789ab.html\"><span class=\"engine\">0.3000</span>") !=
         std::string::npos);
@@ -226,7 +234,7 @@ TEST_CASE("A run key names a page and a link only when it is 64 lowercase hex di
   Grid g;
   g.columns = {"a"};
   g.row_labels = {"r"};
-  g.cells = {{{"1", "2", "<svg onload=" + std::string(52, 'a')}}};
+  g.cells = {{At("<svg onload=" + std::string(52, 'a'))}};
   CHECK_THROWS_AS(GridHtml(g, "t"), jumpsweep::store::DbError);
 }
 
@@ -379,4 +387,30 @@ TEST_CASE("The figure's data without a jump or with a missing COM") {
   const nlohmann::json without = MotionData(m, s, FindKeyFrames(s, NAN));
   CHECK(without["keys"]["takeoff"] == -1);  // the film strip leaves take-off out
   for (const auto& v : without["extent_mm"]) CHECK(v.is_number_integer());
+}
+
+TEST_CASE("A heat map colours a run's value in m as its cell shows it, never a mark or a time") {
+  Grid g;
+  g.title = "T";
+  g.columns = {"a", "b", "c"};
+  g.row_labels = {"r", "s", "Best"};
+  Cell not_performed = At(RunKey('b'), 0.40004);  // shows 0.4000: still the engine's value
+  not_performed.engine.not_performed = true;
+  g.cells = {{At(RunKey('a'), 0.2), not_performed,
+              {Entry::Without(Entry::Kind::kFailed), Entry::NotAvailable(), RunKey('c')}},
+             {{Entry::Number(99, Unit::kSecond, 1), Entry::NotAvailable(), RunKey('d')},
+              At(RunKey('e'), 0.3), {Entry::Metres(0.9), Entry::NotAvailable(), ""}},
+             {{Entry::Best("r", 0.9), Entry::NotAvailable(), RunKey('a')}, At(""), At("")}};
+  const std::string html = GridHeatMap(g);
+  CAPTURE(html);
+  CHECK(html.find("(white 0.2000, blue 0.4000;") != std::string::npos);
+  CHECK(html.find("<td class=\"best\" title=\"the best cell\" style=\"background:#4187ff\"><a "
+                  "href=\"runs/bbbbbbbbbbbb.html\">0.4000 (not performed)</a></td>") != std::string::npos);
+  CHECK(html.find("style=\"background:#ffffff\"><a href=\"runs/aaaaaaaaaaaa.html\">0.2000</a>") !=
+        std::string::npos);
+  CHECK(html.find("style=\"background:#ddd\"><a href=\"runs/cccccccccccc.html\">failed</a>") !=
+        std::string::npos);
+  CHECK(html.find("style=\"background:#ddd\"><a href=\"runs/dddddddddddd.html\">99.0 s</a>") !=
+        std::string::npos);
+  CHECK(html.find("0.9000") == std::string::npos);  // a cell without a run, and the Best row
 }
