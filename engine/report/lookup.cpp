@@ -34,25 +34,6 @@ int StatusRank(RunStatus status) {
   }
 }
 
-// The run for a cell: the best status among matching runs, then the latest.
-const RunRow* FindRun(const std::vector<RunRow>& runs, const CellSpec& w) {
-  const RunRow* best = nullptr;
-  for (const RunRow& r : runs) {
-    if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
-        !TextMatches(r.spec, "masses", w.masses) ||
-        !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
-        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
-        r.spec.contains("design") || r.spec.contains("robust")) {  // co-design, robust: no fixed cell
-      continue;
-    }
-    if (!best || StatusRank(r.status) < StatusRank(best->status) ||
-        (StatusRank(r.status) == StatusRank(best->status) && r.finished_at > best->finished_at)) {
-      best = &r;
-    }
-  }
-  return best;
-}
-
 // What a cell's number means (the README's "A run's value").
 const char* const kValueDefinition =
     "Value: each cell is the best task performance among the motions its search found that are "
@@ -80,6 +61,24 @@ std::string Join(const std::set<std::string>& s) {
 }
 
 }  // namespace
+
+const RunRow* FindCellRun(const std::vector<RunRow>& runs, const CellSpec& w) {
+  const RunRow* best = nullptr;
+  for (const RunRow& r : runs) {
+    if (!TextMatches(r.spec, "task", w.task) || !TextMatches(r.spec, "robot", w.robot) ||
+        !TextMatches(r.spec, "masses", w.masses) ||
+        !NumberMatches(r.spec, "spring.stiffness", w.stiffness) ||
+        !NumberMatches(r.spec, "spring.activation_angle_deg", w.angle_deg) ||
+        r.spec.contains("design") || r.spec.contains("robust")) {  // co-design, robust: no fixed cell
+      continue;
+    }
+    if (!best || StatusRank(r.status) < StatusRank(best->status) ||
+        (StatusRank(r.status) == StatusRank(best->status) && r.finished_at > best->finished_at)) {
+      best = &r;
+    }
+  }
+  return best;
+}
 
 CellSpec CellSpecOf(const json& canonical) {
   CellSpec c;
@@ -127,27 +126,21 @@ std::vector<RunRow> LoadRuns(store::Store& store) {
 }
 
 Outcome Lookup::Get(const CellSpec& cell, Metric metric) {
-  const RunRow* r = FindRun(runs_, cell);
+  const RunRow* r = FindCellRun(runs_, cell);
   Outcome o;
   if (r) {
     used_.insert(r);
     o.key = r->key;
   }
-  if (!r || StatusRank(r->status) == 3) {
-    o.mark = kMissing;
-  } else if (r->status != RunStatus::kOk) {
-    o.mark = StatusName(r->status);
-  } else {
-    const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m;
-    if (!v) {
-      o.mark = kMissing;
-    } else {
-      o.value = *v;
+  if (r && r->status == RunStatus::kOk) {
+    if (const auto& v = metric == Metric::kHeight ? r->height_m : r->distance_m) {
+      o.value = Entry::Metres(*v, r->performed && !*r->performed);
       o.wall_time_s = r->wall_time_s.value_or(0);
-      o.not_performed = r->performed && !*r->performed;
     }
+  } else if (r) {
+    o.value = Entry::Without(r->status);
   }
-  counts_[o.ok() ? StatusName(RunStatus::kOk) : o.mark]++;
+  counts_[KindName(o.value.kind)]++;
   return o;
 }
 
@@ -224,7 +217,7 @@ std::vector<std::string> Lookup::SettingsNotes(const std::string& engine_version
   }
   std::string cells = "Cells:";
   for (const char* s : {StatusName(RunStatus::kOk), StatusName(RunStatus::kInfeasible),
-                        StatusName(RunStatus::kFailed), kMissing}) {
+                        StatusName(RunStatus::kFailed), KindName(Entry::Kind::kMissing)}) {
     const auto it = counts_.find(s);
     cells += std::string(" ") + s + " " + std::to_string(it == counts_.end() ? 0 : it->second);
   }

@@ -14,28 +14,20 @@
 namespace jumpsweep::report {
 namespace {
 
-// ---- cell text ----
+// ---- derived entries ----
 
-std::string EngineText(const Outcome& o, int digits = 4) {
-  if (!o.ok()) return o.mark;
-  return Fixed(o.value, digits) + (o.not_performed ? kNotPerformed : "");
+// a / b, or why not.
+Entry Ratio(const Outcome& a, const Outcome& b, const std::string& a_name,
+            const std::string& b_name) {
+  using Why = Entry::Why;
+  if (!a.ok()) return Entry::NotAvailable(Why::kOperand, a_name, a.value.kind);
+  if (!b.ok()) return Entry::NotAvailable(Why::kOperand, b_name, b.value.kind);
+  if (b.value.number == 0) return Entry::NotAvailable(Why::kZeroBelow, b_name);
+  return Entry::Number(a.value.number / b.value.number, Unit::kRatio);
 }
 
-std::string PaperText(const std::optional<double>& v, int digits = 4) {
-  return v ? Fixed(*v, digits) : "n/a";
-}
-
-// a / b as text, or why not.
-std::string Ratio(const Outcome& a, const Outcome& b, const std::string& a_name,
-                  const std::string& b_name) {
-  if (!a.ok()) return "n/a (" + a_name + " " + a.mark + ")";
-  if (!b.ok()) return "n/a (" + b_name + " " + b.mark + ")";
-  if (b.value == 0) return "n/a (" + b_name + " is 0)";
-  return Fixed(a.value / b.value, 4);
-}
-
-std::string PaperRatio(const std::optional<double>& a, const std::optional<double>& b) {
-  return a && b && *b != 0 ? Fixed(*a / *b, 4) : "n/a";
+Entry PaperRatio(const std::optional<double>& a, const std::optional<double>& b) {
+  return a && b && *b != 0 ? Entry::Number(*a / *b, Unit::kRatio) : Entry::NotAvailable();
 }
 
 // ---- the sweep's cells ----
@@ -93,6 +85,21 @@ CellGrid ToGrid(const Sweep& sweep, const Label& row_of, const Label& col_of) {
   return g;
 }
 
+// The row and column keys of the grid tables.
+const Label kAngle = [](const CellSpec& c) { return Short(c.angle_deg); };
+const Label kStiffness = [](const CellSpec& c) { return Short(c.stiffness); };
+const Label kMasses = [](const CellSpec& c) { return c.masses; };
+const Label kRobot = [](const CellSpec& c) { return RobotLabel(kRobotNames, c); };
+
+// A grid table's cells: Table IV activation angles (rows) by stiffnesses,
+// Table V the other way round, Table VII mass sets by robots.
+CellGrid GridOf(const std::string& table, const Sweep& sweep) {
+  if (table == "table4") return ToGrid(sweep, kAngle, kStiffness);
+  if (table == "table5") return ToGrid(sweep, kStiffness, kAngle);
+  if (table == "table7") return ToGrid(sweep, kMasses, kRobot);
+  throw std::invalid_argument("report table '" + table + "' is not a grid (table4, table5, table7)");
+}
+
 // ---- the tables ----
 
 // Height (or distance) and time rows, one column per run of the sweep; the
@@ -114,20 +121,22 @@ Grid RobotsTable(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     g.columns.push_back(RobotLabel(robot_names, rc));
     const Outcome o = lk.Get(rc, metric);
     got[rc.robot] = o;
-    g.cells[0].push_back({EngineText(o), PaperText(paper.At({table, value_key, rc.robot})), o.key});
-    const auto paper_min = paper.At({table, "optimization_time_min", rc.robot});
-    g.cells[1].push_back({o.ok() ? Fixed(o.wall_time_s, 1) + " s" : o.mark,
-                          paper_min ? Short(*paper_min) + " min" : "n/a", o.key});
+    g.cells[0].push_back({o.value, Entry::Paper(paper.At({table, value_key, rc.robot})), o.key});
+    g.cells[1].push_back({o.ok() ? Entry::Number(o.wall_time_s, Unit::kSecond, 1) : o.value,
+                          Entry::Paper(paper.At({table, "optimization_time_min", rc.robot}),
+                                       Unit::kMinute, kShortest),
+                          o.key});
   }
   g.notes = lk.SettingsNotes(engine_version);
   const std::string what = metric == Metric::kHeight ? "height" : "distance";
   for (const CellSpec& rc : robots) {
     if (rc.robot == "conventional") continue;
-    g.notes.push_back("Ratio " + rc.robot + "/conventional (" + what + "): engine " +
-                      Ratio(got[rc.robot], got["conventional"], rc.robot, "conventional") +
-                      ", paper " +
-                      PaperRatio(paper.At({table, value_key, rc.robot}),
-                                 paper.At({table, value_key, "conventional"})));
+    g.notes.push_back(
+        "Ratio " + rc.robot + "/conventional (" + what + "): engine " +
+        EntryText(Ratio(got[rc.robot], got["conventional"], rc.robot, "conventional")) +
+        ", paper " +
+        EntryText(PaperRatio(paper.At({table, value_key, rc.robot}),
+                             paper.At({table, value_key, "conventional"}))));
   }
   return g;
 }
@@ -143,23 +152,21 @@ Grid Table8(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
                      "Maximum distance (m)", "jump_distance_m", kRobotNames, v);
 }
 
-// A jump-height grid over the spring: the sweep's activation angles (deg)
-// by its stiffnesses (N/m), or the other way round, plus a row with the best
-// row value per column (engine and paper).
+// A jump-height grid over the spring (GridOf: Table IV's activation angles
+// by stiffnesses, Table V's the other way round), plus a row with the best
+// row value per column (engine and paper). `column_head`: a column's
+// heading from its label.
 Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
                 const std::string& table, const std::string& title, const std::string& corner,
-                bool rows_are_angles, const std::string& best_label,
-                const std::string& engine_version) {
-  const Label angle = [](const CellSpec& c) { return Short(c.angle_deg); };
-  const Label stiffness = [](const CellSpec& c) { return Short(c.stiffness); };
-  const CellGrid cg = rows_are_angles ? ToGrid(sweep, angle, stiffness)
-                                      : ToGrid(sweep, stiffness, angle);
+                const std::function<std::string(const std::string&)>& column_head,
+                const std::string& best_label, const std::string& engine_version) {
+  const CellGrid cg = GridOf(table, sweep);
   const std::vector<std::string>& rows = cg.rows;
   const std::vector<std::string>& cols = cg.cols;
   Grid g;
   g.title = title;
   g.corner = corner;
-  for (const auto& c : cols) g.columns.push_back(rows_are_angles ? "k=" + c : "θ0=" + c + "°");
+  for (const auto& c : cols) g.columns.push_back(column_head(c));
   std::vector<std::vector<Outcome>> got(rows.size());
   std::vector<std::vector<std::optional<double>>> paper_value(rows.size());
   for (size_t r = 0; r < rows.size(); ++r) {
@@ -169,7 +176,7 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
       got[r].push_back(lk.Get(cg.at.at({rows[r], c}), Metric::kHeight));
       paper_value[r].push_back(paper.At({table, rows[r], c}));
       g.cells[r].push_back(
-          {EngineText(got[r].back()), PaperText(paper_value[r].back()), got[r].back().key});
+          {got[r].back().value, Entry::Paper(paper_value[r].back()), got[r].back().key});
     }
   }
   g.row_labels.push_back(best_label);
@@ -179,19 +186,17 @@ Grid HeightGrid(Lookup& lk, const PaperValues& paper, const Sweep& sweep,
     for (size_t r = 0; r < rows.size(); ++r) {
       if (got[r][c].ok()) {
         ++ok;
-        if (eb < 0 || got[r][c].value > got[eb][c].value) eb = static_cast<int>(r);
+        if (eb < 0 || got[r][c].value.number > got[eb][c].value.number) eb = static_cast<int>(r);
       }
       if (paper_value[r][c] && (pb < 0 || *paper_value[r][c] > *paper_value[pb][c])) {
         pb = static_cast<int>(r);
       }
     }
     Cell cell;
-    cell.engine = eb < 0 ? "n/a (no ok cell)"
-                         : rows[eb] + " at " + Fixed(got[eb][c].value, 4) +
-                               (ok < static_cast<int>(rows.size())
-                                    ? ", of " + std::to_string(ok) + "/" + std::to_string(rows.size())
-                                    : "");
-    cell.paper = pb < 0 ? "n/a" : rows[pb] + " at " + Fixed(*paper_value[pb][c], 4);
+    cell.engine = eb < 0 ? Entry::NotAvailable(Entry::Why::kNoOkCell)
+                         : Entry::Best(rows[eb], got[eb][c].value.number, ok,
+                                       static_cast<int>(rows.size()));
+    cell.paper = pb < 0 ? Entry::NotAvailable() : Entry::Best(rows[pb], *paper_value[pb][c]);
     if (eb >= 0) cell.run = got[eb][c].key;
     g.cells.back().push_back(cell);
   }
@@ -203,17 +208,16 @@ Grid Table4(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
   return HeightGrid(lk, paper, sweep, "table4",
                     "Table IV: Activation moment angle optimization for selected stiffness "
                     "(jump height, m)",
-                    "Activation angle (°)", /*rows_are_angles=*/true, "Best θ0 (°) per k", v);
+                    "Activation angle (°)", [](const std::string& k) { return "k=" + k; },
+                    "Best θ0 (°) per k", v);
 }
 
 Grid Table5(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
   return HeightGrid(lk, paper, sweep, "table5",
                     "Table V: Stiffness optimization for selected activation angles (jump height, m)",
-                    "Stiffness (N/m)", /*rows_are_angles=*/false, "Best k (N/m) per θ0", v);
+                    "Stiffness (N/m)", [](const std::string& a) { return "θ0=" + a + "°"; },
+                    "Best k (N/m) per θ0", v);
 }
-
-const Label kMasses = [](const CellSpec& c) { return c.masses; };
-const Label kRobot = [](const CellSpec& c) { return RobotLabel(kRobotNames, c); };
 
 // The engine's link masses (kg) of the mass sets Table VII's sweep runs.
 Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v) {
@@ -235,13 +239,15 @@ Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v)
       const auto p = paper.At({"table6", g.columns[s], links[l].second});
       engine_total[s] += e;
       paper_total[s] += p.value_or(0);
-      g.cells.back().push_back({Short(e), p ? Short(*p) : "n/a"});
+      g.cells.back().push_back(
+          {Entry::Number(e, Unit::kKilogram, kShortest), Entry::Paper(p, Unit::kKilogram, kShortest)});
     }
   }
   g.row_labels.push_back("Total");
   g.cells.emplace_back();
   for (size_t s = 0; s < sets.size(); ++s) {
-    g.cells.back().push_back({Short(engine_total[s]), Short(paper_total[s])});
+    g.cells.back().push_back({Entry::Number(engine_total[s], Unit::kKilogram, kShortest),
+                              Entry::Number(paper_total[s], Unit::kKilogram, kShortest)});
   }
   g.notes = {"Engine: the mass sets the engine uses (masses = \"" + g.columns.front() + "\" ... \"" +
                  g.columns.back() + "\"); no runs involved",
@@ -252,7 +258,7 @@ Grid Table6(const PaperValues& paper, const Sweep& table7, const std::string& v)
 // Mass sets (rows) by robots (columns), then each spring robot's ratio to
 // the conventional robot.
 Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std::string& v) {
-  const CellGrid cg = ToGrid(sweep, kMasses, kRobot);
+  const CellGrid cg = GridOf("table7", sweep);
   Grid g;
   g.title = "Table VII: Maximum height jumps for selected link masses (jump height, m)";
   g.corner = "Link masses set";
@@ -276,8 +282,7 @@ Grid Table7(Lookup& lk, const PaperValues& paper, const Sweep& sweep, const std:
       const std::string robot = robot_of(col);
       got[col] = lk.Get(cg.at.at({set, col}), Metric::kHeight);
       paper_value[col] = paper.At({"table7", set, robot});
-      g.cells.back().push_back(
-          {EngineText(got[col]), PaperText(paper_value[col]), got[col].key});
+      g.cells.back().push_back({got[col].value, Entry::Paper(paper_value[col]), got[col].key});
     }
     for (const auto& col : ratios) {
       g.cells.back().push_back({Ratio(got[col], got[*conventional], robot_of(col), "conventional"),
@@ -313,6 +318,17 @@ Sweep LoadTableSweep(const std::string& sweeps_dir, const std::string& table) {
 }
 
 bool TableUsesRuns(const std::string& table) { return table != "table6"; }
+
+std::vector<CellSpec> TableCells(const std::string& table, const Sweep& sweep) {
+  if (table == "table3" || table == "table8") return CellsOf(sweep);
+  if (!TableUsesRuns(table)) return {};
+  const CellGrid g = GridOf(table, sweep);
+  std::vector<CellSpec> cells;
+  for (const auto& row : g.rows) {
+    for (const auto& col : g.cols) cells.push_back(g.at.at({row, col}));
+  }
+  return cells;
+}
 
 Grid BuildPaperTable(const std::string& table, const Sweep& sweep, Lookup& lk,
                      const PaperValues& paper, const std::string& engine_version) {
