@@ -76,7 +76,7 @@ target_link_libraries(js_result PUBLIC js_spec)
 
 add_library(js_search engine/search/cmaes.cpp engine/search/motion_score.cpp
             engine/search/global_search.cpp engine/search/initial_guess.cpp
-            engine/search/box_transform.cpp)
+            engine/search/box_transform.cpp engine/search/search_stop.cpp)
 target_link_libraries(js_search PUBLIC js_spec)
 
 # The penalty problem and its LM solve (the Jet translation units).

@@ -28,7 +28,7 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
               ", from " + r.start + ")";
     s.evaluations = r.evaluations;
     s.iterations = r.generations;
-    s.termination = r.stop;
+    s.termination = search::SearchStopName(r.stop);
     if (r.verified > 0) {
       s.termination += "; final judge: " + std::to_string(r.verified) + " verified, " +
                        std::to_string(r.rejected) + " rejected";

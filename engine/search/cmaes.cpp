@@ -98,17 +98,17 @@ void Cmaes::Tell(const std::vector<double>& fitness) {
   const int window = 10 + static_cast<int>(std::ceil(30 * n / lambda_));
   const double spread = sigma_ * C_.diagonal().cwiseSqrt().maxCoeff();
   if (spread < options_.tol_x) {
-    stop_ = "tol_x";
+    stop_ = SearchStop::kTolX;
   } else if (static_cast<int>(best_history_.size()) > window) {
     const auto end = best_history_.end();
     const double recent = *std::min_element(end - window, end);
     const double before = *std::min_element(best_history_.begin(), end - window);
-    if (before - recent < options_.tol_fun) stop_ = "tol_fun";
+    if (before - recent < options_.tol_fun) stop_ = SearchStop::kTolFun;
   }
-  if (stop_.empty() && D_.maxCoeff() > std::sqrt(options_.max_condition) * D_.minCoeff()) {
-    stop_ = "condition";
+  if (stop_ == SearchStop::kNone && D_.maxCoeff() > std::sqrt(options_.max_condition) * D_.minCoeff()) {
+    stop_ = SearchStop::kCondition;
   }
-  if (stop_.empty() && mean_ == old_mean) stop_ = "no_effect";
+  if (stop_ == SearchStop::kNone && mean_ == old_mean) stop_ = SearchStop::kNoEffect;
 }
 
 void Cmaes::UpdateEigen() {

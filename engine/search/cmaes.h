@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/search/search_stop.h"
+
 namespace jumpsweep::search {
 
 // Normal and uniform variates that are the same on every platform.
@@ -57,9 +59,9 @@ class Cmaes {
   // Their fitness, in Ask() order (lower is better).
   void Tell(const std::vector<double>& fitness);
 
-  // Non-empty once a termination criterion holds: "tol_x", "tol_fun",
-  // "condition" or "no_effect" (a step leaves the mean unchanged).
-  const std::string& stop() const { return stop_; }
+  // Not kNone once a termination criterion holds: kTolX, kTolFun,
+  // kCondition or kNoEffect (a step leaves the mean unchanged).
+  SearchStop stop() const { return stop_; }
 
  private:
   void UpdateEigen();
@@ -76,7 +78,7 @@ class Cmaes {
   CmaesOptions options_;
   int generation_ = 0;
   std::vector<double> best_history_;  // best fitness per generation
-  std::string stop_;
+  SearchStop stop_ = SearchStop::kNone;
 };
 
 }  // namespace jumpsweep::search

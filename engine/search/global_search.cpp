@@ -156,13 +156,13 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
     std::vector<char> eligible(es.lambda(), true);
     std::vector<double> best_fitness;  // per generation, the restart's best so far
-    while (es.stop().empty()) {
+    while (es.stop() == SearchStop::kNone) {
       if (result.evaluations + es.lambda() > g.evaluations) {
-        rec.stop = "budget";
+        rec.stop = SearchStop::kBudget;
         break;
       }
       if (restart_budget > 0 && rec.evaluations + es.lambda() > restart_budget) {
-        rec.stop = "restart budget";
+        rec.stop = SearchStop::kRestartBudget;
         break;
       }
       const auto& pop = es.Ask();
@@ -205,11 +205,11 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       const int G = g.stagnation_generations;
       if (g.stagnation_m > 0 && static_cast<int>(best_fitness.size()) > G &&
           best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= g.stagnation_m) {
-        rec.stop = "stagnation";
+        rec.stop = SearchStop::kStagnation;
         break;
       }
     }
-    if (rec.stop.empty()) rec.stop = es.stop();
+    if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
     rec.generations = es.generation();
     rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rec.evaluations == 0) break;  // the budget cannot afford one more generation

@@ -27,6 +27,7 @@
 
 #include "engine/model/robot_model.h"
 #include "engine/search/motion_score.h"
+#include "engine/search/search_stop.h"
 #include "engine/spec/search_settings.h"
 #include "engine/spline/joint_splines.h"
 
@@ -48,7 +49,7 @@ struct RestartRecord {
   int generations = 0;
   int64_t evaluations = 0;
   std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
-  std::string stop;   // Cmaes::stop(), or "budget"
+  SearchStop stop = SearchStop::kNone;  // Cmaes::stop(), or the search's budgets
   std::string regime;  // BIPOP: "large" or "small" ("" under IPOP)
   Candidate best;     // best candidate of this restart
   // The restart's earlier bests that were feasible at the search's ladder,

@@ -21,7 +21,7 @@ std::pair<double, int> Minimize(F f, Eigen::VectorXd x0, double sigma, uint64_t 
   double best = INFINITY;
   int evals = 0;
   std::vector<double> fit(es.lambda());
-  while (es.stop().empty() && evals < budget) {
+  while (es.stop() == SearchStop::kNone && evals < budget) {
     const auto& pop = es.Ask();
     for (int k = 0; k < es.lambda(); ++k) {
       fit[k] = f(pop[k]);
@@ -284,11 +284,11 @@ TEST_CASE("search.stagnation_m ends a restart that stops gaining, and the budget
   g.stagnation_generations = 5;
   const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
   REQUIRE(r.restarts.size() >= 2);
-  CHECK(r.restarts[0].stop == "stagnation");
+  CHECK(r.restarts[0].stop == SearchStop::kStagnation);
   CHECK(r.restarts[0].generations == 6);
   g.stagnation_m = 0;  // off: restart 0 runs until its own criteria or the budget
   const GlobalSearchResult off = GlobalSearch(g, f.problem, f.fitness, 3);
-  CHECK(off.restarts[0].stop != "stagnation");
+  CHECK(off.restarts[0].stop != SearchStop::kStagnation);
 }
 
 TEST_CASE("search.restarts = bipop interleaves large and small restarts by evaluations spent") {
