@@ -7,6 +7,8 @@
 #include "engine/cli/commands.h"
 #include "engine/common/host.h"
 #include "engine/sim/timeseries.h"
+#include "engine/store/merge.h"
+#include "engine/store/read_only_sql.h"
 #include "engine/store/store.h"
 #include "engine/store/stored_input.h"
 
@@ -211,7 +213,7 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
         const std::string path = DatabasePath(a->db);
         if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
         try {
-          PrintTable(store::Store::ReadOnlySql(path, a->sql, a->limits), a->format);
+          PrintTable(store::ReadOnlySql(path, a->sql, a->limits), a->format);
         } catch (const store::QueryError& e) {
           throw UsageError(e.what());
         }
@@ -231,7 +233,7 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
           if (!std::filesystem::exists(p)) throw UsageError("no database at '" + p + "'");
         }
         try {
-          const auto r = store::Store::Merge(a->out, a->in);
+          const auto r = store::Merge(a->out, a->in);
           std::cout << "merged " << a->in.size() << " database(s) into " << a->out << ": "
                     << r.runs_copied << " runs copied, " << r.runs_unchanged << " unchanged, "
                     << r.runs_pending << " pending added, " << r.sweeps_added << " sweeps added\n";

@@ -12,11 +12,11 @@
 namespace jumpsweep::store {
 
 Table Store::UnsuccessfulRuns() const {
-  return Select("SELECT key, status, error FROM runs WHERE status IN ('failed', 'infeasible') ORDER BY key");
+  return Select(db_, "SELECT key, status, error FROM runs WHERE status IN ('failed', 'infeasible') ORDER BY key");
 }
 
 Table Store::RunCountsByVersion() const {
-  return Select(
+  return Select(db_,
       "SELECT coalesce(engine_version, ''), coalesce(git_commit, ''), count(*) FROM runs "
       "WHERE finished_at IS NOT NULL GROUP BY 1, 2 ORDER BY 1, 2");
 }
@@ -32,32 +32,32 @@ Table Store::SampleColumns(const std::string& key, const std::vector<std::string
     }
     list += (list.empty() ? "" : ", ") + c;
   }
-  return Select("SELECT " + list + " FROM samples WHERE run_key = ? ORDER BY k", {key});
+  return Select(db_, "SELECT " + list + " FROM samples WHERE run_key = ? ORDER BY k", {key});
 }
 
 int64_t Store::ValidationRowCount(const std::string& key) const {
-  const Table n = Select("SELECT count(*) FROM validation WHERE run_key = ?", {key});
+  const Table n = Select(db_, "SELECT count(*) FROM validation WHERE run_key = ?", {key});
   return n.rows.empty() ? 0 : static_cast<int64_t>(ValueToDouble(n.rows[0][0]).value_or(0));
 }
 
 Table Store::LimitedReplayVerdict(const std::string& key) const {
-  return Select("SELECT performed, verdict FROM validation WHERE run_key = ? AND scenario = ?",
+  return Select(db_, "SELECT performed, verdict FROM validation WHERE run_key = ? AND scenario = ?",
                 {key, std::string(kMujocoLimited)});
 }
 
 Table Store::RunRecord(const std::string& key) const {
-  return Select(
+  return Select(db_,
       "SELECT key, status, error, attempts, host, shard, wall_time_s, engine_version, git_commit, "
       "datetime(finished_at, 'unixepoch') AS finished_utc, spec_json FROM runs WHERE key = ?",
       {key});
 }
 
 Table Store::ResultRecord(const std::string& key) const {
-  return Select("SELECT * FROM results WHERE run_key = ?", {key});
+  return Select(db_, "SELECT * FROM results WHERE run_key = ?", {key});
 }
 
 Table Store::SweepMemberships(const std::string& key) const {
-  return Select(
+  return Select(db_,
       "SELECT sweep_name AS sweep, position FROM sweep_runs WHERE run_key = ? ORDER BY sweep_name", {key});
 }
 
@@ -72,21 +72,21 @@ std::string Store::RunRowsSql(const std::string& table, const std::string& key) 
 }
 
 Table Store::StartRecords(const std::string& key) const {
-  return Select(
+  return Select(db_,
       "SELECT idx, origin, guess, status, feasible, performance_m, violation, evaluations, iterations, "
       "termination, donor_key, pass, wall_time_s, error FROM starts WHERE run_key = ? ORDER BY idx",
       {key});
 }
 
 Table Store::ValidationSummary(const std::string& key) const {
-  return Select(
+  return Select(db_,
       "SELECT scenario, kind, dt_s, status, performance_m, jump_height_m, takeoff_time_s, "
       "feasible, error FROM validation WHERE run_key = ? ORDER BY kind, scenario",
       {key});
 }
 
 Table Store::ReplayRecords(const std::string& key) const {
-  return Select(
+  return Select(db_,
       "SELECT scenario, servo_torque_limit_Nm, performance_m, comparison_performance_m, "
       "performance_gap, tracking_error_hip_deg, tracking_error_knee_deg, "
       "tracking_error_ankle_deg, at_limit_hip_s, at_limit_knee_s, at_limit_ankle_s, "
@@ -98,7 +98,7 @@ Table Store::ReplayRecords(const std::string& key) const {
 }
 
 Table Store::SweepCells() const {
-  return Select(
+  return Select(db_,
       "SELECT w.sweep_name, coalesce(s.title, ''), r.key, r.status, r.spec_json, p.performance_m "
       "FROM sweep_runs AS w JOIN runs AS r ON r.key = w.run_key "
       "LEFT JOIN sweeps AS s ON s.name = w.sweep_name "
@@ -106,7 +106,7 @@ Table Store::SweepCells() const {
 }
 
 Table Store::RunsWithResults() const {
-  return Select(
+  return Select(db_,
       "SELECT r.key, r.status, r.spec_json, r.engine_version, r.wall_time_s, r.finished_at, "
       "s.jump_height_m, s.jump_distance_m, s.jumps, s.unweightings, s.min_clearance_m, "
       "s.min_clearance_point, s.peak_spring_tension_N, s.best_origin, v.performed, v.verdict, "
@@ -118,13 +118,13 @@ Table Store::RunsWithResults() const {
 }
 
 Table Store::RunValues() const {
-  return Select(
+  return Select(db_,
       "SELECT r.key, r.status, r.spec_json, r.finished_at, s.performance_m "
       "FROM runs AS r LEFT JOIN results AS s ON s.run_key = r.key");
 }
 
 Table Store::ValidationRecords(const std::string& key) const {
-  return Select("SELECT * FROM validation WHERE run_key = ? ORDER BY rowid", {key});
+  return Select(db_, "SELECT * FROM validation WHERE run_key = ? ORDER BY rowid", {key});
 }
 
 }  // namespace jumpsweep::store

@@ -365,4 +365,18 @@ std::vector<std::string> ColumnsOf(const Database& db, const std::string& table)
   return cols;
 }
 
+Table Select(const Database& db, const std::string& sql, const std::vector<Value>& params) {
+  Statement st(db, sql);
+  for (size_t i = 0; i < params.size(); ++i) st.Bind(static_cast<int>(i) + 1, params[i]);
+  Table t;
+  for (int i = 0; i < st.ColumnCount(); ++i) t.header.push_back(st.ColumnName(i));
+  while (st.Step()) {
+    std::vector<Value> row;
+    row.reserve(t.header.size());
+    for (int i = 0; i < st.ColumnCount(); ++i) row.push_back(st.ColumnValue(i));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 }  // namespace jumpsweep::store

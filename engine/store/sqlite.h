@@ -170,6 +170,10 @@ class Transaction {
   bool active_ = false;
 };
 
+// Runs trusted SQL (the store's own, and its tests'), `params` bound to
+// ?1, ?2, ... in order: the statement's column names and every row.
+Table Select(const Database& db, const std::string& sql, const std::vector<Value>& params = {});
+
 // The column names of a table or view, in order.
 std::vector<std::string> ColumnsOf(const Database& db, const std::string& table);
 

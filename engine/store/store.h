@@ -105,35 +105,6 @@ struct Lease {
 bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
                 const std::string& identity);
 
-// What `jumpsweep sql` may use. A statement that reaches a limit is
-// stopped and refused (QueryError), its result not shown.
-struct SqlLimits {
-  double timeout_s = 60;                   // its wall time, s
-  int64_t max_rows = 1000000;              // rows of the result
-  int64_t max_bytes = int64_t{256} << 20;  // the result in memory, and any one value; SQLite's
-                                           // heap (sorting, temporary tables) gets 64 MiB more
-};
-
-struct MergeReport {
-  int64_t sweeps_added = 0;
-  int64_t memberships_added = 0;
-  int64_t runs_copied = 0;     // finished runs copied (new, or replacing pending/running/failed)
-  int64_t runs_pending = 0;    // unfinished input runs added as pending
-  int64_t runs_unchanged = 0;  // finished in both with identical results
-};
-
-// Merge refused: the same run key has a different own search (its pass-0
-// starts rows) in OUT and an input.
-class MergeConflictError : public DbError {
- public:
-  MergeConflictError(const std::string& message, std::vector<std::string> keys)
-      : DbError(message), keys_(std::move(keys)) {}
-  const std::vector<std::string>& keys() const { return keys_; }
-
- private:
-  std::vector<std::string> keys_;
-};
-
 class Store {
  public:
   // Opens (and, when writable, creates and migrates) the database at
@@ -146,6 +117,7 @@ class Store {
 
   const std::string& path() const { return db_.path(); }
   Database& db() { return db_; }
+  const Database& db() const { return db_; }
 
   // The clock every stored time and lease is read from (Unix seconds):
   // NowUnix unless a test sets another, to expire a lease or order two
@@ -291,28 +263,6 @@ class Store {
               int64_t limit = -1) const;
   // The column names Query accepts besides run key names.
   std::vector<std::string> QueryColumns() const;
-  // Trusted SQL from the engine's store and its tests, parameters bound.
-  Table Select(const std::string& sql, const std::vector<Value>& params = {}) const;
-
-  // `jumpsweep sql`: one read-only statement on a read-only connection.
-  // An authorizer allows only SELECT, reads, functions, recursive CTEs and
-  // introspection pragmas (table_info, index_list, ..., user_version read).
-  // Within `limits`. Throws QueryError for refused or malformed SQL and for
-  // a limit reached, DbInputError for a newer schema or a file that is not
-  // a jumpsweep database, DbError for the database's own errors.
-  static Table ReadOnlySql(const std::string& path, const std::string& sql,
-                           const SqlLimits& limits = {});
-
-  // `jumpsweep merge OUT IN...`: in one transaction on OUT (created if
-  // missing), unions sweeps and membership and copies each input's finished
-  // runs that OUT lacks or has pending/running/failed. A run finished in
-  // both must have the same own search (its pass-0 starts rows, all
-  // columns but the wall time, compared exactly, NULL-safe); then the
-  // better value (cross-seeding may have improved either copy) is kept.
-  // A different own search is a conflict: nothing is written (a new OUT is
-  // removed) and MergeConflictError lists the keys. Inputs must be regular
-  // files with this binary's schema version. Idempotent.
-  static MergeReport Merge(const std::string& out_path, const std::vector<std::string>& in_paths);
 
  private:
   explicit Store(Database db) : db_(std::move(db)) {}

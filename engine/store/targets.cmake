@@ -34,7 +34,8 @@ add_library(js_store
             ${CMAKE_SOURCE_DIR}/engine/store/store.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_write.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_query.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/store_merge.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/merge.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/read_only_sql.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/store_cross_seed.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/process.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/stored_input.cpp

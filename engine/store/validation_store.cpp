@@ -212,7 +212,7 @@ void Store::WriteValidation(const RunValidation& v, const std::string& engine_ve
 
 std::vector<ValidationRow> Store::ReadValidation(const std::string& key,
                                                  double* source_performance_m) const {
-  const Table t = Select(
+  const Table t = Select(db_,
       std::string("SELECT scenario, kind, dt_s, status, error, performance_m, jump_height_m, "
                   "takeoff_time_s, feasible, violations_json, details_json, source_performance_m, ") +
           kReplayColumns + " FROM validation WHERE run_key = ? ORDER BY rowid",

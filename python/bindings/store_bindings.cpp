@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "engine/store/read_only_sql.h"
 #include "engine/store/store.h"
 #include "engine/store/stored_input.h"
 #include "python/bindings/convert.h"
@@ -73,7 +74,7 @@ void AddStoreBindings(py::module_& m) {
           store::Table t;
           {
             py::gil_scoped_release release;
-            t = store::Store::ReadOnlySql(path, sql, limits);
+            t = store::ReadOnlySql(path, sql, limits);
           }
           return TableToPython(t);
         },

@@ -104,32 +104,30 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   for (size_t i = 0; i < runs.size(); ++i) {
     CHECK(ValueOf(after[i]) >= ValueOf(before[i]));  // only ever improves
     // The results table holds the final winner.
-    const auto t = db.Select("SELECT performance_m, free_points_json, best_origin FROM results WHERE run_key = ?",
+    const auto t = store::Select(db.db(), "SELECT performance_m, free_points_json, best_origin FROM results WHERE run_key = ?",
                              {runs[i].key});
     if (after[i].performance) {
       CHECK(std::get<double>(t.rows.at(0).at(0)) == *after[i].performance);
     }
   }
   // Every improvement names its donor and pass, and its rows are in `starts`.
-  const auto imp = db.Select(
-      "SELECT c.run_key, c.donor_key, c.pass, r.best_origin FROM cross_seed AS c "
+  const auto imp = store::Select(db.db(), "SELECT c.run_key, c.donor_key, c.pass, r.best_origin FROM cross_seed AS c "
       "JOIN results AS r ON r.run_key = c.run_key WHERE c.improved = 1");
   MESSAGE(imp.rows.size() << " improvement(s)");
   for (const auto& row : imp.rows) {
     CHECK(std::holds_alternative<std::string>(row[1]));
     CHECK(row[3] == store::Value(std::string("cross-seed")));
     CHECK(std::get<int64_t>(row[2]) >= 1);
-    const auto rows = db.Select(
-        "SELECT count(*) FROM starts WHERE run_key = ? AND origin = 'cross-seed' AND donor_key = ? AND pass = ?",
+    const auto rows = store::Select(db.db(), "SELECT count(*) FROM starts WHERE run_key = ? AND origin = 'cross-seed' AND donor_key = ? AND pass = ?",
         {row[0], row[1], row[2]});
     CHECK(std::get<int64_t>(rows.rows[0][0]) >= 1);
   }
   // A rerun finds the sweep converged and changes nothing.
-  const auto snapshot = db.Select("SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key");
+  const auto snapshot = store::Select(db.db(), "SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key");
   const crossseed::CrossSeedReport again = crossseed::CrossSeed(db, "small", runs, opt, nullptr);
   CHECK(again.converged);
   CHECK(again.improved == 0);
-  CHECK(db.Select("SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key").rows ==
+  CHECK(store::Select(db.db(), "SELECT run_key, performance_m, free_points_json FROM results ORDER BY run_key").rows ==
         snapshot.rows);
 }
 
@@ -160,7 +158,7 @@ TEST_CASE("runs added to a cross-seeded sweep are cross-seeded with it") {
   CHECK(again.converged);
   CHECK(again.passes > first.passes);
   for (const SweepRun& r : runs) {  // every run, old and new, has a row of the last pass
-    CHECK(db.Select("SELECT count(*) FROM cross_seed WHERE sweep_name = 'grows' AND run_key = ? AND pass = ?",
+    CHECK(store::Select(db.db(), "SELECT count(*) FROM cross_seed WHERE sweep_name = 'grows' AND run_key = ? AND pass = ?",
                     {r.key, static_cast<int64_t>(again.passes)})
               .rows[0][0] == store::Value(int64_t{1}));
   }
@@ -219,7 +217,7 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
                        << " m, conventional " << w[conventional].performance.value_or(NAN) << " m");
   // The stored design values lie in the bounds, and the stored motion at
   // those values gives the stored value.
-  const auto row = db.Select("SELECT design_json, performance_m FROM results WHERE run_key = ?",
+  const auto row = store::Select(db.db(), "SELECT design_json, performance_m FROM results WHERE run_key = ?",
                              {runs[codesign].key});
   const nlohmann::json design = nlohmann::json::parse(std::get<std::string>(row.rows.at(0).at(0)));
   const double k = design.at("spring.stiffness"), theta = design.at("spring.activation_angle_deg");

@@ -146,16 +146,14 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   const auto [own_worst, own_feasible] = IndependentWorstCase(runs[0].spec, w[1].free_points, names);
   CHECK(own_feasible);
   CHECK(*w[1].performance == doctest::Approx(own_worst).epsilon(1e-12));
-  const auto row = db.Select(
-      "SELECT nominal_performance_m, worst_scenario, performance_m FROM results WHERE run_key = ?",
+  const auto row = store::Select(db.db(), "SELECT nominal_performance_m, worst_scenario, performance_m FROM results WHERE run_key = ?",
       {runs[1].key});
   const double nominal = std::get<double>(row.rows.at(0).at(0));
   CHECK(nominal >= *w[1].performance - 1e-12);
   const std::string worst = std::get<std::string>(row.rows[0][1]);
   CHECK((worst == "nominal" || std::find(names.begin(), names.end(), worst) != names.end()));
   // A plain run stores neither.
-  const auto plain = db.Select(
-      "SELECT nominal_performance_m IS NULL AND worst_scenario IS NULL FROM results WHERE run_key = ?",
+  const auto plain = store::Select(db.db(), "SELECT nominal_performance_m IS NULL AND worst_scenario IS NULL FROM results WHERE run_key = ?",
       {runs[0].key});
   CHECK(std::get<int64_t>(plain.rows.at(0).at(0)) == 1);
   // The nominal run is not beaten by the robust winner replayed nominally

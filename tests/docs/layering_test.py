@@ -62,7 +62,7 @@ for name, allowed in sorted(own_settings.items()):
             problems.append(f"{os.path.relpath(file, root)}:{n}: {name}/ includes spec/{m.group(1)}; "
                             f"of spec/ it reads only {', '.join(sorted(allowed))}")
 # The schema's owner: SQL text, prepared statements and Select() stay in engine/store/.
-sql = re.compile(r'"\s*(SELECT|INSERT|UPDATE|DELETE|CREATE|DROP|ALTER|PRAGMA|WITH)\s|\bStatement\b|\.Select\(')
+sql = re.compile(r'"\s*(SELECT|INSERT|UPDATE|DELETE|CREATE|DROP|ALTER|PRAGMA|WITH)\s|\bStatement\b|\bSelect\(')
 for name, path in sorted(folders.items()):
     if name == "store":
         continue

@@ -41,7 +41,7 @@ store::RunList ListOf(const std::vector<SweepRun>& runs) {
 }
 
 int64_t Count(store::Store& s, const std::string& sql) {
-  return std::get<int64_t>(s.Select(sql).rows.at(0).at(0));
+  return std::get<int64_t>(store::Select(s.db(), sql).rows.at(0).at(0));
 }
 
 }  // namespace
@@ -87,7 +87,7 @@ TEST_CASE("a commit that fails mid-sweep stops the workers and keeps every commi
     // Every committed run is complete: its results row and its time series.
     CHECK(Count(s, "SELECT count(*) FROM results") == finished);
     CHECK(Count(s, "SELECT count(DISTINCT run_key) FROM samples") == finished);
-    CHECK(std::get<std::string>(s.Select("PRAGMA integrity_check").rows.at(0).at(0)) == "ok");
+    CHECK(std::get<std::string>(store::Select(s.db(), "PRAGMA integrity_check").rows.at(0).at(0)) == "ok");
     // With room again, a rerun finishes the sweep.
     const std::vector<SweepRun> runs = CheapRuns(n);
     const sched::SchedulerReport rep = sched::RunAll(s, runs, opt, nullptr);

@@ -19,8 +19,10 @@
 #include "engine/sim/timeseries.h"
 #include "engine/spec/run_key_hash.h"
 #include "engine/spec/run_spec.h"
+#include "engine/store/merge.h"
 #include "engine/store/migrations.h"
 #include "engine/store/process.h"
+#include "engine/store/read_only_sql.h"
 #include "engine/store/stored_input.h"
 #include "tests/temp_dir.h"
 
@@ -90,7 +92,7 @@ RunResult MakeResult(const std::string& status, double height) {
 }
 
 int64_t Count(Store& s, const std::string& sql, const std::vector<Value>& params = {}) {
-  return std::get<int64_t>(s.Select(sql, params).rows.at(0).at(0));
+  return std::get<int64_t>(Select(s.db(), sql, params).rows.at(0).at(0));
 }
 
 int64_t RowsOf(Store& s, const std::string& table, const std::string& key) {
@@ -102,7 +104,7 @@ std::string Dump(const std::string& path) {
   Store s = Store::Open(path, true);
   std::string out;
   for (const char* t : {"sweeps", "sweep_runs", "runs", "results", "starts", "samples"}) {
-    Table tab = s.Select(std::string("SELECT * FROM ") + t + " ORDER BY 1, 2");
+    Table tab = Select(s.db(), std::string("SELECT * FROM ") + t + " ORDER BY 1, 2");
     out += std::string("#") + t + "\n";
     for (const auto& row : tab.rows) {
       for (const Value& v : row) out += ValueToString(v) + "|";
@@ -141,8 +143,8 @@ TEST_CASE("migrations create the schema and track user_version") {
     Store s = Store::Open(path);
     CHECK(SchemaVersion(s.db()) == LatestSchemaVersion());
     CHECK(LatestSchemaVersion() >= 1);
-    CHECK(s.Select("PRAGMA journal_mode").rows[0][0] == Value(std::string("wal")));
-    CHECK(s.Select("PRAGMA foreign_keys").rows[0][0] == Value(int64_t{1}));
+    CHECK(Select(s.db(), "PRAGMA journal_mode").rows[0][0] == Value(std::string("wal")));
+    CHECK(Select(s.db(), "PRAGMA foreign_keys").rows[0][0] == Value(int64_t{1}));
     // The results and samples columns are the names the engine produces.
     std::vector<std::string> expect = {"run_key"};
     for (const auto& [name, v] : ResultScalars(RunResult{})) expect.push_back(name);
@@ -153,17 +155,17 @@ TEST_CASE("migrations create the schema and track user_version") {
       expect.push_back(c);
     }
     // Later migrations append columns: compare as sets.
-    auto have = Names(s.Select("SELECT name FROM pragma_table_info('results')"));
+    auto have = Names(Select(s.db(), "SELECT name FROM pragma_table_info('results')"));
     std::sort(have.begin(), have.end());
     std::sort(expect.begin(), expect.end());
     CHECK(have == expect);
     expect = {"run_key", "k"};
     for (const auto& c : TimeSeriesColumns()) expect.push_back(c);
-    CHECK(Names(s.Select("SELECT name FROM pragma_table_info('samples')")) == expect);
+    CHECK(Names(Select(s.db(), "SELECT name FROM pragma_table_info('samples')")) == expect);
   }
   Store again = Store::Open(path);  // already current: nothing to do
   CHECK(SchemaVersion(again.db()) == LatestSchemaVersion());
-  CHECK(Store::Open(path, true).Select("PRAGMA integrity_check").rows[0][0] ==
+  CHECK(Select(Store::Open(path, true).db(), "PRAGMA integrity_check").rows[0][0] ==
         Value(std::string("ok")));
 }
 
@@ -178,7 +180,7 @@ TEST_CASE("a database newer than the binary is refused") {
                              std::to_string(LatestSchemaVersion()) + "); upgrade jumpsweep";
   CHECK(ErrorOf([&] { Store::Open(path); }) == expect);
   CHECK(ErrorOf([&] { Store::Open(path, true); }) == expect);
-  CHECK(ErrorOf([&] { Store::ReadOnlySql(path, "SELECT 1"); }) == expect);
+  CHECK(ErrorOf([&] { ReadOnlySql(path, "SELECT 1"); }) == expect);
   CHECK_THROWS_AS(Store::Open(path), DbInputError);
   // In rollback-journal mode it stays so: refused before the switch to WAL.
   {
@@ -221,7 +223,7 @@ TEST_CASE("RegisterSweep is idempotent, shares runs, never touches existing ones
   CHECK(s.SpecJson(a[0].first) == a[0].second);
   CHECK(s.ResolveKey(a[0].first.substr(0, 10)) == a[0].first);
   CHECK_THROWS_AS(s.ResolveKey("zz"), QueryError);
-  CHECK(std::get<std::string>(s.Select("SELECT title FROM sweeps WHERE name = 'a'").rows[0][0]) ==
+  CHECK(std::get<std::string>(Select(s.db(), "SELECT title FROM sweeps WHERE name = 'a'").rows[0][0]) ==
         "Sweep A v2");
 
   const auto summary = s.Summary();
@@ -246,7 +248,7 @@ TEST_CASE("claims, leases, reclaim after expiry, release") {
 
   CHECK(s.ClaimRun(keys, false, "h1", 11, 60) == keys[0]);
   CHECK(s.ClaimRun(keys, false, "h2", 22, 60) == keys[1]);  // keys[0] is leased
-  Table row = s.Select("SELECT status, host, pid, attempts FROM runs WHERE key = ?", {keys[0]});
+  Table row = Select(s.db(), "SELECT status, host, pid, attempts FROM runs WHERE key = ?", {keys[0]});
   CHECK(row.rows[0] ==
         std::vector<Value>{std::string("running"), std::string("h1"), int64_t{11}, int64_t{1}});
   CHECK(s.RenewLeases({keys[0], keys[1]}, "h1", 11, 60) == 1);  // only its own
@@ -353,8 +355,7 @@ TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
   CHECK(RowsOf(s, "results", k0) == 1);
   CHECK(RowsOf(s, "starts", k0) == 2);
   CHECK(RowsOf(s, "samples", k0) == 3);
-  Table run = s.Select(
-      "SELECT status, error, wall_time_s, engine_version, git_commit, shard, lease_expires_at "
+  Table run = Select(s.db(), "SELECT status, error, wall_time_s, engine_version, git_commit, shard, lease_expires_at "
       "FROM runs WHERE key = ?",
       {k0});
   CHECK(run.rows[0] == std::vector<Value>{std::string("ok"), nullptr, 1.5, std::string("0.1.0"),
@@ -363,8 +364,7 @@ TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
   REQUIRE(samples.size() == 3);
   CHECK(samples[1][5] == r.samples[1][5]);
   CHECK(std::isnan(samples[2][13]));
-  Table res = s.Select(
-      "SELECT jump_height_m, spring_engaged, best_start, free_points_json, "
+  Table res = Select(s.db(), "SELECT jump_height_m, spring_engaged, best_start, free_points_json, "
       "violations_json FROM results WHERE run_key = ?",
       {k0});
   CHECK(res.rows[0] == std::vector<Value>{0.3, int64_t{1}, int64_t{1}, std::string("[0.1,0.2,0.3]"),
@@ -403,8 +403,8 @@ TEST_CASE("WriteResult stores everything in one transaction, idempotently") {
   pending.status = RunStatus::kPending;
   CHECK_THROWS_AS(s.WriteResult(k0, pending, "v", "c", ""), DbError);
 
-  CHECK(s.Select("PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
-  CHECK(s.Select("PRAGMA foreign_key_check").rows.empty());
+  CHECK(Select(s.db(), "PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
+  CHECK(Select(s.db(), "PRAGMA foreign_key_check").rows.empty());
 }
 
 TEST_CASE("query: filters, columns, run keys, injection attempts") {
@@ -460,7 +460,7 @@ TEST_CASE("query: filters, columns, run keys, injection attempts") {
   CHECK(std::find(cols.begin(), cols.end(), "jump_height_m") != cols.end());
   CHECK(std::find(cols.begin(), cols.end(), "stiffness") != cols.end());
   // The documented view query works.
-  CHECK(s.Select("SELECT robot, stiffness, activation_angle_deg, jump_height_m FROM v_results")
+  CHECK(Select(s.db(), "SELECT robot, stiffness, activation_angle_deg, jump_height_m FROM v_results")
             .rows.size() == 2);
 }
 
@@ -472,19 +472,19 @@ TEST_CASE("ReadOnlySql allows one SELECT and refuses everything else") {
     s.RegisterSweep("x", "", "", Runs({1000, 2000}));
   }
   const std::string before = Dump(path);
-  Table t = Store::ReadOnlySql(path, "SELECT robot, stiffness FROM v_runs ORDER BY stiffness;");
+  Table t = ReadOnlySql(path, "SELECT robot, stiffness FROM v_runs ORDER BY stiffness;");
   CHECK(t.header == std::vector<std::string>{"robot", "stiffness"});
   CHECK(t.rows.size() == 2);
-  CHECK(Store::ReadOnlySql(path, "  SELECT count(*) FROM runs ; -- done\n").rows[0][0] ==
+  CHECK(ReadOnlySql(path, "  SELECT count(*) FROM runs ; -- done\n").rows[0][0] ==
         Value(int64_t{2}));
-  CHECK(Store::ReadOnlySql(path,
+  CHECK(ReadOnlySql(path,
                            "WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM n "
                            "WHERE i < 5) SELECT sum(i) FROM n")
             .rows[0][0] == Value(int64_t{15}));
-  CHECK(Store::ReadOnlySql(path, "SELECT name FROM pragma_table_info('runs')").rows.size() > 5);
-  CHECK(Store::ReadOnlySql(path, "SELECT value FROM json_each('[1,2,3]')").rows.size() == 3);
-  CHECK(Store::ReadOnlySql(path, "PRAGMA table_info(results)").rows.size() > 20);
-  CHECK(Store::ReadOnlySql(path, "PRAGMA user_version").rows[0][0] ==
+  CHECK(ReadOnlySql(path, "SELECT name FROM pragma_table_info('runs')").rows.size() > 5);
+  CHECK(ReadOnlySql(path, "SELECT value FROM json_each('[1,2,3]')").rows.size() == 3);
+  CHECK(ReadOnlySql(path, "PRAGMA table_info(results)").rows.size() > 20);
+  CHECK(ReadOnlySql(path, "PRAGMA user_version").rows[0][0] ==
         Value(int64_t{LatestSchemaVersion()}));
 
   for (const std::string& sql :
@@ -510,12 +510,12 @@ TEST_CASE("ReadOnlySql allows one SELECT and refuses everything else") {
                                 "   -- nothing",
                                 "SELECT * FROM nosuch"}) {
     CAPTURE(sql);
-    CHECK_THROWS_AS(Store::ReadOnlySql(path, sql), QueryError);
+    CHECK_THROWS_AS(ReadOnlySql(path, sql), QueryError);
   }
-  CHECK(ErrorOf([&] { Store::ReadOnlySql(path, "DELETE FROM runs"); }).find("read-only") !=
+  CHECK(ErrorOf([&] { ReadOnlySql(path, "DELETE FROM runs"); }).find("read-only") !=
         std::string::npos);
   CHECK(ErrorOf([&] {
-          Store::ReadOnlySql(path, "SELECT 1; SELECT 2");
+          ReadOnlySql(path, "SELECT 1; SELECT 2");
         }).find("exactly one statement") != std::string::npos);
   CHECK(!fs::exists(dir.File("other.db")));
   CHECK(Dump(path) == before);
@@ -535,7 +535,7 @@ TEST_CASE(
   const sqlite3_int64 heap_before = sqlite3_hard_heap_limit64(-1);
   auto error = [&](const std::string& sql) {
     try {
-      Store::ReadOnlySql(path, sql, small);
+      ReadOnlySql(path, sql, small);
     } catch (const QueryError& e) {
       return std::string(e.what());
     }
@@ -566,7 +566,7 @@ TEST_CASE(
             .find("more memory than jumpsweep sql allows SQLite (65 MiB") != std::string::npos);
   CHECK(sqlite3_hard_heap_limit64(-1) == heap_before);  // restored
   // Within the limits, as usual.
-  CHECK(Store::ReadOnlySql(path, many + "SELECT count(*) FROM c", small).rows[0][0] ==
+  CHECK(ReadOnlySql(path, many + "SELECT count(*) FROM c", small).rows[0][0] ==
         Value(int64_t{250000}));
 }
 
@@ -599,7 +599,7 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     Store s = Store::Open(out);  // OUT already knows run 2 as pending
     s.RegisterSweep("t", "T", "t.json", {runs[2]});
   }
-  const MergeReport rep = Store::Merge(out, {a, b});
+  const MergeReport rep = Merge(out, {a, b});
   CHECK(rep.sweeps_added == 1);    // "u"
   CHECK(rep.runs_copied == 4);     // a:0, a:1 (failed), b:1 (replaces failed), b:2
   CHECK(rep.runs_unchanged == 1);  // b:0 == a:0
@@ -616,13 +616,13 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     // Validation rows travel with their results (run 0 from a, run 2 from b).
     CHECK(Count(s, "SELECT count(*) FROM validation") == 2);
     CHECK(Count(s, "SELECT count(*) FROM validation WHERE run_key = ? AND scenario = 'dt/2'", {runs[0].first}) == 1);
-    CHECK(s.Select("PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
-    CHECK(s.Select("PRAGMA foreign_key_check").rows.empty());
+    CHECK(Select(s.db(), "PRAGMA integrity_check").rows[0][0] == Value(std::string("ok")));
+    CHECK(Select(s.db(), "PRAGMA foreign_key_check").rows.empty());
   }
   const std::string merged = Dump(out);
-  Store::Merge(out, {a, b});
+  Merge(out, {a, b});
   CHECK(Dump(out) == merged);
-  Store::Merge(out, {b, a});
+  Merge(out, {b, a});
   CHECK(Dump(out) == merged);
 
   // A different result for a finished key: refused, OUT unchanged.
@@ -635,7 +635,7 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     s.WriteResult(runs[0].first, r, "v", "c", "");
   }
   try {
-    Store::Merge(out, {a, c});
+    Merge(out, {a, c});
     FAIL("merge should refuse the conflict");
   } catch (const MergeConflictError& e) {
     CHECK(e.keys() == std::vector<std::string>{runs[0].first});
@@ -645,7 +645,7 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   CHECK(Dump(out) == merged);
   // A refused merge into a new OUT leaves no file behind.
   const std::string fresh = dir.File("fresh.db");
-  CHECK_THROWS_AS(Store::Merge(fresh, {a, c}), MergeConflictError);
+  CHECK_THROWS_AS(Merge(fresh, {a, c}), MergeConflictError);
   CHECK_FALSE(fs::exists(fresh));
   CHECK_FALSE(fs::exists(fresh + "-wal"));
 
@@ -660,26 +660,26 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
     r.summary.peak_torque_Nm[2] = 7.5;
     s.WriteResult(runs[0].first, r, "v", "c", "");
   }
-  const MergeReport rep_worse = Store::Merge(out, {worse});
+  const MergeReport rep_worse = Merge(out, {worse});
   CHECK(rep_worse.runs_copied == 0);
   CHECK(Dump(out) == merged);
-  Store::Merge(out, {better});
+  Merge(out, {better});
   {
     Store s = Store::Open(out);
-    CHECK(s.Select("SELECT performance_m FROM results WHERE run_key = ?", {runs[0].first}).rows[0][0] ==
+    CHECK(Select(s.db(), "SELECT performance_m FROM results WHERE run_key = ?", {runs[0].first}).rows[0][0] ==
           Value(0.5));
   }
   const std::string with_better = Dump(out);
-  Store::Merge(out, {a, b});
+  Merge(out, {a, b});
   CHECK(Dump(out) == with_better);
 
   // An input of another schema version: refused, OUT unchanged.
   SetUserVersion(c, LatestSchemaVersion() + 1);
-  CHECK(ErrorOf([&] { Store::Merge(out, {a, c}); }).find("schema version") != std::string::npos);
+  CHECK(ErrorOf([&] { Merge(out, {a, c}); }).find("schema version") != std::string::npos);
   CHECK(Dump(out) == with_better);
-  CHECK_THROWS_AS(Store::Merge(out, {dir.File("missing.db")}), DbError);
+  CHECK_THROWS_AS(Merge(out, {dir.File("missing.db")}), DbError);
   // A directory as input: a clear message, not "disk I/O error".
-  CHECK(ErrorOf([&] { Store::Merge(out, {dir.path.string()}); }).find("not a regular file") !=
+  CHECK(ErrorOf([&] { Merge(out, {dir.path.string()}); }).find("not a regular file") !=
         std::string::npos);
 }
 
@@ -792,7 +792,7 @@ TEST_CASE("merge refuses a crafted key and leaves no new OUT") {
     s.db().Exec("INSERT INTO runs (key, spec_json) VALUES ('../../../../" + key.substr(12) + "', '" +
                 spec + "')");
   }
-  const std::string why = ErrorOf([&] { Store::Merge(out, {in}); });
+  const std::string why = ErrorOf([&] { Merge(out, {in}); });
   CHECK(why.find("run '../../../../") != std::string::npos);
   CHECK(why.find("lowercase hex") != std::string::npos);
   CHECK_FALSE(fs::exists(out));

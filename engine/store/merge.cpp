@@ -1,11 +1,13 @@
-// Store::Merge: shard databases into one. Inputs are read through their own
+// Merge: shard databases into one (merge.h). Inputs are read through their own
 // read-only connections rather than ATTACH: SQLite refuses ATTACH inside a
 // transaction and allows at most 10 attached databases, while the merge
 // must be one transaction over any number of shards.
-#include <filesystem>
-#include <optional>
+#include "engine/store/merge.h"
+
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "engine/store/integrity.h"
 #include "engine/store/migrations.h"
@@ -330,7 +332,7 @@ class InputMerger {
 
 }  // namespace
 
-MergeReport Store::Merge(const std::string& out_path, const std::vector<std::string>& in_paths) {
+MergeReport Merge(const std::string& out_path, const std::vector<std::string>& in_paths) {
   const int ours = LatestSchemaVersion();
   std::error_code ec;
   // A dangling link would have SQLite create its target, which a refused
@@ -370,7 +372,7 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
     }
   };
   try {
-    out_store.emplace(Open(out_path));
+    out_store.emplace(Store::Open(out_path));
   } catch (...) {
     remove_new_out();
     throw;
@@ -381,9 +383,9 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
   std::vector<std::string> conflict_sources;
   std::optional<Transaction> tx;
   try {
-    tx.emplace(out.db_);
+    tx.emplace(out.db());
     for (size_t i = 0; i < inputs.size(); ++i) {
-      InputMerger(inputs[i], in_paths[i], out.db_).Merge(&report, &conflicts);
+      InputMerger(inputs[i], in_paths[i], out.db()).Merge(&report, &conflicts);
       conflict_sources.resize(conflicts.size(), in_paths[i]);
     }
   } catch (...) {  // a crafted row, a constraint, a full disk: nothing stays
