@@ -15,14 +15,15 @@ BUILD_DIR=${BUILD_DIR:-build-asan}
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-nice -n 5 cmake --build "$BUILD_DIR" -j "$(nproc)" --target jumpsweep scheduler_test store_test sweep_test \
-  cross_seed_test robust_test
+nice -n 5 cmake --build "$BUILD_DIR" -j "$(nproc)" --target jumpsweep scheduler_test store_test run_queue_test \
+  results_test queries_test read_only_sql_test merge_test stored_input_test sweep_test cross_seed_test robust_test
 # Leaks are not what this checks: an interrupted run abandons its TBB arena
 # on purpose (the process exits right after).
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
-for t in scheduler_test store_test sweep_test cross_seed_test robust_test; do
+for t in scheduler_test store_test run_queue_test results_test queries_test read_only_sql_test \
+         merge_test stored_input_test sweep_test cross_seed_test robust_test; do
   echo "== $t"
   "$BUILD_DIR/tests/$t" || status=1
 done

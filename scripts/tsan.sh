@@ -35,11 +35,11 @@ flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-nice -n 5 cmake --build "$BUILD_DIR" -j "$JOBS" --target scheduler_test store_test cross_seed_test
+nice -n 5 cmake --build "$BUILD_DIR" -j "$JOBS" --target scheduler_test store_test run_queue_test cross_seed_test
 export LD_LIBRARY_PATH="$PWD/$tbb_lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 history_size=4"
 status=0
-for t in scheduler_test store_test cross_seed_test; do
+for t in scheduler_test store_test run_queue_test cross_seed_test; do
   echo "== $t"
   if ldd "$BUILD_DIR/tests/$t" | grep 'libtbb\.so' | grep -vq "$tbb_lib/"; then
     echo "tsan: $t loads an uninstrumented libtbb"; status=1; continue

@@ -131,7 +131,8 @@ endif()
 # `scripts/test.sh` runs every tier; `scripts/test.sh fast` runs unit and
 # integration. A test in no list (or in two) stops the configuration.
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
-    spec_test design_test progress_test sweep_test store_test motor_test html_test search_test judge_test
+    spec_test design_test progress_test sweep_test store_test run_queue_test results_test queries_test
+    read_only_sql_test merge_test stored_input_test motor_test html_test search_test judge_test
     report_test best_known_test fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
     replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test

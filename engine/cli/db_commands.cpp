@@ -8,9 +8,13 @@
 #include "engine/common/host.h"
 #include "engine/sim/timeseries.h"
 #include "engine/store/merge.h"
+#include "engine/store/queries.h"
 #include "engine/store/read_only_sql.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 #include "engine/store/stored_input.h"
+#include "engine/store/sweep_status.h"
 
 namespace jumpsweep::cli {
 namespace {
@@ -90,7 +94,7 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
     cmd->callback([=] {
       *run = [=] {
         store::Store s = OpenExisting(*db);
-        for (const auto& st : s.Summary(*sweep, HostName())) {
+        for (const auto& st : store::SweepStatuses(s, *sweep, HostName())) {
           std::cout << "sweep " << (st.name.empty() ? "(none)" : st.name)
                     << (st.title.empty() ? "" : ": " + st.title) << "\n  " << st.total << " runs:";
           for (const auto& [k, n] : st.counts) std::cout << " " << k << " " << n;
@@ -133,7 +137,8 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
         CheckFormat(a->format, {"table", "csv", "json"});
         store::Store s = OpenExisting(a->db);
         try {
-          PrintTable(s.Query(a->sweep, a->where, a->columns, a->order, a->limit), a->format);
+          PrintTable(store::Queries(s).Query(a->sweep, a->where, a->columns, a->order, a->limit),
+                     a->format);
         } catch (const store::QueryError& e) {
           throw UsageError(e.what());
         }
@@ -154,18 +159,19 @@ void AddDbCommands(CLI::App& app, CommandFn* run) {
         store::Store s = OpenExisting(a->db);
         std::string key;
         try {
-          key = s.ResolveKey(a->run);
+          key = store::Queries(s).ResolveKey(a->run);
         } catch (const store::QueryError& e) {
           throw UsageError(e.what());
         }
-        const auto rows = s.Samples(key);
+        const auto rows = store::Results(s).Samples(key);
         if (a->format == "csv") {
           WriteTimeSeriesCsv(std::cout, rows);
         } else {
           nlohmann::json j;
           j["key"] = key;
-          j["status"] = *s.Status(key);
-          j["spec"] = store::ParseStoredJson(*s.SpecJson(key), "run " + key + "'s spec_json");
+          j["status"] = *store::RunQueue(s).Status(key);
+          j["spec"] = store::ParseStoredJson(*store::Queries(s).SpecJson(key),
+                                             "run " + key + "'s spec_json");
           j["columns"] = TimeSeriesColumns();
           j["samples"] = nlohmann::json::array();
           for (const auto& r : rows) {

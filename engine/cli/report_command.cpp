@@ -100,10 +100,12 @@ int RunValidationReport(const ReportArgs& a) {
   }
   const std::string path = DatabasePath(a.db);
   if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
-  store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const store::ReportReads reads(store);
   const std::vector<std::string> chosen = a.table == "validation" ? names : std::vector<std::string>{a.table};
   for (size_t i = 0; i < chosen.size(); ++i) {
-    const std::string text = report::RenderValidationReport(store, chosen[i], a.format, a.drift_threshold);
+    const std::string text =
+        report::RenderValidationReport(reads, chosen[i], a.format, a.drift_threshold);
     if (a.out_dir.empty()) {
       std::cout << (i ? "\n" : "") << text;
       continue;
@@ -163,14 +165,15 @@ int RunReport(const ReportArgs& a) {
   const nlohmann::json paper = ReadPaperValues(a.paper_values);
   const std::string path = DatabasePath(a.db);
   if (!std::filesystem::exists(path)) throw UsageError("no database at '" + path + "'");
-  store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const store::Store store = store::Store::Open(path, /*read_only=*/true);
+  const store::ReportReads reads(store);
 
   const std::vector<std::string> chosen =
       a.table == "all" ? tables : std::vector<std::string>{a.table};
   if (a.out_dir.empty()) {
     for (size_t i = 0; i < chosen.size(); ++i) {
       std::cout << (i ? "\n" : "")
-                << report::RenderReport(store, chosen[i], a.format, paper, a.sweeps_dir,
+                << report::RenderReport(reads, chosen[i], a.format, paper, a.sweeps_dir,
                                         EngineVersion());
     }
     return kExitOk;
@@ -178,9 +181,10 @@ int RunReport(const ReportArgs& a) {
   CreateOutputDirectory(a.out_dir, "the report");
   for (const auto& t : chosen) {
     const std::filesystem::path file = std::filesystem::path(a.out_dir) / (t + "." + a.format);
-    WriteFileAtomically(file.string(),
-                        report::RenderReport(store, t, a.format, paper, a.sweeps_dir, EngineVersion()),
-                        "report file");
+    WriteFileAtomically(
+        file.string(),
+        report::RenderReport(reads, t, a.format, paper, a.sweeps_dir, EngineVersion()),
+        "report file");
     std::cout << "wrote " << file.string() << "\n";
   }
   return kExitOk;

@@ -14,6 +14,7 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/progress.h"
 #include "engine/run/sweep_run.h"
+#include "engine/store/run_queue.h"
 
 namespace jumpsweep::cli {
 namespace {
@@ -72,7 +73,10 @@ int RunRun(const RunArgs& args) {
 
   if (args.dry_run) {
     std::map<std::string, RunStatus> st;
-    if (std::filesystem::exists(db_path)) st = store::Store::Open(db_path, true).Statuses(keys);
+    if (std::filesystem::exists(db_path)) {
+      store::Store db = store::Store::Open(db_path, true);
+      st = store::RunQueue(db).Statuses(keys);
+    }
     int to_run = 0, cached = 0;
     // Besides the columns below, every key whose value differs between the
     // sweep's runs (an axis such as limits.torque), absent keys as "-".

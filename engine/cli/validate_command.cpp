@@ -16,7 +16,8 @@
 #include "engine/cli/commands.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
-#include "engine/store/validation_store.h"
+#include "engine/store/stored_run.h"
+#include "engine/store/validations.h"
 #include "engine/sweep/strict_json.h"
 #include "engine/validate/validation.h"
 
@@ -304,7 +305,7 @@ int RunValidate(const ValidateArgs& a) {
   int failed_rows = 0, not_performed = 0;
   for (const validate::StoredRun& run : runs) {
     const validate::RunValidation v = validate::ValidateMotion(run, options);
-    store.WriteValidation(v, EngineVersion(), GitCommit());
+    store::Validations(store).Write(v, EngineVersion(), GitCommit());
     for (const auto& r : v.rows) {
       failed_rows += !r.ok;
       not_performed += r.replay && r.replay->performed && !*r.replay->performed;

@@ -16,6 +16,7 @@
 #include "engine/pipeline/winner.h"
 #include "engine/spec/design.h"
 #include "engine/spec/run_keys.h"
+#include "engine/store/run_queue.h"
 
 namespace jumpsweep::crossseed {
 namespace {
@@ -126,13 +127,14 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
   std::vector<std::string> keys;
   for (const SweepRun& r : runs) keys.push_back(r.key);
   int unfinished = 0;
-  for (const auto& [k, st] : db.Statuses(keys)) unfinished += !IsFinished(st);
+  for (const auto& [k, st] : store::RunQueue(db).Statuses(keys)) unfinished += !IsFinished(st);
   if (unfinished > 0) {
     rep.skipped = std::to_string(unfinished) + " run(s) of the sweep are not finished";
     return rep;
   }
   const std::string host = opt.host;
-  if (!db.ClaimCrossSeed(sweep, host, opt.pid, opt.lease_s)) {
+  store::CrossSeedLog seed_log(db);
+  if (!seed_log.Claim(sweep, host, opt.pid, opt.lease_s)) {
     rep.skipped = "another process is cross-seeding this sweep";
     return rep;
   }
@@ -143,14 +145,14 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
   tbb::task_arena arena(jobs);
   std::mutex db_mutex;
-  const auto [last, last_gain] = db.LastCrossSeedPass(sweep);
+  const auto [last, last_gain] = seed_log.LastPass(sweep);
   rep.passes = last;
   // A finished pass that improved nothing: converged (in an earlier
   // process), unless runs joined the sweep after it (a sweep file that grew):
   // then every run's winner is replayed on every other once more.
   bool everyone = last > 0;
   if (everyone) {
-    const std::vector<std::string> done_last = db.CrossSeedDone(sweep, last);
+    const std::vector<std::string> done_last = seed_log.Done(sweep, last);
     const std::set<std::string> had(done_last.begin(), done_last.end());
     for (const std::string& k : keys) everyone = everyone && had.count(k);
   }
@@ -159,12 +161,12 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
     *opt.log << "cross-seeding: runs joined the sweep after pass " << last << ": cross-seeding again\n";
   }
   for (int pass = last + 1; !rep.converged && pass <= opt.max_passes; ++pass) {
-    const std::vector<store::Winner> frozen = db.FrozenWinners(sweep, pass - 1);
+    const std::vector<store::Winner> frozen = seed_log.FrozenWinners(sweep, pass - 1);
     std::map<std::string, std::vector<const store::Winner*>> group;
     for (const store::Winner& w : frozen) {
       if (run_of.count(w.key)) group[GroupKey(run_of.at(w.key)->canonical)].push_back(&w);
     }
-    const std::vector<std::string> done_list = db.CrossSeedDone(sweep, pass);
+    const std::vector<std::string> done_list = seed_log.Done(sweep, pass);
     const std::set<std::string> done(done_list.begin(), done_list.end());
     std::vector<const store::Winner*> todo;
     for (const store::Winner& w : frozen) {
@@ -193,18 +195,18 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
         }
         rec.sweep = sweep;
         std::lock_guard<std::mutex> lock(db_mutex);
-        db.WriteCrossSeed(rec);
-        db.ClaimCrossSeed(sweep, host, opt.pid, opt.lease_s);  // renew
+        seed_log.Write(rec);
+        seed_log.Claim(sweep, host, opt.pid, opt.lease_s);  // renew
         if (rec.improved) ++rep.improved;
       });
     });
     if (stop && stop->load()) {
       rep.interrupted = true;
-      db.ReleaseCrossSeed(sweep, host, opt.pid);
+      seed_log.Release(sweep, host, opt.pid);
       return rep;
     }
     // The pass is complete: summarize it from its rows.
-    const std::vector<store::Winner> after = db.FrozenWinners(sweep, pass);
+    const std::vector<store::Winner> after = seed_log.FrozenWinners(sweep, pass);
     int improved_runs = 0;
     double max_gain = 0;
     for (size_t i = 0; i < after.size(); ++i) {
@@ -214,7 +216,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
         max_gain = std::max(max_gain, std::isfinite(gain) ? gain : 1e9);
       }
     }
-    db.WriteCrossSeedPass(sweep, pass, improved_runs, max_gain);
+    seed_log.WritePass(sweep, pass, improved_runs, max_gain);
     rep.passes = pass;
     if (opt.log) {
       *opt.log << "cross-seed pass " << pass << ": " << improved_runs << " run(s) improved, largest gain "
@@ -223,7 +225,7 @@ CrossSeedReport CrossSeed(store::Store& db, const std::string& sweep, const std:
     }
     rep.converged = improved_runs == 0;
   }
-  db.ReleaseCrossSeed(sweep, host, opt.pid);
+  seed_log.Release(sweep, host, opt.pid);
   return rep;
 }
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/store/store.h"
+#include "engine/store/cross_seed_log.h"
 #include "engine/sweep/sweep.h"
 
 namespace jumpsweep::crossseed {

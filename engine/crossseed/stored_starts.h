@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "engine/pipeline/optimize.h"
-#include "engine/store/store.h"
+#include "engine/store/results.h"
 
 namespace jumpsweep::crossseed {
 

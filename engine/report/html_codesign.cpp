@@ -11,7 +11,8 @@ namespace jumpsweep::report {
 
 using nlohmann::json;
 
-std::vector<CodesignOptimum> CodesignOptima(store::Store& store, const std::vector<RunRow>& runs) {
+std::vector<CodesignOptimum> CodesignOptima(const store::ReportReads& reads,
+                                            const std::vector<RunRow>& runs) {
   std::vector<CodesignOptimum> out;
   for (const RunRow& r : runs) {
     const auto design = r.spec.find("design");
@@ -19,7 +20,7 @@ std::vector<CodesignOptimum> CodesignOptima(store::Store& store, const std::vect
         !design->is_object() || design->empty()) {
       continue;
     }
-    const store::Value stored = ResultColumn(store.ResultRecord(r.key), "design_json");
+    const store::Value stored = ResultColumn(reads.ResultRecord(r.key), "design_json");
     if (std::holds_alternative<std::nullptr_t>(stored)) continue;
     const json values = store::ParseStoredJsonOrDiscarded(store::ValueToString(stored));
     if (values.is_object() && !values.empty()) out.push_back({r.key, r.spec, values, *r.performance_m});

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/report/lookup.h"
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -22,7 +22,8 @@ struct CodesignOptimum {
 };
 
 // The ok co-design runs of `runs` with a stored design, in `runs`' order.
-std::vector<CodesignOptimum> CodesignOptima(store::Store& store, const std::vector<RunRow>& runs);
+std::vector<CodesignOptimum> CodesignOptima(const store::ReportReads& reads,
+                                            const std::vector<RunRow>& runs);
 
 // A design's values with units, e.g. "spring.stiffness 12000 N/m,
 // spring.activation_angle_deg -87.5 deg" (Short: 6 significant digits), escaped;

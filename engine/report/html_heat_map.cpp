@@ -162,8 +162,9 @@ std::string GridHeatMap(const Grid& g) {
   return HeatTable(g.title + " (engine)", g.corner, g.columns, labels, cells);
 }
 
-std::string SweepHeatMaps(store::Store& store, const std::vector<CodesignOptimum>& optima) {
-  const store::Table t = store.SweepCells();
+std::string SweepHeatMaps(const store::ReportReads& reads,
+                          const std::vector<CodesignOptimum>& optima) {
+  const store::Table t = reads.SweepCells();
   struct Run {
     std::string key, status;
     json spec;

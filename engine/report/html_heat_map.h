@@ -7,7 +7,7 @@
 
 #include "engine/report/format.h"
 #include "engine/report/html_codesign.h"
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -22,6 +22,7 @@ std::string GridHeatMap(const Grid& g);
 // `optima` of the map's task, robot and mass set whose design holds both
 // keys (a co-design winner's k and θ0 on a k x θ0 landscape) is marked ◆ in
 // the cell nearest its design, a link to its run, and listed under the map.
-std::string SweepHeatMaps(store::Store& store, const std::vector<CodesignOptimum>& optima);
+std::string SweepHeatMaps(const store::ReportReads& reads,
+                          const std::vector<CodesignOptimum>& optima);
 
 }  // namespace jumpsweep::report

@@ -34,10 +34,11 @@ Box Extent(const RobotModel& m, const std::vector<MotionSample>& samples) {
 
 }  // namespace
 
-std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::string& key) {
-  const store::Table t = store.SampleColumns(key, {"t_s", "x_m", "z_m", "alpha_foot_rad", "q_hip_rad", "q_knee_rad",
-                                                "q_ankle_rad", "com_x_m", "com_z_m", "f_heel_n_N", "f_toe_n_N",
-                                                "spring_tension_N", "spring_engaged"});
+std::vector<MotionSample> LoadMotionSamples(const store::ReportReads& reads,
+                                            const std::string& key) {
+  const store::Table t = reads.SampleColumns(
+      key, {"t_s", "x_m", "z_m", "alpha_foot_rad", "q_hip_rad", "q_knee_rad", "q_ankle_rad",
+            "com_x_m", "com_z_m", "f_heel_n_N", "f_toe_n_N", "spring_tension_N", "spring_engaged"});
   std::vector<MotionSample> out;
   for (const auto& r : t.rows) {
     MotionSample s;

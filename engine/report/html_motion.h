@@ -11,12 +11,13 @@
 
 #include "engine/model/robot_model.h"
 #include "engine/report/stick_figure.h"
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
 // The run's stored time series in step order (empty when none is stored).
-std::vector<MotionSample> LoadMotionSamples(store::Store& store, const std::string& key);
+std::vector<MotionSample> LoadMotionSamples(const store::ReportReads& reads,
+                                            const std::string& key);
 
 // The figure's model for a run's spec: its own leg (leg.* keys) and
 // variant, at its winning design for a co-design run (`design_json`, the

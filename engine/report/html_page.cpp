@@ -14,6 +14,7 @@
 #include "engine/report/lookup.h"
 #include "engine/report/paper_tables.h"
 #include "engine/report/paper_values.h"
+#include "engine/store/sweep_status.h"
 #include "engine/sweep/sweep.h"
 #include "engine/result/status.h"
 
@@ -31,7 +32,7 @@ std::string CellHtml(const Cell& c) {
          HtmlEscape(c.paper) + "</span>)</span>";
 }
 
-std::string StatusSection(store::Store& store) {
+std::string StatusSection(const store::Store& store) {
   std::ostringstream out;
   out << "<h2 id=\"status\">Sweeps: status</h2>\n<table>\n<caption>Runs per sweep and "
          "status</caption>\n<thead><tr><th scope=\"col\">sweep</th><th scope=\"col\">title</th>"
@@ -40,7 +41,7 @@ std::string StatusSection(store::Store& store) {
                                 RunStatus::kPending, RunStatus::kRunning};
   for (RunStatus s : statuses) out << "<th scope=\"col\">" << StatusName(s) << "</th>";
   out << "<th scope=\"col\">wall time (s)</th></tr></thead>\n<tbody>\n";
-  const std::vector<store::SweepStatus> sweeps = store.Summary();
+  const std::vector<store::SweepStatus> sweeps = store::SweepStatuses(store);
   for (const auto& s : sweeps) {
     out << "<tr><th scope=\"row\">" << HtmlEscape(s.name.empty() ? "(no sweep)" : s.name)
         << "</th><td>" << HtmlEscape(s.title) << "</td><td>" << s.total << "</td>";
@@ -54,7 +55,7 @@ std::string StatusSection(store::Store& store) {
   out << "<table>\n<caption>Failures and infeasible runs, with their reasons</caption>\n"
          "<thead><tr><th scope=\"col\">run</th><th scope=\"col\">status</th>"
          "<th scope=\"col\">reason</th></tr></thead>\n<tbody>\n";
-  const store::Table bad = store.UnsuccessfulRuns();
+  const store::Table bad = store::ReportReads(store).UnsuccessfulRuns();
   for (const auto& row : bad.rows) {
     const std::string key = store::ValueToString(row[0]);
     out << "<tr><td><a href=\"runs/" << Key12(key) << ".html\">" << Key12(key) << "</a></td><td>"
@@ -65,13 +66,13 @@ std::string StatusSection(store::Store& store) {
   return out.str() + "</tbody>\n</table>\n";
 }
 
-std::string ProvenanceSection(store::Store& store, const std::string& engine_version) {
+std::string ProvenanceSection(const store::ReportReads& reads, const std::string& engine_version) {
   std::ostringstream out;
   out << "<h2 id=\"provenance\">Provenance</h2>\n<p>Report written by jumpsweep "
       << HtmlEscape(engine_version) << ".</p>\n<table>\n<caption>Engine versions and commits "
       << "of the finished runs</caption>\n<thead><tr><th scope=\"col\">engine version</th>"
       << "<th scope=\"col\">git commit</th><th scope=\"col\">runs</th></tr></thead>\n<tbody>\n";
-  const store::Table t = store.RunCountsByVersion();
+  const store::Table t = reads.RunCountsByVersion();
   for (const auto& row : t.rows) {
     out << "<tr><td>" << HtmlEscape(store::ValueToString(row[0])) << "</td><td>"
         << HtmlEscape(store::ValueToString(row[1])) << "</td><td>"
@@ -137,12 +138,13 @@ std::string AllRunsTable(const std::vector<RunRow>& runs, size_t begin, size_t e
   return out.str() + "</tbody>\n</table>\n";
 }
 
-HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
+HtmlReportStats WriteHtmlReport(const store::Store& store, const std::string& out_dir,
                                 const nlohmann::json& paper_values, const std::string& sweeps_dir,
                                 const std::string& engine_version, int runs_per_page) {
   if (runs_per_page < 1) throw std::invalid_argument("runs per page must be at least 1");
   const PaperValues paper(paper_values);
-  const std::vector<RunRow> runs = LoadRuns(store);
+  const store::ReportReads reads(store);
+  const std::vector<RunRow> runs = LoadRuns(reads);
   std::ostringstream tables, heat, toc;
   std::vector<CompareGroup> groups;  // every paper table's rows and columns of >= 2 runs
   for (const auto& t : TableNames()) {
@@ -162,16 +164,18 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
           "missing</span>, failed and infeasible cells are marked, never filled; a value that "
           "the torque-limited MuJoCo replay does not perform (jumpsweep validate) is marked "
           "(not performed).</p>\n"
-       << "<nav><ul>\n" << toc.str()
+       << "<nav><ul>\n"
+       << toc.str()
        << "<li><a href=\"#heat\">Heat maps</a></li>\n<li><a href=\"#status\">Status</a></li>\n"
           "<li><a href=\"#provenance\">Provenance</a></li>\n<li><a href=\"#runs\">All runs</a>"
           "</li>\n</ul></nav>\n"
-       << "<h2>Tables</h2>\n" << tables.str()
-       << "<h2 id=\"heat\">Heat maps: Tables IV, V, VII and every 2-D sweep</h2>\n" << heat.str()
-       << SweepHeatMaps(store, CodesignOptima(store, runs)) << StatusSection(store) << ProvenanceSection(store, engine_version);
+       << "<h2>Tables</h2>\n"
+       << tables.str() << "<h2 id=\"heat\">Heat maps: Tables IV, V, VII and every 2-D sweep</h2>\n"
+       << heat.str() << SweepHeatMaps(reads, CodesignOptima(reads, runs)) << StatusSection(store)
+       << ProvenanceSection(reads, engine_version);
 
   // Every key is checked before anything is written: a key names a file.
-  const std::vector<std::string> keys = store.RunKeys();
+  const std::vector<std::string> keys = reads.RunKeys();
   for (const std::string& key : keys) Key12(key);
   const std::filesystem::path dir(out_dir);
   CreateOutputDirectory((dir / "runs").string(), "the report");
@@ -204,7 +208,7 @@ HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
     body << "</ul>\n";
   }
   for (const std::string& key : keys) {
-    const RunPage page = RenderRunPage(store, key);
+    const RunPage page = RenderRunPage(reads, key);
     WriteFile(dir / "runs" / (Key12(key) + ".html"), page.html, &stats.bytes);
     if (!page.data.empty()) WriteFile(dir / "runs" / (Key12(key) + ".js"), page.data, &stats.bytes);
     ++stats.runs;

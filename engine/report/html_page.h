@@ -16,7 +16,7 @@
 #include <string>
 
 #include "engine/report/format.h"
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -39,8 +39,9 @@ struct HtmlReportStats {
 // "All runs" is in index.html up to `runs_per_page` runs, else on pages
 // all-runs/1.html, 2.html, ... of that many rows each, which the index lists.
 inline constexpr int kRunsPerPage = 1000;
-HtmlReportStats WriteHtmlReport(store::Store& store, const std::string& out_dir,
+HtmlReportStats WriteHtmlReport(const store::Store& store, const std::string& out_dir,
                                 const nlohmann::json& paper_values, const std::string& sweeps_dir,
-                                const std::string& engine_version, int runs_per_page = kRunsPerPage);
+                                const std::string& engine_version,
+                                int runs_per_page = kRunsPerPage);
 
 }  // namespace jumpsweep::report

@@ -56,11 +56,11 @@ double TorqueBound(double tau_s_Nm, bool linear, double no_load_speed_radps, dou
   return tau_s_Nm * std::max(0.0, 1 - std::fabs(qdot_radps) / no_load_speed_radps);
 }
 
-json PhaseTimeline(store::Store& store, const std::string& key, const json& spec,
+json PhaseTimeline(const store::ReportReads& reads, const std::string& key, const json& spec,
                    const std::string& touchdowns_json, const std::string& flights_json) {
-  const store::Table t = store.SampleColumns(key, {"t_s", "f_heel_n_N", "f_toe_n_N", "spring_engaged", "tau_hip_Nm",
-                                                "tau_knee_Nm", "tau_ankle_Nm", "qd_hip_radps", "qd_knee_radps",
-                                                "qd_ankle_radps"});
+  const store::Table t = reads.SampleColumns(
+      key, {"t_s", "f_heel_n_N", "f_toe_n_N", "spring_engaged", "tau_hip_Nm", "tau_knee_Nm",
+            "tau_ankle_Nm", "qd_hip_radps", "qd_knee_radps", "qd_ankle_radps"});
   if (t.rows.size() < 2) return nullptr;
   const size_t n = t.rows.size();
   std::vector<double> time(n);

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -31,7 +31,8 @@ inline constexpr double kAtLimit = 0.99;
 // A flight's span notes its kind and take-off COM vz (an unweighting's also
 // its light colour). `spec`: the canonical spec; `touchdowns_json`,
 // `flights_json`: the result's ("" if none).
-nlohmann::json PhaseTimeline(store::Store& store, const std::string& key, const nlohmann::json& spec,
-                             const std::string& touchdowns_json, const std::string& flights_json);
+nlohmann::json PhaseTimeline(const store::ReportReads& reads, const std::string& key,
+                             const nlohmann::json& spec, const std::string& touchdowns_json,
+                             const std::string& flights_json);
 
 }  // namespace jumpsweep::report

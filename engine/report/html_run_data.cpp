@@ -86,11 +86,11 @@ json EncodeSeries(const std::vector<double>& y) {
   return {{"e", e}, {"d", std::move(d)}};
 }
 
-json RunPageData(store::Store& store, const std::string& key, const json& spec,
+json RunPageData(const store::ReportReads& reads, const std::string& key, const json& spec,
                  const store::Table& result) {
   std::vector<std::string> cols = {"t_s"};
   for (const char* c : kColumns) cols.push_back(c);
-  const store::Table t = store.SampleColumns(key, cols);
+  const store::Table t = reads.SampleColumns(key, cols);
   if (t.rows.size() < 2) return nullptr;
 
   json data;
@@ -110,14 +110,14 @@ json RunPageData(store::Store& store, const std::string& key, const json& spec,
   }
   data["series"] = std::move(series);
 
-  const std::vector<MotionSample> samples = LoadMotionSamples(store, key);
+  const std::vector<MotionSample> samples = LoadMotionSamples(reads, key);
   data["figure"] = nullptr;
   if (samples.size() >= 2) {
     const RobotModel m = FigureModel(spec, Text(ResultColumn(result, "design_json")));
     const KeyFrames keys = FindKeyFrames(samples, Number(ResultColumn(result, "takeoff_time_s")));
     data["figure"] = MotionData(m, samples, keys);
   }
-  data["phases"] = PhaseTimeline(store, key, spec, Text(ResultColumn(result, "touchdowns_json")),
+  data["phases"] = PhaseTimeline(reads, key, spec, Text(ResultColumn(result, "touchdowns_json")),
                                  Text(ResultColumn(result, "flights_json")));
   return data;
 }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -44,8 +44,8 @@ nlohmann::json EncodeSeries(const std::vector<double>& y);
 //    "figure": MotionData (html_motion.h) or null,
 //    "phases": PhaseTimeline (html_phase_timeline.h) or null}
 // `spec`: the canonical spec; `result`: the run's results row (or none).
-nlohmann::json RunPageData(store::Store& store, const std::string& key, const nlohmann::json& spec,
-                           const store::Table& result);
+nlohmann::json RunPageData(const store::ReportReads& reads, const std::string& key,
+                           const nlohmann::json& spec, const store::Table& result);
 
 // A run in a few words for a legend: its task and robot, the spring's
 // "k=" (N/m) and "θ0=" (deg) unless conventional or free (co-design: the spec's are

@@ -99,13 +99,13 @@ std::string KeyValueTable(const store::Table& t, const std::string& caption) {
 
 // The validation status in a sentence: not validated, or the torque-limited
 // replay's verdict (performed or not, and why), or validated without it.
-std::string ValidationStatus(store::Store& store, const std::string& key) {
-  const int64_t n = store.ValidationRowCount(key);
+std::string ValidationStatus(const store::ReportReads& reads, const std::string& key) {
+  const int64_t n = reads.ValidationRowCount(key);
   if (n == 0) {
     return "Not validated (no rows in the validation table).";
   }
   // The torque-limited replay's verdict: would the robot perform it?
-  const store::Table verdict = store.LimitedReplayVerdict(key);
+  const store::Table verdict = reads.LimitedReplayVerdict(key);
   if (verdict.rows.empty() || Text(verdict.rows[0][0]).empty()) {
     return "Validated (" + std::to_string(n) + " rows); no torque-limited replay verdict.";
   }
@@ -185,8 +185,8 @@ store::Table SpecAwayFromDefaults(const json& spec) {
 
 }  // namespace
 
-RunPage RenderRunPage(store::Store& store, const std::string& key) {
-  const store::Table run = store.RunRecord(key);
+RunPage RenderRunPage(const store::ReportReads& reads, const std::string& key) {
+  const store::Table run = reads.RunRecord(key);
   if (run.rows.empty()) throw std::invalid_argument("no run '" + key + "' in the database");
   const std::string status = Text(run.rows[0][1]);
   const bool ok = ParseRunStatus(status) == RunStatus::kOk;
@@ -199,9 +199,9 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
   body << "</p>\n";
 
   const json j = store::ParseStoredJsonOrDiscarded(Text(run.rows[0][10]));
-  const store::Table result = store.ResultRecord(key);
-  const json data = RunPageData(store, key, j, result);
-  body << RunSummaryCard(j, result, status, ValidationStatus(store, key));
+  const store::Table result = reads.ResultRecord(key);
+  const json data = RunPageData(reads, key, j, result);
+  body << RunSummaryCard(j, result, status, ValidationStatus(reads, key));
   if (data.is_object() && data["figure"].is_object()) {
     // Drawn by assets/report.js from the page's data.
     body << "<h2 id=\"motion\">The motion</h2>\n";
@@ -212,7 +212,7 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
     body << "<div id=\"film\"></div>\n<div id=\"animation\"></div>\n";
   }
 
-  const store::Table sweeps = store.SweepMemberships(key);
+  const store::Table sweeps = reads.SweepMemberships(key);
   body << "<h2>Run</h2>\n";
   store::Table meta = run;  // less its spec (below)
   meta.header.pop_back();
@@ -241,13 +241,14 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
       scalars.rows[0].push_back(result.rows[0][c]);
     }
     body << KeyValueTable(scalars, std::string("The winner's other scalars (") +
-                                       (ok ? "feasible" : "not feasible") + "; the summary card has the rest)")
-         << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("results", key) + "\" --db DB");
+                                       (ok ? "feasible" : "not feasible") +
+                                       "; the summary card has the rest)")
+         << FullNote("jumpsweep sql \"" + store::RunRowsSql("results", key) + "\" --db DB");
   }
 
   body << "<h2>Search</h2>\n"
-       << StartsSummary(store.StartRecords(key), Number(ResultColumn(result, "best_start")))
-       << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("starts", key) + "\" --db DB");
+       << StartsSummary(reads.StartRecords(key), Number(ResultColumn(result, "best_start")))
+       << FullNote("jumpsweep sql \"" + store::RunRowsSql("starts", key) + "\" --db DB");
 
   body << "<h2 id=\"time-series\">Time series</h2>\n";
   if (data.is_object()) {
@@ -260,14 +261,14 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
     body << "<p>No time series stored (the run has no feasible or closest motion).</p>\n";
   }
 
-  const store::Table validation = store.ValidationSummary(key);
+  const store::Table validation = reads.ValidationSummary(key);
   body << "<h2>Validation</h2>\n";
   if (validation.rows.empty()) {
     body << "<p>Not validated (<code>jumpsweep validate</code>).</p>\n";
   } else {
-    body << "<p>" << ValidationStatus(store, key) << "</p>\n";
+    body << "<p>" << ValidationStatus(reads, key) << "</p>\n";
     body << HtmlTable(validation, "Re-simulations of the stored optimum (jumpsweep validate)");
-    const store::Table replays = store.ReplayRecords(key);
+    const store::Table replays = reads.ReplayRecords(key);
     if (!replays.rows.empty()) {
       body << TransposedTable(replays,
                         "MuJoCo replays: torque-limited (servo limit in N m) and unlimited; "
@@ -275,7 +276,7 @@ RunPage RenderRunPage(store::Store& store, const std::string& key) {
                         "torque limit in s, peak contact forces in N, slip in mm, flights as "
                         "jumpsweep counts them, MuJoCo's step in s");
     }
-    body << FullNote("jumpsweep sql \"" + store::Store::RunRowsSql("validation", key) + "\" --db DB");
+    body << FullNote("jumpsweep sql \"" + store::RunRowsSql("validation", key) + "\" --db DB");
   }
   if (!data.is_object()) return {HtmlPage("jumpsweep run " + k12, body.str(), "../"), ""};
   body << "<script src=\"../assets/report.js\"></script>\n<script src=\"" << k12 << ".js\"></script>\n";

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -22,6 +22,6 @@ struct RunPage {
 
 // The page of run `key` and its data file, all from the database. Throws
 // std::invalid_argument for a key not in the database.
-RunPage RenderRunPage(store::Store& store, const std::string& key);
+RunPage RenderRunPage(const store::ReportReads& reads, const std::string& key);
 
 }  // namespace jumpsweep::report

@@ -94,8 +94,8 @@ CellSpec CellSpecOf(const json& canonical) {
   return c;
 }
 
-std::vector<RunRow> LoadRuns(store::Store& store) {
-  const store::Table t = store.RunsWithResults();
+std::vector<RunRow> LoadRuns(const store::ReportReads& reads) {
+  const store::Table t = reads.RunsWithResults();
   std::vector<RunRow> runs;
   for (const auto& row : t.rows) {
     RunRow r;

@@ -18,7 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/store/store.h"
+#include "engine/result/status.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -53,7 +54,7 @@ struct RunRow {
 };
 
 // Every run with a readable spec, with its result if any.
-std::vector<RunRow> LoadRuns(store::Store& store);
+std::vector<RunRow> LoadRuns(const store::ReportReads& reads);
 
 enum class Metric { kHeight, kDistance };
 

@@ -18,7 +18,7 @@
 
 #include "engine/report/format.h"        // FormatNames(): the formats RenderReport accepts
 #include "engine/report/paper_tables.h"  // TableNames(): the tables it accepts, in order
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -29,12 +29,12 @@ namespace jumpsweep::report {
 // the report (runs carry their own). Throws std::invalid_argument for an
 // unknown table or format, SpecError for a sweep file that cannot be loaded
 // or does not have its table's shape.
-std::string RenderReport(store::Store& store, const std::string& table, const std::string& format,
-                         const nlohmann::json& paper_values, const std::string& sweeps_dir,
-                         const std::string& engine_version);
+std::string RenderReport(const store::ReportReads& reads, const std::string& table,
+                         const std::string& format, const nlohmann::json& paper_values,
+                         const std::string& sweeps_dir, const std::string& engine_version);
 
 // Every table, in order, separated by blank lines.
-std::string RenderAll(store::Store& store, const std::string& format,
+std::string RenderAll(const store::ReportReads& reads, const std::string& format,
                       const nlohmann::json& paper_values, const std::string& sweeps_dir,
                       const std::string& engine_version);
 

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include "engine/store/stored_input.h"
 #include "engine/result/status.h"
-#include "engine/store/validation_store.h"
+#include "engine/store/validations.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -215,14 +215,14 @@ const std::vector<std::string>& ValidationTableNames() {
   return names;
 }
 
-std::string RenderValidationReport(store::Store& store, const std::string& table,
+std::string RenderValidationReport(const store::ReportReads& reads, const std::string& table,
                                    const std::string& format, double drift_threshold) {
   if (format != "md" && format != "csv") {
     throw std::invalid_argument("validation tables are md or csv, not '" + format + "'");
   }
   const TableDef def = Define(table);
   std::vector<RunRow> runs;
-  for (const auto& row : store.RunValues().rows) {
+  for (const auto& row : reads.RunValues().rows) {
     RunRow r;
     r.key = store::ValueToString(row[0]);
     r.status = store::ValueToString(row[1]);
@@ -274,8 +274,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
       col[1] = run->key.substr(0, 12) + " (" + run->status + ")";
       col[2] = Num(run->value_m);
       std::vector<const VRow*> robust;
-      const store::Table rows =
-          store.ValidationRecords(run->key);
+      const store::Table rows = reads.ValidationRecords(run->key);
       for (const auto& row : rows.rows) {
         VRow r;
         for (size_t c = 0; c < rows.header.size(); ++c) r.col[rows.header[c]] = row[c];

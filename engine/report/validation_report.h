@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -22,7 +22,7 @@ const std::vector<std::string>& ValidationTableNames();
 
 // One validation table in `format` (md or csv). Throws std::invalid_argument
 // for an unknown table or format.
-std::string RenderValidationReport(store::Store& store, const std::string& table,
+std::string RenderValidationReport(const store::ReportReads& reads, const std::string& table,
                                    const std::string& format, double drift_threshold);
 
 }  // namespace jumpsweep::report

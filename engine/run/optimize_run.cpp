@@ -12,6 +12,8 @@
 #include "engine/crossseed/stored_starts.h"
 #include "engine/pipeline/optimize.h"
 #include "engine/run/versions.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 
 namespace jumpsweep::run {
@@ -28,15 +30,16 @@ OptimizeOutput OptimizeRun(const RunSpec& spec, const OptimizeOptions& options) 
   if (!options.db.empty()) {
     db = store::Store::Open(options.db);
     if (options.reuse) {  // the database as it is now, before this run is added
-      stored = crossseed::StoredMotions(db->OkWinners()).For(canonical, out.key);
+      stored = crossseed::StoredMotions(store::Results(*db).OkWinners()).For(canonical, out.key);
       if (!stored.empty()) {
         note("starting also from " + std::to_string(stored.size()) +
              " stored motion(s) of compatible runs in " + options.db);
       }
     }
-    db->AddRuns({{out.key, canonical.dump()}});
-    if (!db->ClaimRun({out.key}, /*retry_failed=*/true, HostName(), getpid(), 3600)) {
-      const std::optional<RunStatus> st = db->Status(out.key);
+    store::RunQueue(*db).AddRuns({{out.key, canonical.dump()}});
+    if (!store::RunQueue(*db).ClaimRun({out.key}, /*retry_failed=*/true, HostName(), getpid(),
+                                       3600)) {
+      const std::optional<RunStatus> st = store::RunQueue(*db).Status(out.key);
       if (st == RunStatus::kOk || st == RunStatus::kInfeasible) {
         note("run " + out.key.substr(0, 12) + " is already " + StatusName(*st) + " in " + options.db +
              "; recomputing without storing");
@@ -63,11 +66,13 @@ OptimizeOutput OptimizeRun(const RunSpec& spec, const OptimizeOptions& options) 
   try {
     out.result = Optimize(spec, runner, stored);
   } catch (const Interrupted&) {
-    if (db) db->ReleaseRuns({out.key});  // pending again, as `run` leaves an interrupted run
+    if (db)
+      store::RunQueue(*db).ReleaseRuns(
+          {out.key});  // pending again, as `run` leaves an interrupted run
     throw;
   }
   if (db) {
-    db->WriteResult(out.key, out.result, EngineVersion(), GitCommit(), "");
+    store::Results(*db).Write(out.key, out.result, EngineVersion(), GitCommit(), "");
     out.stored = true;
   }
   return out;

@@ -8,6 +8,8 @@
 #include "engine/common/host.h"
 #include "engine/crossseed/stored_starts.h"
 #include "engine/run/versions.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 
 namespace jumpsweep::run {
 
@@ -20,7 +22,7 @@ SweepRunReport RunSweep(store::Store& db, const Sweep& sweep, const std::string&
     list.emplace_back(r.key, r.canonical.dump());
     keys.push_back(r.key);
   }
-  db.RegisterSweep(sweep.name, sweep.title, sweep_path, list);
+  store::RunQueue(db).RegisterSweep(sweep.name, sweep.title, sweep_path, list);
 
   sched::SchedulerOptions opt;
   opt.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
@@ -32,7 +34,7 @@ SweepRunReport RunSweep(store::Store& db, const Sweep& sweep, const std::string&
   if (options.reuse) {
     // The database's stored motions as they were when the sweep started,
     // never the sweep's own runs (cross-seeding replays those).
-    const crossseed::StoredMotions motions(db.OkWinners());
+    const crossseed::StoredMotions motions(store::Results(db).OkWinners());
     std::set<std::string> own(keys.begin(), keys.end());
     size_t offered = 0;
     for (const auto& r : sweep.runs) {
@@ -68,8 +70,9 @@ SweepRunReport RunSweep(store::Store& db, const Sweep& sweep, const std::string&
       return rep;
     }
   }
-  for (const auto& [k, s] : db.Statuses(keys)) rep.failed += s == RunStatus::kFailed;
-  rep.unfinished = db.UnfinishedRuns(keys, HostName());
+  for (const auto& [k, s] : store::RunQueue(db).Statuses(keys))
+    rep.failed += s == RunStatus::kFailed;
+  rep.unfinished = store::RunQueue(db).UnfinishedRuns(keys, HostName());
   return rep;
 }
 

@@ -12,7 +12,7 @@
 
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
-#include "engine/store/store.h"
+#include "engine/store/run_queue.h"
 #include "engine/sweep/sweep.h"
 
 namespace jumpsweep::run {

@@ -17,6 +17,8 @@
 
 #include "engine/common/host.h"
 #include "engine/pipeline/optimize.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 
 namespace jumpsweep::sched {
 namespace {
@@ -60,6 +62,8 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs + 1);
   const std::string host = HostName();
   const int64_t pid = getpid();
+  store::RunQueue queue(store);
+  store::Results results(store);
   std::map<std::string, const RunSpec*> spec_of;  // read by this thread only; tasks copy theirs
   std::vector<std::string> candidates;
   for (const auto& r : runs) {
@@ -68,7 +72,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
   }
   // Left to do at the start (for a progress display): not yet finished.
   int remaining = 0;
-  for (const auto& [key, status] : store.Statuses(candidates)) {
+  for (const auto& [key, status] : queue.Statuses(candidates)) {
     if (!IsFinished(status) || (opt.retry_failed && status == RunStatus::kFailed)) ++remaining;
   }
   // The runs execute in an arena of `jobs` slots none of which is reserved
@@ -107,7 +111,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     if (stop && stop->load()) {
       state->cancel = true;  // abandoned tasks stop at their next batch
       std::vector<std::string> keys(in_flight.begin(), in_flight.end());
-      store.ReleaseRuns(keys);
+      queue.ReleaseRuns(keys);
       rep.interrupted = true;
       break;
     }
@@ -117,8 +121,9 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
       for (const auto& k : candidates) {
         if (!in_flight.count(k)) open.push_back(k);
       }
-      const auto claimed = store.ClaimRuns(open, target_in_flight - static_cast<int>(in_flight.size()),
-                                           opt.retry_failed, host, pid, opt.lease_s);
+      const auto claimed =
+          queue.ClaimRuns(open, target_in_flight - static_cast<int>(in_flight.size()),
+                          opt.retry_failed, host, pid, opt.lease_s);
       if (claimed.empty()) exhausted = true;
       for (const auto& key : claimed) {
         in_flight.insert(key);
@@ -160,7 +165,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     store::FinishedRun f;
     while (state->finished.try_pop(f)) batch.push_back(std::move(f));
     if (!batch.empty()) {
-      store.WriteResults(batch);
+      results.WriteBatch(batch);
       for (const auto& b : batch) {
         in_flight.erase(b.key);
         if (b.result.status == RunStatus::kOk) ++rep.ok;
@@ -173,7 +178,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     }
     if (in_flight.empty() && exhausted) break;
     if (Since(last_beat) >= opt.heartbeat_s && !in_flight.empty()) {
-      store.RenewLeases(std::vector<std::string>(in_flight.begin(), in_flight.end()), host, pid,
+      queue.RenewLeases(std::vector<std::string>(in_flight.begin(), in_flight.end()), host, pid,
                         opt.lease_s);
       last_beat = Clock::now();
     }
@@ -203,7 +208,7 @@ SchedulerReport RunAll(store::Store& store, const std::vector<SweepRun>& runs,
     const int committed = rep.ok + rep.infeasible + rep.failed;
     std::string released;
     try {
-      store.ReleaseRuns(std::vector<std::string>(in_flight.begin(), in_flight.end()));
+      queue.ReleaseRuns(std::vector<std::string>(in_flight.begin(), in_flight.end()));
       released = std::to_string(in_flight.size()) + " unfinished run(s) returned to pending";
     } catch (const store::DbError& e) {
       released = "the " + std::to_string(in_flight.size()) +

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "engine/result/start_origin.h"
 #include "engine/store/integrity.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
@@ -18,18 +19,6 @@
 namespace jumpsweep::store {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& cols, const std::string& prefix = "") {
-  std::string s;
-  for (size_t i = 0; i < cols.size(); ++i) s += (i ? ", " : "") + prefix + "\"" + cols[i] + "\"";
-  return s;
-}
-
-std::string Placeholders(size_t n) {
-  std::string s;
-  for (size_t i = 0; i < n; ++i) s += i ? ", ?" : "?";
-  return s;
-}
 
 // Exact, NULL-safe equality of two cells (SQL `IS`, plus equal types).
 bool Identical(sqlite3_value* a, sqlite3_value* b) {
@@ -63,10 +52,10 @@ class RowCopier {
       : in_path_(in_path),
         table_(table),
         cols_(ColumnsOf(out, table)),
-        select_(in, "SELECT " + Join(cols_) + " FROM " + table + " WHERE run_key = ?"),
+        select_(in, "SELECT " + ColumnList(cols_) + " FROM " + table + " WHERE run_key = ?"),
         count_(out, "SELECT count(*) FROM " + table + " WHERE run_key = ?"),
         delete_(out, "DELETE FROM " + table + " WHERE run_key = ?"),
-        insert_(out, "INSERT INTO " + table + " (" + Join(cols_) + ") VALUES (" +
+        insert_(out, "INSERT INTO " + table + " (" + ColumnList(cols_) + ") VALUES (" +
                          Placeholders(cols_.size()) + ")") {}
 
   // Copies only when OUT holds no row of the run.
@@ -126,8 +115,8 @@ class InputMerger {
         insert_pending_(out,
                         "INSERT INTO runs (key, spec_json, attempts) VALUES (?, ?, ?) "
                         "ON CONFLICT (key) DO NOTHING"),
-        in_result_(in, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
-        out_result_(out, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
+        in_result_(in, "SELECT " + ColumnList(result_cols_) + " FROM results WHERE run_key = ?"),
+        out_result_(out, "SELECT " + ColumnList(result_cols_) + " FROM results WHERE run_key = ?"),
         results_(in, out, "results", in_path),
         starts_(in, out, "starts", in_path),
         samples_(in, out, "samples", in_path),
@@ -136,7 +125,7 @@ class InputMerger {
 
   void Merge(MergeReport* report, std::vector<std::string>* conflicts) {
     MergeSweeps(report);
-    Statement runs(in_, "SELECT " + Join(run_cols_) + " FROM runs ORDER BY key");
+    Statement runs(in_, "SELECT " + ColumnList(run_cols_) + " FROM runs ORDER BY key");
     while (runs.Step()) MergeRun(runs, report, conflicts);
     Statement members(in_, "SELECT sweep_name, run_key, position FROM sweep_runs");
     Statement insert(out_,
@@ -152,7 +141,7 @@ class InputMerger {
 
  private:
   std::string UpsertRunSql() const {
-    std::string sql = "INSERT INTO runs (" + Join(run_cols_) + ") VALUES (" +
+    std::string sql = "INSERT INTO runs (" + ColumnList(run_cols_) + ") VALUES (" +
                       Placeholders(run_cols_.size()) + ") ON CONFLICT (key) DO UPDATE SET ";
     for (size_t i = 0; i < run_cols_.size(); ++i) {
       sql += (i ? ", \"" : "\"") + run_cols_[i] + "\" = excluded.\"" + run_cols_[i] + "\"";
@@ -261,7 +250,7 @@ class InputMerger {
   // motions, which depend on what its database held), all columns but the
   // wall time, in index order.
   bool SameOwnSearch(const std::string& key) {
-    const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
+    const std::string sql = "SELECT " + ColumnList(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
         "AND origin <> '" + std::string(OriginName(StartOrigin::kStored)) + "' ORDER BY idx";
     Statement a(in_, sql), b(out_, sql);
     a.Bind(1, key);

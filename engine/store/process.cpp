@@ -64,4 +64,9 @@ bool LocalProcessGone(int64_t pid, const std::string& identity) {
   return !identity.empty() && identity != start + "@" + BootId();
 }
 
+bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
+                const std::string& identity) {
+  return !local_host.empty() && host == local_host && LocalProcessGone(pid, identity);
+}
+
 }  // namespace jumpsweep::store

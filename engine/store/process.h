@@ -18,4 +18,9 @@ std::string ProcessIdentity(int64_t pid);
 // reused). identity "" (unknown) is judged by the pid alone.
 bool LocalProcessGone(int64_t pid, const std::string& identity);
 
+// True when a lease taken by (host, pid, identity) is held by a process of
+// local_host (this machine) that is gone. "" local_host: never.
+bool HolderGone(const std::string& local_host, const std::string& host, int64_t pid,
+                const std::string& identity);
+
 }  // namespace jumpsweep::store

@@ -357,6 +357,18 @@ void Transaction::Commit() {
   active_ = false;
 }
 
+std::string Placeholders(size_t n) {
+  std::string s;
+  for (size_t i = 0; i < n; ++i) s += i ? ", ?" : "?";
+  return s;
+}
+
+std::string ColumnList(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", \"" : "\"") + names[i] + "\"";
+  return s;
+}
+
 std::vector<std::string> ColumnsOf(const Database& db, const std::string& table) {
   std::vector<std::string> cols;
   Statement st(db, "SELECT name FROM pragma_table_info(?) ORDER BY cid");

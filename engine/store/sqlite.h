@@ -174,6 +174,11 @@ class Transaction {
 // ?1, ?2, ... in order: the statement's column names and every row.
 Table Select(const Database& db, const std::string& sql, const std::vector<Value>& params = {});
 
+// SQL text of a statement's parts: n parameters "?, ?, ..."; the names
+// double-quoted, comma-separated.
+std::string Placeholders(size_t n);
+std::string ColumnList(const std::vector<std::string>& names);
+
 // The column names of a table or view, in order.
 std::vector<std::string> ColumnsOf(const Database& db, const std::string& table);
 

@@ -7,6 +7,11 @@
 
 namespace jumpsweep::store {
 
+RunStatus StatusOf(const std::string& text) {
+  if (const std::optional<RunStatus> s = ParseRunStatus(text)) return *s;
+  throw DbError("the database holds an unknown run status '" + text + "'");
+}
+
 namespace {
 
 // As for sweep files (engine/sweep/sweep.cpp): no stored value comes near.
@@ -72,6 +77,17 @@ nlohmann::json ParseStoredJsonOrDiscarded(const std::string& text) {
   std::string reason;
   std::optional<nlohmann::json> j = TryParse(text, &reason);
   return j ? std::move(*j) : nlohmann::json(nlohmann::json::value_t::discarded);
+}
+
+std::vector<double> WinnerPoints(const std::string& text) {
+  if (text.empty()) return {};
+  const nlohmann::json j = ParseStoredJson(text, "a cross-seeding winner's free_points_json");
+  try {
+    return j.get<std::vector<double>>();
+  } catch (const nlohmann::json::exception&) {
+    throw DbError("a cross-seeding winner's free_points_json in the database is not an array "
+                  "of numbers");
+  }
 }
 
 }  // namespace jumpsweep::store

@@ -8,8 +8,15 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "engine/result/status.h"
 
 namespace jumpsweep::store {
+
+// A runs.status value read from a database; DbError when it names no status
+// (the CHECK constraint of schema/001 makes that a damaged file).
+RunStatus StatusOf(const std::string& text);
 
 // A run key as the engine writes it: 64 lowercase hex digits (SHA-256).
 constexpr size_t kRunKeyLength = 64;
@@ -33,5 +40,10 @@ nlohmann::json ParseStoredJson(const std::string& text, const std::string& what)
 // The same, returning a discarded value instead of throwing (for readers
 // that show a damaged value as absent).
 nlohmann::json ParseStoredJsonOrDiscarded(const std::string& text);
+
+// A winner's stored free_points_json (of a results or cross_seed row) as
+// numbers, rad; "" (NULL) reads as none. DbError when it is not an array
+// of numbers.
+std::vector<double> WinnerPoints(const std::string& text);
 
 }  // namespace jumpsweep::store

@@ -31,15 +31,19 @@ add_library(js_store
             ${CMAKE_SOURCE_DIR}/engine/store/sqlite.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/migrations.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/integrity.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/store.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/store_write.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/store_query.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/merge.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/read_only_sql.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/store_cross_seed.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/process.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/stored_input.cpp
-            ${CMAKE_SOURCE_DIR}/engine/store/validation_store.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/stored_run.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/store.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/run_queue.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/result_writer.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/results.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/cross_seed_log.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/queries.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/sweep_status.cpp
             ${CMAKE_SOURCE_DIR}/engine/store/report_reads.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/validations.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/read_only_sql.cpp
+            ${CMAKE_SOURCE_DIR}/engine/store/merge.cpp
             ${_js_sql_out})
 target_link_libraries(js_store PUBLIC js_result js_sweep SQLite::SQLite3)

@@ -13,7 +13,6 @@
 
 #include "engine/spec/run_spec.h"
 #include "engine/result/validation_rows.h"
-#include "engine/store/validation_store.h"
 #include "engine/validate/mujoco_replay.h"
 #include "engine/validate/replay_verdict.h"
 #include "engine/validate/resimulate.h"
@@ -49,7 +48,8 @@ double ComparisonValue(const StoredRun& run);
 // Validates the run's stored motion.
 RunValidation ValidateMotion(const StoredRun& run, const ValidateOptions& options = {});
 
-// The store reads and writes the rows: store::LoadStoredRun,
-// Store::WriteValidation, Store::ReadValidation (engine/store/validation_store.h).
+// The store reads the motion and writes and reads the rows:
+// store::LoadStoredRun (engine/store/stored_run.h), store::Validations
+// (engine/store/validations.h).
 
 }  // namespace jumpsweep::validate

@@ -7,7 +7,10 @@
 
 #include <filesystem>
 
+#include "engine/store/queries.h"
 #include "engine/store/read_only_sql.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 #include "engine/store/stored_input.h"
 #include "python/bindings/convert.h"
@@ -29,33 +32,50 @@ void AddStoreBindings(py::module_& m) {
   py::class_<store::Store>(m, "_Store")
       .def(py::init(&Open), py::arg("path"), py::arg("read_only"))
       .def_property_readonly("path", &store::Store::path)
-      .def("query",
-           [](const store::Store& s, const std::string& sweep, const std::vector<std::string>& where,
-              const std::vector<std::string>& columns, const std::string& order_by, int64_t limit) {
-             return TableToPython(s.Query(sweep, where, columns, order_by, limit));
-           },
-           py::arg("sweep"), py::arg("where"), py::arg("columns"), py::arg("order_by"), py::arg("limit"))
-      .def("query_columns", &store::Store::QueryColumns)
-      .def("sweeps", &store::Store::SweepNames)
-      .def("sweep_keys", &store::Store::SweepKeys, py::arg("sweep"))
-      .def("resolve_key", &store::Store::ResolveKey, py::arg("prefix"))
-      .def("status",
-           [](const store::Store& s, const std::string& key) -> py::object {
-             const auto st = s.Status(key);
-             if (!st) return py::none();
-             return py::str(StatusName(*st));
-           },
-           py::arg("key"))
-      .def("spec",
-           [](const store::Store& s, const std::string& key) -> py::object {
-             const auto text = s.SpecJson(key);
-             if (!text) return py::none();
-             return ToPython(store::ParseStoredJson(*text, "run " + key + "'s spec_json"));
-           },
-           py::arg("key"))
-      .def("samples",
-           [](const store::Store& s, const std::string& key) { return SamplesArray(s.Samples(key)); },
-           py::arg("key"));
+      .def(
+          "query",
+          [](const store::Store& s, const std::string& sweep, const std::vector<std::string>& where,
+             const std::vector<std::string>& columns, const std::string& order_by, int64_t limit) {
+            return TableToPython(store::Queries(s).Query(sweep, where, columns, order_by, limit));
+          },
+          py::arg("sweep"), py::arg("where"), py::arg("columns"), py::arg("order_by"),
+          py::arg("limit"))
+      .def("query_columns", [](const store::Store& s) { return store::Queries(s).QueryColumns(); })
+      .def("sweeps", [](const store::Store& s) { return store::Queries(s).SweepNames(); })
+      .def(
+          "sweep_keys",
+          [](const store::Store& s, const std::string& sweep) {
+            return store::Queries(s).SweepKeys(sweep);
+          },
+          py::arg("sweep"))
+      .def(
+          "resolve_key",
+          [](const store::Store& s, const std::string& prefix) {
+            return store::Queries(s).ResolveKey(prefix);
+          },
+          py::arg("prefix"))
+      .def(
+          "status",
+          [](store::Store& s, const std::string& key) -> py::object {
+            const auto st = store::RunQueue(s).Status(key);
+            if (!st) return py::none();
+            return py::str(StatusName(*st));
+          },
+          py::arg("key"))
+      .def(
+          "spec",
+          [](const store::Store& s, const std::string& key) -> py::object {
+            const auto text = store::Queries(s).SpecJson(key);
+            if (!text) return py::none();
+            return ToPython(store::ParseStoredJson(*text, "run " + key + "'s spec_json"));
+          },
+          py::arg("key"))
+      .def(
+          "samples",
+          [](store::Store& s, const std::string& key) {
+            return SamplesArray(store::Results(s).Samples(key));
+          },
+          py::arg("key"));
   m.def("_sql",
         [](const std::string& path, const std::string& sql, double timeout_s, int64_t max_rows,
            int64_t max_bytes) {

@@ -14,6 +14,7 @@
 #include "engine/spec/run_motion.h"
 #include "engine/sim/simulate_jet.h"
 #include "engine/sim/summary.h"
+#include "engine/store/run_queue.h"
 
 using namespace jumpsweep;
 
@@ -172,7 +173,7 @@ static void BM_EngineOverheadPerRun(benchmark::State& state) {
     auto db = store::Store::Open(path);
     store::RunList list;
     for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-    db.RegisterSweep("bench", "", "", list);
+    store::RunQueue(db).RegisterSweep("bench", "", "", list);
     sched::SchedulerOptions opt;
     opt.jobs = 1;
     state.ResumeTiming();

@@ -82,7 +82,7 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   store::Store db = store::Store::Open(dir.File("x.db"));
   RegisterAndRun(db, "small", runs);
 
-  const auto before = db.FrozenWinners("small", 0);
+  const auto before = store::CrossSeedLog(db).FrozenWinners("small", 0);
   int beaten_before = 0;
   const double gap_before = WorstReplayGap(runs, before, &beaten_before);
   MESSAGE("before cross-seeding: " << beaten_before << " of " << runs.size()
@@ -95,7 +95,7 @@ TEST_CASE("after cross-seeding no run is beaten by another run's winner by more 
   CHECK(rep.passes >= 1);
 
   // The stored results, re-read: the winners now.
-  std::vector<store::Winner> after = db.FrozenWinners("small", rep.passes);
+  std::vector<store::Winner> after = store::CrossSeedLog(db).FrozenWinners("small", rep.passes);
   int beaten_after = 0;
   const double gap_after = WorstReplayGap(runs, after, &beaten_after);
   MESSAGE("after " << rep.passes << " pass(es): " << beaten_after << " beaten, worst gap " << gap_after << " m");
@@ -163,7 +163,8 @@ TEST_CASE("runs added to a cross-seeded sweep are cross-seeded with it") {
               .rows[0][0] == store::Value(int64_t{1}));
   }
   int beaten = 0;
-  const double gap = WorstReplayGap(runs, db.FrozenWinners("grows", again.passes), &beaten);
+  const double gap =
+      WorstReplayGap(runs, store::CrossSeedLog(db).FrozenWinners("grows", again.passes), &beaten);
   CHECK(gap <= 1e-3);
   CHECK(beaten == 0);
   // And a third call is converged at once.
@@ -205,7 +206,8 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "codesign", runs, opt, nullptr);
   REQUIRE(rep.converged);
-  const std::vector<store::Winner> w = db.FrozenWinners("codesign", rep.passes);
+  const std::vector<store::Winner> w =
+      store::CrossSeedLog(db).FrozenWinners("codesign", rep.passes);
   REQUIRE(w[codesign].performance);
   double best_cell = -INFINITY;
   for (int fixed = 0; fixed < 9; ++fixed) {  // k = 0 (conventional) lies outside [1000, 20000]
@@ -249,7 +251,7 @@ TEST_CASE("co-design donors are replayed at their winning design") {
   }
   store::Store db = store::Store::Open(dir.File("m.db"));
   RegisterAndRun(db, "masses", runs);
-  const std::vector<store::Winner> w0 = db.FrozenWinners("masses", 0);
+  const std::vector<store::Winner> w0 = store::CrossSeedLog(db).FrozenWinners("masses", 0);
   REQUIRE(w0[0].performance);
   REQUIRE(w0[1].performance);
   REQUIRE(w0[0].design.size() == 4);
@@ -258,7 +260,7 @@ TEST_CASE("co-design donors are replayed at their winning design") {
   const crossseed::CrossSeedOptions opt = TestCrossSeedOptions();
   const crossseed::CrossSeedReport rep = crossseed::CrossSeed(db, "masses", runs, opt, nullptr);
   REQUIRE(rep.converged);
-  const std::vector<store::Winner> w = db.FrozenWinners("masses", rep.passes);
+  const std::vector<store::Winner> w = store::CrossSeedLog(db).FrozenWinners("masses", rep.passes);
   MESSAGE("seeds " << *w0[0].performance << ", " << *w0[1].performance << " m; cross-seeded "
                    << *w[0].performance << ", " << *w[1].performance << " m");
   CHECK(*w[0].performance == doctest::Approx(*w[1].performance).epsilon(1e-6));

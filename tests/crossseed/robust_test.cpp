@@ -129,7 +129,7 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   const crossseed::CrossSeedReport rep =
       crossseed::CrossSeed(db, "robust", runs, TestCrossSeedOptions(), nullptr);
   REQUIRE(rep.converged);
-  const std::vector<store::Winner> w = db.FrozenWinners("robust", rep.passes);
+  const std::vector<store::Winner> w = store::CrossSeedLog(db).FrozenWinners("robust", rep.passes);
   REQUIRE(w[0].performance);
   REQUIRE(w[1].performance);
   // The nominal optimum's own worst case over the robust run's scenarios.

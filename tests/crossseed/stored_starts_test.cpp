@@ -9,6 +9,7 @@
 #include "engine/pipeline/optimize.h"
 #include "engine/sim/step_ladder.h"
 #include "engine/spec/motion_judge.h"
+#include "engine/store/results.h"
 #include "tests/crossseed/sweep_fixture.h"
 #include "tests/temp_dir.h"
 
@@ -72,7 +73,7 @@ TEST_CASE("a run starts from the stored winners of its group and keeps the best 
   // A first sweep: one cheap conventional run, stored.
   const SweepRun first = MakeRun(Cheap({{"robot", "conventional"}, {"seed", 1}}));
   RegisterAndRun(db, "first", {first});
-  const std::vector<store::StoredWinner> winners = db.OkWinners();
+  const std::vector<store::StoredWinner> winners = store::Results(db).OkWinners();
   REQUIRE(winners.size() == 1);
   CHECK(winners[0].key == first.key);
   // A biarticular run of the same group (another seed: another search).

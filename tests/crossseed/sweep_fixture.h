@@ -7,6 +7,7 @@
 
 #include "engine/crossseed/cross_seed.h"
 #include "engine/sched/scheduler.h"
+#include "engine/store/run_queue.h"
 
 namespace jumpsweep::testing {
 
@@ -22,7 +23,7 @@ inline SweepRun MakeRun(const nlohmann::json& keys) {
 inline void RegisterAndRun(store::Store& db, const std::string& name, const std::vector<SweepRun>& runs) {
   store::RunList list;
   for (const auto& r : runs) list.emplace_back(r.key, r.canonical.dump());
-  db.RegisterSweep(name, "", "", list);
+  store::RunQueue(db).RegisterSweep(name, "", "", list);
   sched::SchedulerOptions opt;
   opt.jobs = 2;
   sched::RunAll(db, runs, opt, nullptr);

@@ -1,4 +1,4 @@
-// libFuzzer harness: the `query` filter grammar (Store::Query, --where
+// libFuzzer harness: the `query` filter grammar (Queries::Query, --where
 // COLUMN OP VALUE, --columns, --order-by, --sweep, --limit) on a real
 // database (three runs in a sweep "s", opened read-only like the CLI does).
 // The input is lines: "#c a,b" columns, "#o COL" the order, "#s NAME" the
@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "engine/spec/run_spec.h"
+#include "engine/store/queries.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 #include "tests/fuzz/fuzz_check.h"
 
@@ -77,10 +79,10 @@ struct Fixture {
         const jumpsweep::RunSpec spec = jumpsweep::ResolveRunSpec(nlohmann::json::parse(keys));
         runs.emplace_back(jumpsweep::RunKey(spec), jumpsweep::CanonicalJson(spec).dump());
       }
-      w.RegisterSweep("s", "a sweep", "s.json", runs);
+      jumpsweep::store::RunQueue(w).RegisterSweep("s", "a sweep", "s.json", runs);
     }
     store = std::make_unique<Store>(Store::Open(path, /*read_only=*/true));
-    for (const std::string& c : store->QueryColumns()) columns.insert(c);
+    for (const std::string& c : jumpsweep::store::Queries(*store).QueryColumns()) columns.insert(c);
     sqlite3_trace_v2(store->db().handle(), SQLITE_TRACE_STMT, OnTrace, &traced);
   }
   ~Fixture() {
@@ -156,7 +158,8 @@ void CheckSqlText(const Fixture& fx, const std::string& sql) {
 bool RunQuery(Fixture* fx, const Input& in, Table* out, Traced* traced) {
   fx->traced = Traced{};
   try {
-    *out = fx->store->Query(in.sweep, in.where, in.columns, in.order, in.limit);
+    *out = jumpsweep::store::Queries(*fx->store)
+               .Query(in.sweep, in.where, in.columns, in.order, in.limit);
   } catch (const QueryError& e) {
     FUZZ_CHECK(std::string(e.what()).size() > 0, "QueryError without a message");
     return false;
@@ -204,9 +207,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     Check(&fixture, text);
   } catch (const std::exception& e) {
-    FuzzUnexpected("Store::Query", &e);
+    FuzzUnexpected("Queries::Query", &e);
   } catch (...) {
-    FuzzUnexpected("Store::Query", nullptr);
+    FuzzUnexpected("Queries::Query", nullptr);
   }
   return 0;
 }

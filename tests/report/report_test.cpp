@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "engine/spec/run_spec.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 #include "tests/temp_dir.h"
 
@@ -64,15 +66,15 @@ struct Fixture {
                             {"spring.activation_angle_deg", -100}});
     const auto t4_failed = Run({{"robot", "biarticular"}, {"spring.stiffness", 5000},
                                 {"spring.activation_angle_deg", -70}});
-    s.RegisterSweep("paper", "test", "", {conv, mono, bi, t4_ok, t4_failed});
+    store::RunQueue(s).RegisterSweep("paper", "test", "", {conv, mono, bi, t4_ok, t4_failed});
     const std::vector<std::pair<std::string, RunResult>> done = {
         {conv.first, Result("ok", 0.11, 12.5)},
         {mono.first, Result("infeasible", 0.1777, 9.0)},
         {t4_ok.first, Result("ok", 0.1333, 3.0)},
         {t4_failed.first, Result("failed", 0.1888, 1.0)}};
     for (const auto& [key, result] : done) {
-      REQUIRE(s.ClaimRun({key}, false, "host", 1, 60.0) == key);
-      s.WriteResult(key, result, "test-engine 9.9", "abc", "");
+      REQUIRE(store::RunQueue(s).ClaimRun({key}, false, "host", 1, 60.0) == key);
+      store::Results(s).Write(key, result, "test-engine 9.9", "abc", "");
     }
   }
 };
@@ -82,7 +84,9 @@ struct Fixture {
 TEST_CASE("Table III in markdown: values, marks, ratio, settings") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string md = report::RenderReport(s, "table3", "md", PaperValues(), kSweeps, "reporter 1.0");
+  const store::ReportReads reads(s);
+  const std::string md =
+      report::RenderReport(reads, "table3", "md", PaperValues(), kSweeps, "reporter 1.0");
   CAPTURE(md);
   CHECK(md.find("Table III") != std::string::npos);
   CHECK(md.find("| Maximum jump height (m) | 0.1100 (paper 0.1230) |") != std::string::npos);
@@ -106,12 +110,13 @@ TEST_CASE("Table III in markdown: values, marks, ratio, settings") {
 TEST_CASE("Table III in csv and tex") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string csv = report::RenderReport(s, "table3", "csv", PaperValues(), kSweeps, "r");
+  const store::ReportReads reads(s);
+  const std::string csv = report::RenderReport(reads, "table3", "csv", PaperValues(), kSweeps, "r");
   CAPTURE(csv);
   CHECK(csv.find("Maximum jump height (m),0.1100,0.1230,infeasible,0.1294,missing,0.1509\n") !=
         std::string::npos);
   CHECK(csv.find("Conventional engine,Conventional paper") != std::string::npos);
-  const std::string tex = report::RenderReport(s, "table3", "tex", PaperValues(), kSweeps, "r");
+  const std::string tex = report::RenderReport(reads, "table3", "tex", PaperValues(), kSweeps, "r");
   CAPTURE(tex);
   CHECK(tex.find("\\begin{tabular}") != std::string::npos);
   CHECK(tex.find("\\end{tabular}") != std::string::npos);
@@ -124,7 +129,8 @@ TEST_CASE("Table III in csv and tex") {
 TEST_CASE("Table IV: grid layout, failed mark, best angle per stiffness") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string md = report::RenderReport(s, "table4", "md", PaperValues(), kSweeps, "r");
+  const store::ReportReads reads(s);
+  const std::string md = report::RenderReport(reads, "table4", "md", PaperValues(), kSweeps, "r");
   CAPTURE(md);
   CHECK(md.find("| Activation angle (°) | k=5000 | k=10000 | k=15000 |") != std::string::npos);
   CHECK(md.find("| -70 | failed (paper 0.0758) | missing (paper 0.0753) | missing (paper 0.0997) |") !=
@@ -139,8 +145,9 @@ TEST_CASE("Table IV: grid layout, failed mark, best angle per stiffness") {
 TEST_CASE("Tables V-VIII and all render; bad names throw") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
+  const store::ReportReads reads(s);
   const nlohmann::json paper = PaperValues();
-  const std::string all = report::RenderAll(s, "md", paper, kSweeps, "r");
+  const std::string all = report::RenderAll(reads, "md", paper, kSweeps, "r");
   for (const char* t : {"Table III", "Table IV", "Table V:", "Table VI", "Table VII", "Table VIII"}) {
     CHECK(all.find(t) != std::string::npos);
   }
@@ -150,13 +157,16 @@ TEST_CASE("Tables V-VIII and all render; bad names throw") {
                  "n/a (biarticular missing) (paper 2.5511) |") != std::string::npos);
   CHECK(all.find("missing (paper 0.5695)") != std::string::npos);
   CHECK(all.find("Best k (N/m) per θ0") != std::string::npos);
-  CHECK_THROWS_AS(report::RenderReport(s, "table9", "md", paper, kSweeps, "r"), std::invalid_argument);
-  CHECK_THROWS_AS(report::RenderReport(s, "table3", "html", paper, kSweeps, "r"), std::invalid_argument);
+  CHECK_THROWS_AS(report::RenderReport(reads, "table9", "md", paper, kSweeps, "r"),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(report::RenderReport(reads, "table3", "html", paper, kSweeps, "r"),
+                  std::invalid_argument);
 }
 
 TEST_CASE("a table's cells and axes are its sweep file's runs") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
+  const store::ReportReads reads(s);
   const nlohmann::json paper = PaperValues();
   // A sweeps folder whose Table IV has other stiffnesses and angles, whose
   // Table VII has two mass sets and whose Table III has no monoarticular robot.
@@ -173,7 +183,7 @@ TEST_CASE("a table's cells and axes are its sweep file's runs") {
     {"robot": "biarticular", "spring.stiffness": 10000, "spring.activation_angle_deg": -90}]})");
   const std::string dir = sweeps.path.string();
 
-  const std::string t4 = report::RenderReport(s, "table4", "md", paper, dir, "r");
+  const std::string t4 = report::RenderReport(reads, "table4", "md", paper, dir, "r");
   CAPTURE(t4);
   CHECK(t4.find("| Activation angle (°) | k=5000 | k=20000 |\n") != std::string::npos);
   CHECK(t4.find("| -100 | 0.1333 (paper 0.1503) | missing (paper n/a) |") != std::string::npos);
@@ -181,15 +191,15 @@ TEST_CASE("a table's cells and axes are its sweep file's runs") {
   CHECK(t4.find("| -70 |") == std::string::npos);
   CHECK(t4.find("Cells: ok 1 infeasible 0 failed 0 missing 3") != std::string::npos);
 
-  const std::string t6 = report::RenderReport(s, "table6", "md", paper, dir, "r");
+  const std::string t6 = report::RenderReport(reads, "table6", "md", paper, dir, "r");
   CHECK(t6.find("| Link | V | II |\n") != std::string::npos);
-  const std::string t7 = report::RenderReport(s, "table7", "md", paper, dir, "r");
+  const std::string t7 = report::RenderReport(reads, "table7", "md", paper, dir, "r");
   CHECK(t7.find("| Link masses set | Conventional robot | Biarticulated robot (k=10000, θ0=-90°) | "
                 "Ratio biarticular/conventional |") != std::string::npos);
   CHECK(t7.find("| V | missing (paper 0.0755) |") < t7.find("| II | missing (paper 0.0753) |"));
   CHECK(t7.find("| I |") == std::string::npos);
 
-  const std::string t3 = report::RenderReport(s, "table3", "md", paper, dir, "r");
+  const std::string t3 = report::RenderReport(reads, "table3", "md", paper, dir, "r");
   CHECK(t3.find("|  | Conventional | Bi-articulated (k=10000, θ0=-90°) |\n") != std::string::npos);
   CHECK(t3.find("monoarticular") == std::string::npos);
 
@@ -197,9 +207,10 @@ TEST_CASE("a table's cells and axes are its sweep file's runs") {
   write("table4.json", R"({"name": "table4", "base": {"robot": "biarticular"},
     "cases": [{"spring.stiffness": 5000, "spring.activation_angle_deg": -70},
               {"spring.stiffness": 10000, "spring.activation_angle_deg": -80}]})");
-  CHECK_THROWS_WITH_AS(report::RenderReport(s, "table4", "md", paper, dir, "r"),
+  CHECK_THROWS_WITH_AS(report::RenderReport(reads, "table4", "md", paper, dir, "r"),
                        doctest::Contains("no run for (-70, 10000)"), SpecError);
-  CHECK_THROWS_AS(report::RenderReport(s, "table8", "md", paper, dir + "/nowhere", "r"), SpecError);
+  CHECK_THROWS_AS(report::RenderReport(reads, "table8", "md", paper, dir + "/nowhere", "r"),
+                  SpecError);
 }
 
 TEST_CASE("HTML report: cells link their runs, a page per run, marks and reasons") {
@@ -254,12 +265,12 @@ TEST_CASE("HTML report: All runs shows a broad run's distance, not its height") 
   const auto broad = Run({{"robot", "conventional"}, {"task", "broad"}});
   {
     store::Store s = store::Store::Open(db);
-    s.RegisterSweep("broad", "test", "", {broad});
+    store::RunQueue(s).RegisterSweep("broad", "test", "", {broad});
     RunResult r = Result("ok", 0.0222, 1.0);  // the jump height ...
     r.summary.jump_distance_m = 0.6273;       // ... and the distance, the task's performance
     r.summary.performance = 0.6273;
-    REQUIRE(s.ClaimRun({broad.first}, false, "host", 1, 60.0) == broad.first);
-    s.WriteResult(broad.first, r, "test-engine 9.9", "abc", "");
+    REQUIRE(store::RunQueue(s).ClaimRun({broad.first}, false, "host", 1, 60.0) == broad.first);
+    store::Results(s).Write(broad.first, r, "test-engine 9.9", "abc", "");
   }
   store::Store s = store::Store::Open(db, true);
   const fs::path out = dir.path / "html";

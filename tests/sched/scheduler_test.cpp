@@ -10,6 +10,7 @@
 #include <chrono>
 #include <thread>
 
+#include "engine/store/run_queue.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
@@ -56,7 +57,7 @@ TEST_CASE("a commit that fails mid-sweep stops the workers and keeps every commi
   {
     std::vector<SweepRun> runs = CheapRuns(n);
     store::Store s = store::Store::Open(path);
-    s.RegisterSweep("full", "", "", ListOf(runs));
+    store::RunQueue(s).RegisterSweep("full", "", "", ListOf(runs));
     // Room for a few runs' rows (each ~13 pages), then SQLITE_FULL.
     const int64_t pages = Count(s, "PRAGMA page_count");
     s.db().Exec("PRAGMA max_page_count = " + std::to_string(pages + 40));

@@ -1,24 +1,15 @@
-// Store: reading the frozen winners and progress of cross-seeding, and the
-// stored winners a new run may start from.
+// CrossSeedLog: cross-seeding's rows, passes and claims (cross_seed_log.h).
+#include "engine/store/cross_seed_log.h"
+
 #include <nlohmann/json.hpp>
 
 #include "engine/store/process.h"
-#include "engine/store/store.h"
+#include "engine/store/result_writer.h"
 #include "engine/store/stored_input.h"
 
 namespace jumpsweep::store {
-namespace {
 
-std::vector<double> PointsOf(const std::string& text) {
-  if (text.empty()) return {};
-  const nlohmann::json j = ParseStoredJson(text, "a cross-seeding winner's free_points_json");
-  try {
-    return j.get<std::vector<double>>();
-  } catch (const nlohmann::json::exception&) {
-    throw DbError("a cross-seeding winner's free_points_json in the database is not an array "
-                  "of numbers");
-  }
-}
+namespace {
 
 std::vector<std::pair<std::string, double>> DesignOf(const std::string& text) {
   std::vector<std::pair<std::string, double>> d;
@@ -39,7 +30,8 @@ std::optional<double> PerformanceOf(const Statement& st, int col) {
 
 }  // namespace
 
-std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) const {
+std::vector<Winner> CrossSeedLog::FrozenWinners(const std::string& sweep, int pass) const {
+  const Database& db = store_.db();
   // A run's winner as of the end of pass p: its row p's `after`; a run
   // without a row of pass p (pass 0, or a run added to the sweep after its
   // passes p and before) is as its next row found it, that row's `before`;
@@ -60,7 +52,7 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
       "  (SELECT min(x.pass) FROM cross_seed AS x "
       "   WHERE x.sweep_name = m.sweep_name AND x.run_key = r.key AND x.pass > ?1) "
       "WHERE m.sweep_name = ?2 ORDER BY m.position";
-  Statement st(db_, sql);
+  Statement st(db, sql);
   st.Bind(1, pass).Bind(2, sweep);
   std::vector<Winner> out;
   while (st.Step()) {
@@ -68,41 +60,25 @@ std::vector<Winner> Store::FrozenWinners(const std::string& sweep, int pass) con
     w.key = st.ColumnText(0);
     w.status = StatusOf(st.ColumnText(1));
     w.performance = PerformanceOf(st, 2);
-    w.free_points = PointsOf(st.ColumnText(3));
+    w.free_points = WinnerPoints(st.ColumnText(3));
     w.design = DesignOf(st.IsNull(4) ? "" : st.ColumnText(4));
     out.push_back(std::move(w));
   }
   return out;
 }
 
-std::vector<StoredWinner> Store::OkWinners() const {
-  Statement st(db_,
-               "SELECT r.key, r.spec_json, s.performance_m, s.free_points_json "
-               "FROM runs AS r JOIN results AS s ON s.run_key = r.key "
-               "WHERE r.status = 'ok' AND s.performance_m IS NOT NULL "
-               "AND s.free_points_json IS NOT NULL ORDER BY r.key");
-  std::vector<StoredWinner> out;
-  while (st.Step()) {
-    StoredWinner w;
-    w.key = st.ColumnText(0);
-    w.spec_json = st.ColumnText(1);
-    w.performance = st.ColumnDouble(2);
-    w.free_points = PointsOf(st.ColumnText(3));
-    out.push_back(std::move(w));
-  }
-  return out;
-}
-
-std::vector<std::string> Store::CrossSeedDone(const std::string& sweep, int pass) const {
-  Statement st(db_, "SELECT run_key FROM cross_seed WHERE sweep_name = ? AND pass = ? ORDER BY run_key");
+std::vector<std::string> CrossSeedLog::Done(const std::string& sweep, int pass) const {
+  const Database& db = store_.db();
+  Statement st(db, "SELECT run_key FROM cross_seed WHERE sweep_name = ? AND pass = ? ORDER BY run_key");
   st.Bind(1, sweep).Bind(2, pass);
   std::vector<std::string> keys;
   while (st.Step()) keys.push_back(st.ColumnText(0));
   return keys;
 }
 
-std::pair<int, double> Store::LastCrossSeedPass(const std::string& sweep) const {
-  Statement st(db_,
+std::pair<int, double> CrossSeedLog::LastPass(const std::string& sweep) const {
+  const Database& db = store_.db();
+  Statement st(db,
                "SELECT pass, max_gain_m FROM cross_seed_passes WHERE sweep_name = ? "
                "ORDER BY pass DESC LIMIT 1");
   st.Bind(1, sweep);
@@ -110,12 +86,51 @@ std::pair<int, double> Store::LastCrossSeedPass(const std::string& sweep) const 
   return {static_cast<int>(st.ColumnInt64(0)), st.ColumnDouble(1)};
 }
 
-bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, int64_t pid,
-                           double lease_s) {
+void CrossSeedLog::Write(const CrossSeedRecord& c) {
+  Database& db = store_.db();
+  Transaction tx(db);
+  const double now = store_.Now();
+  if (c.improved) ResultWriter(db).WriteImprovement(c.run_key, c.result);
+  Statement st(db,
+               "INSERT OR REPLACE INTO cross_seed (sweep_name, run_key, pass, before_performance_m, "
+               "before_free_points_json, after_performance_m, after_free_points_json, improved, "
+               "donor_key, replays, feasible_replays, polished, wall_time_s, finished_at, "
+               "before_design_json, after_design_json) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  st.Bind(1, c.sweep).Bind(2, c.run_key).Bind(3, c.pass);
+  auto perf = [&](int i, const std::optional<double>& v) {
+    if (v) st.Bind(i, *v); else st.BindNull(i);
+  };
+  perf(4, c.before.performance);
+  st.Bind(5, nlohmann::json(c.before.free_points).dump());
+  perf(6, c.after.performance);
+  st.Bind(7, nlohmann::json(c.after.free_points).dump());
+  st.Bind(8, c.improved ? 1 : 0).BindTextOrNull(9, c.donor_key);
+  st.Bind(10, c.replays).Bind(11, c.feasible_replays).Bind(12, c.polished);
+  st.Bind(13, c.wall_time_s).Bind(14, now);
+  st.BindTextOrNull(15, c.before.design.empty() ? "" : DesignJson(c.before.design).dump());
+  st.BindTextOrNull(16, c.after.design.empty() ? "" : DesignJson(c.after.design).dump()).Run();
+  tx.Commit();
+}
+
+void CrossSeedLog::WritePass(const std::string& sweep, int pass, int improved_runs,
+                             double max_gain_m) {
+  Database& db = store_.db();
+  Transaction tx(db);
+  Statement st(db,
+               "INSERT OR REPLACE INTO cross_seed_passes (sweep_name, pass, improved_runs, "
+               "max_gain_m, finished_at) VALUES (?, ?, ?, ?, ?)");
+  st.Bind(1, sweep).Bind(2, pass).Bind(3, improved_runs).Bind(4, max_gain_m).Bind(5, store_.Now()).Run();
+  tx.Commit();
+}
+
+bool CrossSeedLog::Claim(const std::string& sweep, const std::string& host, int64_t pid,
+                         double lease_s) {
+  Database& db = store_.db();
   const std::string identity = ProcessIdentity(pid);
-  Transaction tx(db_);
-  const double now = Now();
-  Statement sel(db_,
+  Transaction tx(db);
+  const double now = store_.Now();
+  Statement sel(db,
                 "SELECT host, pid, lease_expires_at, pid_start FROM cross_seed_claims "
                 "WHERE sweep_name = ?");
   sel.Bind(1, sweep);
@@ -125,7 +140,7 @@ bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, in
                       !HolderGone(host, sel.ColumnText(0), sel.ColumnInt64(1), sel.ColumnText(3));
     if (!mine && live) return false;  // held by a live claim
   }
-  Statement up(db_,
+  Statement up(db,
                "INSERT OR REPLACE INTO cross_seed_claims "
                "(sweep_name, host, pid, pid_start, lease_expires_at) VALUES (?, ?, ?, ?, ?)");
   up.Bind(1, sweep)
@@ -138,9 +153,10 @@ bool Store::ClaimCrossSeed(const std::string& sweep, const std::string& host, in
   return true;
 }
 
-void Store::ReleaseCrossSeed(const std::string& sweep, const std::string& host, int64_t pid) {
-  Transaction tx(db_);
-  Statement del(db_, "DELETE FROM cross_seed_claims WHERE sweep_name = ? AND host = ? AND pid = ?");
+void CrossSeedLog::Release(const std::string& sweep, const std::string& host, int64_t pid) {
+  Database& db = store_.db();
+  Transaction tx(db);
+  Statement del(db, "DELETE FROM cross_seed_claims WHERE sweep_name = ? AND host = ? AND pid = ?");
   del.Bind(1, sweep).Bind(2, host).Bind(3, pid).Run();
   tx.Commit();
 }

@@ -1,20 +1,15 @@
-// The store's reads and writes of validation (engine/result/validation_rows.h):
-// a stored run's motion for validate, and the `validation` table's rows.
-// The Store methods are declared in store.h.
+// A stored run's motion for validate (on any connection, before a Store is
+// opened), and the lookups of run keys on a connection.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/result/validation_rows.h"
 #include "engine/store/sqlite.h"
 
 namespace jumpsweep::store {
-
-// The validation table's status text of a row: "ok" (the replay reached
-// t_f) or "failed".
-const char* ValidationStatusName(bool ok);
-bool IsValidationOk(const std::string& status_text);
 
 // Reads run `key` (any schema version with the runs and results tables, so
 // a read-only connection can check input before anything is written).

@@ -1,4 +1,6 @@
-// Store: the `query` filter grammar.
+// Queries: the `query` filter grammar, and run and sweep lookups (queries.h).
+#include "engine/store/queries.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -7,7 +9,8 @@
 #include <set>
 
 #include "engine/spec/run_spec.h"
-#include "engine/store/store.h"
+#include "engine/store/stored_input.h"
+#include "engine/store/stored_run.h"
 
 namespace jumpsweep::store {
 
@@ -128,10 +131,11 @@ Filter ParseFilter(const std::string& expr) {
 
 }  // namespace
 
-Table Store::Query(const std::string& sweep, const std::vector<std::string>& where,
-                   const std::vector<std::string>& columns, const std::string& order_by,
-                   int64_t limit) const {
-  const ColumnResolver cols(db_);
+Table Queries::Query(const std::string& sweep, const std::vector<std::string>& where,
+                     const std::vector<std::string>& columns, const std::string& order_by,
+                     int64_t limit) const {
+  const Database& db = store_.db();
+  const ColumnResolver cols(db);
   const std::vector<std::string>& names = columns.empty() ? kDefaultColumns : columns;
   std::string sql = "SELECT ";
   for (size_t i = 0; i < names.size(); ++i) {
@@ -146,7 +150,7 @@ Table Store::Query(const std::string& sweep, const std::vector<std::string>& whe
   }
   // SQLite fails a statement whose LIKE pattern is longer than this (an
   // error of the database, exit 4): it is the user's filter (exit 2).
-  const int max_pattern = sqlite3_limit(db_.handle(), SQLITE_LIMIT_LIKE_PATTERN_LENGTH, -1);
+  const int max_pattern = sqlite3_limit(db.handle(), SQLITE_LIMIT_LIKE_PATTERN_LENGTH, -1);
   for (size_t i = 0; i < where.size(); ++i) {
     const Filter f = ParseFilter(where[i]);
     const auto* text = std::get_if<std::string>(&f.value);
@@ -167,11 +171,39 @@ Table Store::Query(const std::string& sweep, const std::vector<std::string>& whe
   }
   sql += " LIMIT ?";
   params.push_back(limit);
-  Table t = Select(db_, sql, params);
+  Table t = Select(db, sql, params);
   for (size_t i = 0; i < names.size(); ++i) t.header[i] = Trim(names[i]);
   return t;
 }
 
-std::vector<std::string> Store::QueryColumns() const { return ColumnResolver(db_).Allowed(); }
+std::vector<std::string> Queries::QueryColumns() const {
+  return ColumnResolver(store_.db()).Allowed();
+}
+
+std::string Queries::ResolveKey(const std::string& prefix) const {
+  return CheckedRunKey(ResolveKeyIn(store_.db(), prefix));
+}
+
+std::optional<std::string> Queries::SpecJson(const std::string& key) const {
+  const Database& db = store_.db();
+  Statement st(db, "SELECT spec_json FROM runs WHERE key = ?");
+  st.Bind(1, key);
+  if (!st.Step()) return std::nullopt;
+  return st.ColumnText(0);
+}
+
+std::vector<std::string> Queries::SweepNames() const {
+  const Database& db = store_.db();
+  std::vector<std::string> out;
+  Statement st(db, "SELECT name FROM sweeps ORDER BY name");
+  while (st.Step()) out.push_back(st.ColumnText(0));
+  return out;
+}
+
+std::vector<std::string> Queries::SweepKeys(const std::string& sweep) const {
+  std::vector<std::string> out = SweepKeysIn(store_.db(), sweep);
+  for (const std::string& k : out) CheckedRunKey(k);
+  return out;
+}
 
 }  // namespace jumpsweep::store
