@@ -19,7 +19,8 @@
 #include <vector>
 
 #include "engine/report/cell.h"
-#include "engine/store/store.h"
+#include "engine/result/status.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -54,7 +55,7 @@ struct RunRow {
 };
 
 // Every run with a readable spec, with its result if any.
-std::vector<RunRow> LoadRuns(store::Store& store);
+std::vector<RunRow> LoadRuns(const store::ReportReads& reads);
 
 // The run of `cell` among `runs`: of those whose spec has the cell's values
 // (co-design and robust runs have no fixed cell), the best status (ok, then

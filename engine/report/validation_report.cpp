@@ -15,7 +15,7 @@
 #include "engine/report/paper_tables.h"
 #include "engine/result/status.h"
 #include "engine/store/stored_input.h"
-#include "engine/store/validation_store.h"
+#include "engine/store/validations.h"
 
 namespace jumpsweep::report {
 namespace {
@@ -174,7 +174,7 @@ const std::vector<std::string>& ValidationTableNames() {
   return names;
 }
 
-std::string RenderValidationReport(store::Store& store, const std::string& table,
+std::string RenderValidationReport(const store::ReportReads& reads, const std::string& table,
                                    const std::string& format, double drift_threshold,
                                    const std::string& sweeps_dir) {
   if (format != "md" && format != "csv") {
@@ -182,7 +182,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
   }
   const ValidationTable& def = ValidationTableOf(table);
   const std::vector<CellSpec> cells = TableCells(def.table, LoadTableSweep(sweeps_dir, def.table));
-  const std::vector<RunRow> runs = LoadRuns(store);
+  const std::vector<RunRow> runs = LoadRuns(reads);
 
   const bool md = format == "md";
   std::ostringstream o;
@@ -219,8 +219,7 @@ std::string RenderValidationReport(store::Store& store, const std::string& table
       col[1] = run->key.substr(0, 12) + " (" + StatusName(run->status) + ")";
       col[2] = Num(run->performance_m);
       std::vector<const VRow*> robust;
-      const store::Table rows =
-          store.ValidationRecords(run->key);
+      const store::Table rows = reads.ValidationRecords(run->key);
       for (const auto& row : rows.rows) {
         VRow r;
         for (size_t c = 0; c < rows.header.size(); ++c) r.col[rows.header[c]] = row[c];

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/store/store.h"
+#include "engine/store/report_reads.h"
 
 namespace jumpsweep::report {
 
@@ -25,7 +25,7 @@ const std::vector<std::string>& ValidationTableNames();
 // tables' sweep files as for RenderReport (report.h; empty: the copies built
 // into the binary). Throws std::invalid_argument for an unknown table or
 // format, SpecError for a sweep file that cannot be loaded.
-std::string RenderValidationReport(store::Store& store, const std::string& table,
+std::string RenderValidationReport(const store::ReportReads& reads, const std::string& table,
                                    const std::string& format, double drift_threshold,
                                    const std::string& sweeps_dir);
 

@@ -357,12 +357,38 @@ void Transaction::Commit() {
   active_ = false;
 }
 
+std::string Placeholders(size_t n) {
+  std::string s;
+  for (size_t i = 0; i < n; ++i) s += i ? ", ?" : "?";
+  return s;
+}
+
+std::string ColumnList(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", \"" : "\"") + names[i] + "\"";
+  return s;
+}
+
 std::vector<std::string> ColumnsOf(const Database& db, const std::string& table) {
   std::vector<std::string> cols;
   Statement st(db, "SELECT name FROM pragma_table_info(?) ORDER BY cid");
   st.Bind(1, table);
   while (st.Step()) cols.push_back(st.ColumnText(0));
   return cols;
+}
+
+Table Select(const Database& db, const std::string& sql, const std::vector<Value>& params) {
+  Statement st(db, sql);
+  for (size_t i = 0; i < params.size(); ++i) st.Bind(static_cast<int>(i) + 1, params[i]);
+  Table t;
+  for (int i = 0; i < st.ColumnCount(); ++i) t.header.push_back(st.ColumnName(i));
+  while (st.Step()) {
+    std::vector<Value> row;
+    row.reserve(t.header.size());
+    for (int i = 0; i < st.ColumnCount(); ++i) row.push_back(st.ColumnValue(i));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
 }
 
 }  // namespace jumpsweep::store

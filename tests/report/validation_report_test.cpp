@@ -8,7 +8,10 @@
 
 #include "engine/report/paper_tables.h"
 #include "engine/spec/run_spec.h"
+#include "engine/store/results.h"
+#include "engine/store/run_queue.h"
 #include "engine/store/store.h"
+#include "engine/store/validations.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
@@ -48,12 +51,12 @@ struct Fixture {
     const auto r = Run({{"robot", "biarticular"}, {"spring.stiffness", 10000},
                         {"spring.activation_angle_deg", -90}, {"robust", {"friction=0.4"}}});
     conv = c.first, mono = m.first, robust = r.first;
-    s.RegisterSweep("paper", "test", "", {c, m, r});
+    store::RunQueue(s).RegisterSweep("paper", "test", "", {c, m, r});
     for (const auto& [key, result] : {std::pair{conv, Result(RunStatus::kOk, 0.11)},
                                       std::pair{mono, Result(RunStatus::kInfeasible, 0.2)},
                                       std::pair{robust, Result(RunStatus::kOk, 0.3)}}) {
-      REQUIRE(s.ClaimRun({key}, false, "host", 1, 60.0) == key);
-      s.WriteResult(key, result, "test-engine 9.9", "abc", "");
+      REQUIRE(store::RunQueue(s).ClaimRun({key}, false, "host", 1, 60.0) == key);
+      store::Results(s).Write(key, result, "test-engine 9.9", "abc", "");
     }
     RunValidation v;
     v.key = conv;
@@ -65,7 +68,7 @@ struct Fixture {
     nominal.performance_m = 0.1111;
     nominal.feasible = true;
     v.rows.push_back(nominal);
-    s.WriteValidation(v, "test-engine 9.9", "abc");
+    store::Validations(s).Write(v, "test-engine 9.9", "abc");
   }
 };
 
@@ -74,7 +77,8 @@ struct Fixture {
 TEST_CASE("a validation table's cells are its paper table's, each the run the table shows") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
-  const std::string md = report::RenderValidationReport(s, "validation3", "md", 0.02, kSweeps);
+  const store::ReportReads reads(s);
+  const std::string md = report::RenderValidationReport(reads, "validation3", "md", 0.02, kSweeps);
   CAPTURE(md);
   CHECK(md.find("## Validation of Table III (vertical jump, paper masses)\n") != std::string::npos);
   CHECK(md.find("| conventional | " + f.conv.substr(0, 12) + " (ok) | 0.1100 | 0.1111 |") !=
@@ -87,10 +91,10 @@ TEST_CASE("a validation table's cells are its paper table's, each the run the ta
   CHECK(md.find(f.robust.substr(0, 12)) == std::string::npos);
   CHECK(md.find("1 of 3 cells validated; 3 flagged") != std::string::npos);
 
-  const std::string csv = report::RenderValidationReport(s, "validation3", "csv", 0.02, kSweeps);
+  const std::string csv = report::RenderValidationReport(reads, "validation3", "csv", 0.02, kSweeps);
   CHECK(csv.find("\nconventional," + f.conv.substr(0, 12) + " (ok),0.1100,0.1111,") !=
         std::string::npos);
-  CHECK_THROWS_AS(report::RenderValidationReport(s, "validation6", "md", 0.02, kSweeps),
+  CHECK_THROWS_AS(report::RenderValidationReport(reads, "validation6", "md", 0.02, kSweeps),
                   std::invalid_argument);
   CHECK(report::ValidationTableNames() == std::vector<std::string>{"validation3", "validation4",
                                                                     "validation5", "validation7",
@@ -100,16 +104,17 @@ TEST_CASE("a validation table's cells are its paper table's, each the run the ta
 TEST_CASE("a validation table's cells and their order come from the table's sweep file") {
   Fixture f;
   store::Store s = store::Store::Open(f.db, true);
+  const store::ReportReads reads(s);
   // The built-in layouts: Table IV row by row (angles), Table VII by mass set.
   const std::vector<report::CellSpec> t4 =
       report::TableCells("table4", report::LoadTableSweep(kSweeps, "table4"));
   REQUIRE(t4.size() == 15);
   CHECK((t4[0].angle_deg == -70 && t4[0].stiffness == 5000 && t4[1].stiffness == 10000 &&
          t4[3].angle_deg == -80));
-  const std::string v7 = report::RenderValidationReport(s, "validation7", "md", 0.02, kSweeps);
+  const std::string v7 = report::RenderValidationReport(reads, "validation7", "md", 0.02, kSweeps);
   CHECK(v7.find("| conventional masses I |") < v7.find("| biarticular k=10000 theta0=-90 masses I |"));
   CHECK(v7.find("| biarticular k=10000 theta0=-90 masses I |") < v7.find("| conventional masses II |"));
-  const std::string v8 = report::RenderValidationReport(s, "validation8", "md", 0.02, "");
+  const std::string v8 = report::RenderValidationReport(reads, "validation8", "md", 0.02, "");
   CHECK(v8.find("| conventional (broad) |") < v8.find("| biarticular k=5000 theta0=-80 |"));
 
   // Another sweeps folder: Table III without the monoarticular robot, Table
@@ -120,13 +125,13 @@ TEST_CASE("a validation table's cells and their order come from the table's swee
   std::ofstream(sweeps.File("table7.json")) << R"({"name": "table7", "grid": {"masses": ["V", "II"]},
     "cases": [{"robot": "conventional"}]})";
   const std::string dir = sweeps.path.string();
-  const std::string v3 = report::RenderValidationReport(s, "validation3", "md", 0.02, dir);
+  const std::string v3 = report::RenderValidationReport(reads, "validation3", "md", 0.02, dir);
   CAPTURE(v3);
   CHECK(v3.find("monoarticular") == std::string::npos);
   CHECK(v3.find("1 of 2 cells validated") != std::string::npos);
-  const std::string v7b = report::RenderValidationReport(s, "validation7", "md", 0.02, dir);
+  const std::string v7b = report::RenderValidationReport(reads, "validation7", "md", 0.02, dir);
   CHECK(v7b.find("| conventional masses V |") < v7b.find("| conventional masses II |"));
   CHECK(v7b.find("biarticular") == std::string::npos);
   CHECK(v7b.find("0 of 2 cells validated") != std::string::npos);
-  CHECK_THROWS_AS(report::RenderValidationReport(s, "validation8", "md", 0.02, dir), SpecError);
+  CHECK_THROWS_AS(report::RenderValidationReport(reads, "validation8", "md", 0.02, dir), SpecError);
 }

@@ -1,12 +1,15 @@
-// Store::Merge: shard databases into one. Inputs are read through their own
+// Merge: shard databases into one (merge.h). Inputs are read through their own
 // read-only connections rather than ATTACH: SQLite refuses ATTACH inside a
 // transaction and allows at most 10 attached databases, while the merge
 // must be one transaction over any number of shards.
-#include <filesystem>
-#include <optional>
-#include <cstring>
-#include <memory>
+#include "engine/store/merge.h"
 
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "engine/result/start_origin.h"
 #include "engine/store/integrity.h"
 #include "engine/store/migrations.h"
 #include "engine/store/store.h"
@@ -16,18 +19,6 @@
 namespace jumpsweep::store {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& cols, const std::string& prefix = "") {
-  std::string s;
-  for (size_t i = 0; i < cols.size(); ++i) s += (i ? ", " : "") + prefix + "\"" + cols[i] + "\"";
-  return s;
-}
-
-std::string Placeholders(size_t n) {
-  std::string s;
-  for (size_t i = 0; i < n; ++i) s += i ? ", ?" : "?";
-  return s;
-}
 
 // Exact, NULL-safe equality of two cells (SQL `IS`, plus equal types).
 bool Identical(sqlite3_value* a, sqlite3_value* b) {
@@ -61,10 +52,10 @@ class RowCopier {
       : in_path_(in_path),
         table_(table),
         cols_(ColumnsOf(out, table)),
-        select_(in, "SELECT " + Join(cols_) + " FROM " + table + " WHERE run_key = ?"),
+        select_(in, "SELECT " + ColumnList(cols_) + " FROM " + table + " WHERE run_key = ?"),
         count_(out, "SELECT count(*) FROM " + table + " WHERE run_key = ?"),
         delete_(out, "DELETE FROM " + table + " WHERE run_key = ?"),
-        insert_(out, "INSERT INTO " + table + " (" + Join(cols_) + ") VALUES (" +
+        insert_(out, "INSERT INTO " + table + " (" + ColumnList(cols_) + ") VALUES (" +
                          Placeholders(cols_.size()) + ")") {}
 
   // Copies only when OUT holds no row of the run.
@@ -124,8 +115,8 @@ class InputMerger {
         insert_pending_(out,
                         "INSERT INTO runs (key, spec_json, attempts) VALUES (?, ?, ?) "
                         "ON CONFLICT (key) DO NOTHING"),
-        in_result_(in, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
-        out_result_(out, "SELECT " + Join(result_cols_) + " FROM results WHERE run_key = ?"),
+        in_result_(in, "SELECT " + ColumnList(result_cols_) + " FROM results WHERE run_key = ?"),
+        out_result_(out, "SELECT " + ColumnList(result_cols_) + " FROM results WHERE run_key = ?"),
         results_(in, out, "results", in_path),
         starts_(in, out, "starts", in_path),
         samples_(in, out, "samples", in_path),
@@ -134,7 +125,7 @@ class InputMerger {
 
   void Merge(MergeReport* report, std::vector<std::string>* conflicts) {
     MergeSweeps(report);
-    Statement runs(in_, "SELECT " + Join(run_cols_) + " FROM runs ORDER BY key");
+    Statement runs(in_, "SELECT " + ColumnList(run_cols_) + " FROM runs ORDER BY key");
     while (runs.Step()) MergeRun(runs, report, conflicts);
     Statement members(in_, "SELECT sweep_name, run_key, position FROM sweep_runs");
     Statement insert(out_,
@@ -150,7 +141,7 @@ class InputMerger {
 
  private:
   std::string UpsertRunSql() const {
-    std::string sql = "INSERT INTO runs (" + Join(run_cols_) + ") VALUES (" +
+    std::string sql = "INSERT INTO runs (" + ColumnList(run_cols_) + ") VALUES (" +
                       Placeholders(run_cols_.size()) + ") ON CONFLICT (key) DO UPDATE SET ";
     for (size_t i = 0; i < run_cols_.size(); ++i) {
       sql += (i ? ", \"" : "\"") + run_cols_[i] + "\" = excluded.\"" + run_cols_[i] + "\"";
@@ -259,7 +250,7 @@ class InputMerger {
   // motions, which depend on what its database held), all columns but the
   // wall time, in index order.
   bool SameOwnSearch(const std::string& key) {
-    const std::string sql = "SELECT " + Join(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
+    const std::string sql = "SELECT " + ColumnList(own_cols_) + " FROM starts WHERE run_key = ? AND pass = 0 "
         "AND origin <> '" + std::string(OriginName(StartOrigin::kStored)) + "' ORDER BY idx";
     Statement a(in_, sql), b(out_, sql);
     a.Bind(1, key);
@@ -330,7 +321,7 @@ class InputMerger {
 
 }  // namespace
 
-MergeReport Store::Merge(const std::string& out_path, const std::vector<std::string>& in_paths) {
+MergeReport Merge(const std::string& out_path, const std::vector<std::string>& in_paths) {
   const int ours = LatestSchemaVersion();
   std::error_code ec;
   // A dangling link would have SQLite create its target, which a refused
@@ -370,7 +361,7 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
     }
   };
   try {
-    out_store.emplace(Open(out_path));
+    out_store.emplace(Store::Open(out_path));
   } catch (...) {
     remove_new_out();
     throw;
@@ -381,9 +372,9 @@ MergeReport Store::Merge(const std::string& out_path, const std::vector<std::str
   std::vector<std::string> conflict_sources;
   std::optional<Transaction> tx;
   try {
-    tx.emplace(out.db_);
+    tx.emplace(out.db());
     for (size_t i = 0; i < inputs.size(); ++i) {
-      InputMerger(inputs[i], in_paths[i], out.db_).Merge(&report, &conflicts);
+      InputMerger(inputs[i], in_paths[i], out.db()).Merge(&report, &conflicts);
       conflict_sources.resize(conflicts.size(), in_paths[i]);
     }
   } catch (...) {  // a crafted row, a constraint, a full disk: nothing stays
