@@ -14,6 +14,12 @@
 // joint limits. Every random number comes from `seed` (derived from the
 // run's content) and the restart index.
 //
+// Off by default (SearchSettings): a stagnation stop that ends a restart
+// early; BIPOP's schedule (large restarts as above, interleaved with small
+// ones of population lambda_0 (lambda_L / 2 lambda_0)^(U^2) and step
+// sigma0 10^(-2U)); and CMA-ES over all of R^n with each point folded into
+// the box (box_transform.h) instead of clamped and ranked with its distance.
+//
 // Each generation's candidates are evaluated through `for_each` (e.g. in
 // parallel), each into its own slot, and told in order: the result is the
 // same for any number of threads.

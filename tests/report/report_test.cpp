@@ -14,9 +14,11 @@
 #include "engine/store/results.h"
 #include "engine/store/run_queue.h"
 #include "engine/store/store.h"
+#include "tests/report/report_fixture.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
+using namespace jumpsweep::report_test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -33,21 +35,6 @@ nlohmann::json PaperValues() {
   return nlohmann::json::parse(in);
 }
 
-std::pair<std::string, std::string> Run(const nlohmann::json& keys) {
-  const RunSpec spec = ResolveRunSpec(keys);
-  return {RunKey(spec), CanonicalJson(spec).dump()};
-}
-
-RunResult Result(const std::string& status, double height, double wall_time_s) {
-  RunResult r;
-  r.status = ParseRunStatus(status).value();
-  r.error = status == "ok" ? "" : "trunk angle 12 deg > 10 deg";
-  r.best_start = 0;
-  r.summary.jump_height_m = height;
-  r.summary.performance = height;
-  r.wall_time_s = wall_time_s;
-  return r;
-}
 
 // Table III: conventional ok (0.1100 m), monoarticular infeasible (0.1777 m,
 // must not be shown), biarticular pending (missing). Table IV: one ok cell

@@ -12,29 +12,16 @@
 #include "engine/store/run_queue.h"
 #include "engine/store/store.h"
 #include "engine/store/validations.h"
+#include "tests/report/report_fixture.h"
 #include "tests/temp_dir.h"
 
 using namespace jumpsweep;
+using namespace jumpsweep::report_test;
 
 namespace {
 
 const std::string kSweeps = JUMPSWEEP_SWEEPS_DIR;
 
-std::pair<std::string, std::string> Run(const nlohmann::json& keys) {
-  const RunSpec spec = ResolveRunSpec(keys);
-  return {RunKey(spec), CanonicalJson(spec).dump()};
-}
-
-RunResult Result(RunStatus status, double value) {
-  RunResult r;
-  r.status = status;
-  r.error = status == RunStatus::kOk ? "" : "trunk angle 12 deg > 10 deg";
-  r.best_start = 0;
-  r.summary.jump_height_m = value;
-  r.summary.performance = value;
-  r.wall_time_s = 1;
-  return r;
-}
 
 // Table III's cells: conventional ok (0.1100 m) and validated at h against
 // 0.1000 m (so stale), monoarticular infeasible; the biarticular cell has
@@ -52,9 +39,9 @@ struct Fixture {
                         {"spring.activation_angle_deg", -90}, {"robust", {"friction=0.4"}}});
     conv = c.first, mono = m.first, robust = r.first;
     store::RunQueue(s).RegisterSweep("paper", "test", "", {c, m, r});
-    for (const auto& [key, result] : {std::pair{conv, Result(RunStatus::kOk, 0.11)},
-                                      std::pair{mono, Result(RunStatus::kInfeasible, 0.2)},
-                                      std::pair{robust, Result(RunStatus::kOk, 0.3)}}) {
+    for (const auto& [key, result] : {std::pair{conv, Result("ok", 0.11)},
+                                      std::pair{mono, Result("infeasible", 0.2)},
+                                      std::pair{robust, Result("ok", 0.3)}}) {
       REQUIRE(store::RunQueue(s).ClaimRun({key}, false, "host", 1, 60.0) == key);
       store::Results(s).Write(key, result, "test-engine 9.9", "abc", "");
     }
