@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 #include "engine/pipeline/judge.h"
 #include "engine/pipeline/row_judge.h"
@@ -24,8 +26,15 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
     StartResult s;
     s.index = static_cast<int>(starts->size());
     s.origin = StartOrigin::kGlobal;
+    // BIPOP's restarts say their regime and step: "(lambda 7, small, sigma
+    // 0.0213, from best)".
+    std::ostringstream regime;
+    if (r.regime != search::RestartRecord::Regime::kNone) {
+      regime << (r.regime == search::RestartRecord::Regime::kSmall ? ", small" : ", large")
+             << ", sigma " << std::setprecision(3) << r.sigma;
+    }
     s.guess = "cmaes restart " + std::to_string(r.restart) + " (lambda " + std::to_string(r.lambda) +
-              ", from " + r.start + ")";
+              regime.str() + ", from " + r.start + ")";
     s.evaluations = r.evaluations;
     s.iterations = r.generations;
     s.termination = search::SearchStopName(r.stop);

@@ -127,7 +127,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       // last large restart's evaluations; kBipopBest starts it at the best
       // feasible point so far.
       const bool small = r > 0 && bipop.small_evaluations < bipop.large_evaluations;
-      rec.regime = small ? "small" : "large";
+      rec.regime = small ? RestartRecord::Regime::kSmall : RestartRecord::Regime::kLarge;
       if (!small) {
         opt.lambda = lambda0 << std::min(bipop.large_restarts, 10);
         bipop.last_large_lambda = opt.lambda;
@@ -149,6 +149,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
         }
       }
     }
+    rec.sigma = sigma;
     Cmaes es(mean, sigma, rseed, opt);
     rec.lambda = es.lambda();
     std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
@@ -213,7 +214,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     rec.generations = es.generation();
     rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rec.evaluations == 0) break;  // the budget cannot afford one more generation
-    if (rec.regime == "small") {
+    if (rec.regime == RestartRecord::Regime::kSmall) {
       bipop.small_evaluations += rec.evaluations;
     } else {
       bipop.large_evaluations += rec.evaluations;

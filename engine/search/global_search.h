@@ -56,7 +56,11 @@ struct RestartRecord {
   int64_t evaluations = 0;
   std::string start;  // where the mean started: hold-extend, sequenced, linear, uniform
   SearchStop stop = SearchStop::kNone;  // Cmaes::stop(), or the search's budgets
-  std::string regime;  // BIPOP: "large" or "small" ("" under IPOP)
+  // Under BIPOP, the restart's regime and its first step (rad); under IPOP
+  // kNone and sigma0.
+  enum class Regime { kNone, kLarge, kSmall };
+  Regime regime = Regime::kNone;
+  double sigma = 0;
   Candidate best;     // best candidate of this restart
   // The restart's earlier bests that were feasible at the search's ladder,
   // oldest first, the last kHistory of them: the final judge's fallbacks

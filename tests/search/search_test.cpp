@@ -304,13 +304,19 @@ TEST_CASE("search.restarts = bipop interleaves large and small restarts by evalu
   for (const RestartRecord& rec : r.restarts) {
     CAPTURE(rec.restart);
     // Each restart's regime is the one that had spent fewer evaluations.
-    CHECK(rec.regime == (rec.restart > 0 && small < large ? "small" : "large"));
-    (rec.regime == "small" ? small : large) += rec.evaluations;
-    if (rec.regime == "small") CHECK(rec.lambda <= r.restarts[0].lambda * (1 << rec.restart));
+    const bool is_small = rec.regime == RestartRecord::Regime::kSmall;
+    CHECK(is_small == (rec.restart > 0 && small < large));
+    CHECK(rec.regime != RestartRecord::Regime::kNone);
+    (is_small ? small : large) += rec.evaluations;
+    if (is_small) {
+      CHECK(rec.lambda <= r.restarts[0].lambda * (1 << rec.restart));
+      CHECK(rec.sigma <= g.sigma0);
+      CHECK(rec.sigma > g.sigma0 / 100);
+    }
   }
   CHECK(small > 0);
   CHECK(r.restarts[0].lambda == 24);
-  CHECK(r.restarts[1].regime == "small");
+  CHECK(r.restarts[1].regime == RestartRecord::Regime::kSmall);
   // bipop-best: a small restart starts at the best feasible point so far.
   g.restarts = SearchSettings::Restarts::kBipopBest;
   const GlobalSearchResult b = GlobalSearch(g, f.problem, f.fitness, 3);
