@@ -14,6 +14,18 @@
 //     Default-budget runs against those values: per cell the median value,
 //     its gap to best known, the success rate (feasible and within 1 %),
 //     and the median time to reach within 1 %.
+//   jumpsweep_search_bench neighbourhood [--best FILE] [--cell TEXT] [--samples 400] [--set KEY=VALUE ...]
+//     How wide the best-known optimum is: per radius r (rad), `samples`
+//     motions x* + r N(0, I) around each cell's best-known free points,
+//     judged as the global search judges them (its ladder and margins): the
+//     fraction feasible, their mean and best value, and how often each rule
+//     is what a motion breaks.
+//   jumpsweep_search_bench from-best [--best FILE] [--cell TEXT] [--sigma 0.5] [--evaluations 4000]
+//                                    [--seed 1] [--set KEY=VALUE ...]
+//     CMA-ES (population search.popsize, the search's fitness) started at
+//     each cell's best-known free points with step `sigma` (rad): its best
+//     feasible value at the search's judge and at the final judge, and why
+//     it stopped. Does the search keep an optimum it is given?
 //
 // Cells: Table III's three, two corners of Table IV (the softest spring
 // engaged earliest, the stiffest engaged latest) and Table VIII's two broad
@@ -27,9 +39,11 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "engine/pipeline/optimize.h"
 #include "engine/pipeline/search_score.h"
+#include "engine/search/cmaes.h"
 #include "engine/spec/motion_judge.h"
 
 using namespace jumpsweep;
@@ -221,6 +235,120 @@ int Quality(const std::vector<std::string>& args) {
   return 0;
 }
 
+int Neighbourhood(const std::vector<std::string>& args) {
+  const std::string path = Arg(args, "--best", "reports/best_known.json");
+  const int samples = std::stoi(Arg(args, "--samples", "400"));
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << " (run best-known first)\n";
+    return 2;
+  }
+  const json known = json::parse(in);
+  const json extra = SetArguments(args);
+  const std::string only = Arg(args, "--cell", "");
+  std::cout << "| cell | r (rad) | feasible | mean (m) | best (m) | rules broken (motions) |\n"
+               "|---|---|---|---|---|---|\n";
+  for (const Cell& cell : Cells()) {
+    if (!Selected(cell, only)) continue;
+    json keys = cell.keys;
+    for (const auto& [k, x] : extra.items()) keys[k] = x;
+    const RunSpec spec = ResolveRunSpec(keys);
+    const ScoreContext context(spec);
+    const std::vector<double> best = known.at(cell.name).at("free_points");
+    for (const double r : {0.001, 0.003, 0.01, 0.03, 0.1}) {
+      std::vector<std::vector<double>> xs(samples, best);
+      search::Rng rng(20261224);
+      for (auto& x : xs) {
+        for (double& v : x) v += r * rng.Normal();
+      }
+      std::vector<MotionVerdict> verdicts(samples);
+      tbb::parallel_for(0, samples, [&](int k) {
+        const SplitPoint p = Split(context, xs[k]);
+        verdicts[k] = context.judge(p.motion.data(), p.design, /*describe=*/true);
+      });
+      int feasible = 0;
+      double sum = 0, top = -INFINITY;
+      std::map<std::string, int> broken;  // a rule's words before its first number
+      for (const MotionVerdict& v : verdicts) {
+        if (v.feasible) {
+          ++feasible;
+          sum += v.performance;
+          top = std::max(top, v.performance);
+        }
+        std::set<std::string> rules;
+        for (const std::string& text : v.violations) {
+          // "at h/8: ankle torque 20.2 N m exceeds ...": the words after the step.
+          const size_t step = text.find(": ");
+          std::string rule = text.substr(step == std::string::npos ? 0 : step + 2);
+          rule = rule.substr(0, rule.find_first_of("0123456789<>"));
+          while (!rule.empty() && rule.back() == ' ') rule.pop_back();
+          rules.insert(rule);
+        }
+        for (const std::string& rule : rules) ++broken[rule];
+      }
+      std::cout << std::fixed << "| " << cell.name << " | " << std::setprecision(3) << r << " | "
+                << feasible << "/" << samples << " | " << std::setprecision(4)
+                << (feasible ? sum / feasible : NAN) << " | " << top << " | ";
+      for (const auto& [rule, n] : broken) std::cout << rule << " " << n << "; ";
+      std::cout << "|\n" << std::flush;
+    }
+  }
+  return 0;
+}
+
+int FromBest(const std::vector<std::string>& args) {
+  const std::string path = Arg(args, "--best", "reports/best_known.json");
+  const double sigma = std::stod(Arg(args, "--sigma", "0.5"));
+  const int budget = std::stoi(Arg(args, "--evaluations", "4000"));
+  const uint64_t seed = std::stoull(Arg(args, "--seed", "1"));
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << " (run best-known first)\n";
+    return 2;
+  }
+  const json known = json::parse(in);
+  const json extra = SetArguments(args);
+  const std::string only = Arg(args, "--cell", "");
+  for (const Cell& cell : Cells()) {
+    if (!Selected(cell, only)) continue;
+    json keys = cell.keys;
+    for (const auto& [k, x] : extra.items()) keys[k] = x;
+    const RunSpec spec = ResolveRunSpec(keys);
+    const ScoreContext context(spec), final_judge(spec, FinalLadder());
+    const std::vector<double> start = known.at(cell.name).at("free_points");
+    search::CmaesOptions options;
+    options.lambda = spec.search.popsize;
+    search::Cmaes es(Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()), sigma, seed, options);
+    std::vector<double> fitness(es.lambda()), best_x;
+    std::vector<search::MotionScore> scores(es.lambda());
+    double best = -INFINITY;
+    int evaluations = 0;
+    while (es.stop() == search::SearchStop::kNone && evaluations + es.lambda() <= budget) {
+      const auto& pop = es.Ask();
+      tbb::parallel_for(0, es.lambda(), [&](int k) {
+        scores[k] = ScoreMotion(context, std::vector<double>(pop[k].data(), pop[k].data() + pop[k].size()));
+      });
+      for (int k = 0; k < es.lambda(); ++k) {
+        fitness[k] = scores[k].fitness;
+        if (scores[k].feasible && scores[k].performance > best) {
+          best = scores[k].performance;
+          best_x.assign(pop[k].data(), pop[k].data() + pop[k].size());
+        }
+      }
+      es.Tell(fitness);
+      evaluations += es.lambda();
+    }
+    const search::MotionScore final_score =
+        best_x.empty() ? search::MotionScore{} : ScoreMotion(final_judge, best_x);
+    std::cout << std::fixed << std::setprecision(4) << cell.name << ": sigma " << sigma
+              << " rad, from " << known.at(cell.name).at("value_m").get<double>()
+              << " m: best feasible " << best << " m after " << evaluations << " evaluations ("
+              << (es.stop() == search::SearchStop::kNone ? "budget" : search::SearchStopName(es.stop()))
+              << "); final judge: " << (final_score.feasible ? "feasible" : "infeasible") << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -229,6 +357,8 @@ int main(int argc, char** argv) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, jobs);
   if (!args.empty() && args[0] == "best-known") return BestKnown(args);
   if (!args.empty() && args[0] == "quality") return Quality(args);
-  std::cerr << "usage: jumpsweep_search_bench best-known|quality [options] (see the source's header)\n";
+  if (!args.empty() && args[0] == "neighbourhood") return Neighbourhood(args);
+  if (!args.empty() && args[0] == "from-best") return FromBest(args);
+  std::cerr << "usage: jumpsweep_search_bench best-known|quality|neighbourhood|from-best [options] (see the source's header)\n";
   return 2;
 }
