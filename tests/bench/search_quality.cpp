@@ -9,7 +9,9 @@
 //     known value of each cell with its free points, so that anyone can
 //     check it by simulating them (tests/opt/best_known_test.cpp does).
 //     With --cell, only the cells whose name starts with TEXT are run, and the
-//     file's other cells are kept as they are.
+//     file's other cells are kept as they are. The file's own motions are
+//     replayed with the others, so that a cell's best known never falls;
+//     `--seeds 0 --replay RUN.json` adds only what those runs found.
 //   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
 //     Default-budget runs against those values: per cell the median value,
 //     its gap to best known, the success rate (feasible and within 1 %),
@@ -143,6 +145,17 @@ int BestKnown(const std::vector<std::string>& args) {
       }
     }
   }
+  // The file's own motions are replayed too, so a best known never falls
+  // (`--seeds 0 --replay RUN.json` only adds what those runs found).
+  json previous = json::object();
+  if (std::ifstream old(out); old) previous = json::parse(old);
+  for (const Cell& cell : cells) {
+    if (previous.contains(cell.name) && previous[cell.name].contains("free_points") &&
+        !previous[cell.name]["free_points"].empty()) {
+      winners.push_back({previous[cell.name]["free_points"].get<std::vector<double>>(),
+                         "the best known of " + cell.name + " before"});
+    }
+  }
   for (size_t i = 0; i + 1 < args.size(); ++i) {
     if (args[i] != "--replay") continue;
     std::ifstream in(args[i + 1]);
@@ -157,7 +170,14 @@ int BestKnown(const std::vector<std::string>& args) {
   for (size_t c = 0; c < cells.size(); ++c) {
     if (!Selected(cells[c], only)) continue;
     const ScoreContext ctx(ResolveRunSpec(cells[c].keys), FinalLadder());
+    // Its own previous motion first, so that a tie keeps it.
+    std::vector<const Winner*> order;
     for (const Winner& w : winners) {
+      if (w.source == "the best known of " + cells[c].name + " before") order.insert(order.begin(), &w);
+      else order.push_back(&w);
+    }
+    for (const Winner* wp : order) {
+      const Winner& w = *wp;
       const search::MotionScore s = ScoreMotion(ctx, w.x);
       if (s.feasible && s.performance > best[c].value) {
         best[c] = {s.performance, w.x, "replay of " + w.source};
@@ -165,8 +185,7 @@ int BestKnown(const std::vector<std::string>& args) {
     }
   }
   // The cells not selected keep what the file says of them.
-  json j = json::object();
-  if (std::ifstream old(out); old && !only.empty()) j = json::parse(old);
+  json j = only.empty() ? json::object() : previous;
   j["_about"] = "Best known values of the search-quality cells (vertical: jump height; broad: "
                 "distance): per cell, the best of its own long runs (found_by: seeds, scale x "
                 "the default search.evaluations, the keys set besides the cell's) and of every "
@@ -177,6 +196,10 @@ int BestKnown(const std::vector<std::string>& args) {
   j["_model_version"] = kModelVersion;
   for (size_t c = 0; c < cells.size(); ++c) {
     if (!Selected(cells[c], only)) continue;
+    if (best[c].source == "replay of the best known of " + cells[c].name + " before") {
+      j[cells[c].name] = previous[cells[c].name];  // unbeaten: how it was found stays
+      continue;
+    }
     j[cells[c].name] = {{"keys", cells[c].keys}, {"value_m", best[c].value},
                         {"free_points", best[c].x}, {"source", best[c].source},
                         {"own_runs_m", values[c]},
