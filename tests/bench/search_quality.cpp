@@ -41,6 +41,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "engine/pipeline/optimize.h"
@@ -102,6 +103,18 @@ json SetArguments(const std::vector<std::string>& args) {
     if (args[i] == "--set") ApplySetArgument(args[i + 1], &extra);
   }
   return extra;
+}
+
+// The --best file (default reports/best_known.json); nullopt, with a
+// message, when it cannot be read.
+std::optional<json> ReadBestKnown(const std::vector<std::string>& args) {
+  const std::string path = Arg(args, "--best", "reports/best_known.json");
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << " (run best-known first)\n";
+    return std::nullopt;
+  }
+  return json::parse(in);
 }
 
 int BestKnown(const std::vector<std::string>& args) {
@@ -212,13 +225,9 @@ int BestKnown(const std::vector<std::string>& args) {
 
 int Quality(const std::vector<std::string>& args) {
   const int seeds = std::stoi(Arg(args, "--seeds", "5"));
-  const std::string path = Arg(args, "--best", "reports/best_known.json");
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "cannot read " << path << " (run best-known first)\n";
-    return 2;
-  }
-  const json known = json::parse(in);
+  const std::optional<json> best_known = ReadBestKnown(args);
+  if (!best_known) return 2;
+  const json& known = *best_known;
   const json extra = SetArguments(args);
   std::cout << "| cell | best known (m) | median (m) | median gap | success (feasible, within 1 %) | "
                "median time to 1 % (s) | median wall (s) |\n|---|---|---|---|---|---|---|\n";
@@ -259,14 +268,10 @@ int Quality(const std::vector<std::string>& args) {
 }
 
 int Neighbourhood(const std::vector<std::string>& args) {
-  const std::string path = Arg(args, "--best", "reports/best_known.json");
   const int samples = std::stoi(Arg(args, "--samples", "400"));
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "cannot read " << path << " (run best-known first)\n";
-    return 2;
-  }
-  const json known = json::parse(in);
+  const std::optional<json> best_known = ReadBestKnown(args);
+  if (!best_known) return 2;
+  const json& known = *best_known;
   const json extra = SetArguments(args);
   const std::string only = Arg(args, "--cell", "");
   std::cout << "| cell | r (rad) | feasible | mean (m) | best (m) | rules broken (motions) |\n"
@@ -320,16 +325,12 @@ int Neighbourhood(const std::vector<std::string>& args) {
 }
 
 int FromBest(const std::vector<std::string>& args) {
-  const std::string path = Arg(args, "--best", "reports/best_known.json");
   const double sigma = std::stod(Arg(args, "--sigma", "0.5"));
   const int budget = std::stoi(Arg(args, "--evaluations", "4000"));
   const uint64_t seed = std::stoull(Arg(args, "--seed", "1"));
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "cannot read " << path << " (run best-known first)\n";
-    return 2;
-  }
-  const json known = json::parse(in);
+  const std::optional<json> best_known = ReadBestKnown(args);
+  if (!best_known) return 2;
+  const json& known = *best_known;
   const json extra = SetArguments(args);
   const std::string only = Arg(args, "--cell", "");
   for (const Cell& cell : Cells()) {
