@@ -156,7 +156,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     std::vector<MotionScore> scores(es.lambda());
     std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
     std::vector<char> eligible(es.lambda(), true);
-    std::vector<double> best_fitness;  // per generation, the restart's best so far
+    std::vector<double> best_fitness;  // search.stagnation_m: per generation, the best so far
     while (es.stop() == SearchStop::kNone) {
       if (result.evaluations + es.lambda() > g.evaluations) {
         rec.stop = SearchStop::kBudget;
@@ -201,13 +201,15 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       rec.evaluations += es.lambda();
       // search.stagnation: the restart ends when its best fitness has gained
       // at most stagnation_m over the last stagnation_generations.
-      best_fitness.push_back(std::min(best_fitness.empty() ? INFINITY : best_fitness.back(),
-                                      *std::min_element(told.begin(), told.end())));
-      const int G = g.stagnation_generations;
-      if (g.stagnation_m > 0 && static_cast<int>(best_fitness.size()) > G &&
-          best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= g.stagnation_m) {
-        rec.stop = SearchStop::kStagnation;
-        break;
+      if (g.stagnation_m > 0) {
+        best_fitness.push_back(std::min(best_fitness.empty() ? INFINITY : best_fitness.back(),
+                                        *std::min_element(told.begin(), told.end())));
+        const size_t G = g.stagnation_generations;
+        if (best_fitness.size() > G &&
+            best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= g.stagnation_m) {
+          rec.stop = SearchStop::kStagnation;
+          break;
+        }
       }
     }
     if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
