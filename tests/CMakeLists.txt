@@ -85,7 +85,7 @@ jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_va
 
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
-target_link_libraries(jumpsweep_search_bench PRIVATE js_pipeline TBB::tbb)
+target_link_libraries(jumpsweep_search_bench PRIVATE js_pipeline js_crossseed js_store TBB::tbb)
 jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 # Documentation checks: docs/run-keys.md's table is `jumpsweep keys` verbatim, and every

@@ -28,6 +28,15 @@
 //     each cell's best-known free points with step `sigma` (rad): its best
 //     feasible value at the search's judge and at the final judge, and why
 //     it stopped. Does the search keep an optimum it is given?
+//   jumpsweep_search_bench map --db FILE --sweep NAME [--best FILE]
+//     A finished sweep (e.g. a k x theta0 landscape) against the best known:
+//     every best-known motion of the file replayed on each of the sweep's
+//     runs whose group (crossseed/cross_seed.h: same task, masses, timing,
+//     limits, spline layout) is its cell's, judged by that run's final judge.
+//     Prints the runs by status, how many runs a replay beats by more than
+//     0.1 mm and by more than 1 %, the gaps (stored value / best replay - 1),
+//     and on how many of the runs that ended with no feasible row a replay
+//     is feasible.
 //
 // Cells: Table III's three, two corners of Table IV (the softest spring
 // engaged earliest, the stiffest engaged latest) and Table VIII's two broad
@@ -44,10 +53,15 @@
 #include <optional>
 #include <set>
 
+#include "engine/crossseed/cross_seed.h"
 #include "engine/pipeline/optimize.h"
 #include "engine/pipeline/search_score.h"
 #include "engine/search/cmaes.h"
 #include "engine/spec/motion_judge.h"
+#include "engine/store/queries.h"
+#include "engine/store/results.h"
+#include "engine/store/stored_run.h"
+#include "engine/store/sweep_status.h"
 
 using namespace jumpsweep;
 using nlohmann::json;
@@ -373,6 +387,100 @@ int FromBest(const std::vector<std::string>& args) {
   return 0;
 }
 
+int Map(const std::vector<std::string>& args) {
+  const std::string db_path = Arg(args, "--db", ""), sweep = Arg(args, "--sweep", "");
+  if (db_path.empty() || sweep.empty()) {
+    std::cerr << "map needs --db FILE and --sweep NAME\n";
+    return 2;
+  }
+  const std::optional<json> best_known = ReadBestKnown(args);
+  if (!best_known) return 2;
+  store::Store db = store::Store::Open(db_path, /*read_only=*/true);
+  const store::SweepStatus status = store::SweepStatuses(db, sweep).at(0);
+  std::cout << "sweep " << sweep << ": " << status.total << " runs;";
+  for (const auto& [name, n] : status.counts) std::cout << " " << name << " " << n;
+  std::cout << "; " << std::fixed << std::setprecision(1) << status.wall_time_s / 60
+            << " min of run wall time in all\n";
+  // The best-known motions by group.
+  std::map<std::string, std::vector<std::pair<std::string, std::vector<double>>>> motions;
+  for (const Cell& cell : Cells()) {
+    if (!best_known->contains(cell.name)) continue;
+    const json& entry = best_known->at(cell.name);
+    if (!entry.contains("free_points") || entry["free_points"].empty()) continue;
+    motions[crossseed::GroupKey(CanonicalJson(ResolveRunSpec(cell.keys)))].push_back(
+        {cell.name, entry["free_points"].get<std::vector<double>>()});
+  }
+  const std::vector<std::string> keys = store::SweepKeysIn(db.db(), sweep);
+  const std::set<std::string> in_sweep(keys.begin(), keys.end());
+  std::vector<store::StoredWinner> runs;
+  for (store::StoredWinner& w : store::Results(db).OkWinners()) {
+    if (in_sweep.count(w.key)) runs.push_back(std::move(w));
+  }
+  std::vector<double> gaps(runs.size(), NAN);  // stored / best replay - 1
+  std::vector<std::string> from(runs.size());
+  tbb::parallel_for(0, static_cast<int>(runs.size()), [&](int i) {
+    const RunSpec spec = ResolveRunSpec(json::parse(runs[i].spec_json));
+    const auto it = motions.find(crossseed::GroupKey(CanonicalJson(spec)));
+    if (it == motions.end()) return;
+    const ScoreContext judge(spec, FinalLadder());
+    double best = -INFINITY;
+    for (const auto& [name, x] : it->second) {
+      const search::MotionScore s = ScoreMotion(judge, x);
+      if (s.feasible && s.performance > best) best = s.performance, from[i] = name;
+    }
+    if (std::isfinite(best)) gaps[i] = runs[i].performance / best - 1;
+  });
+  int replayed = 0, beaten = 0, beaten_1pc = 0;
+  std::vector<double> finite;
+  size_t worst = 0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (std::isnan(gaps[i])) continue;
+    ++replayed;
+    finite.push_back(gaps[i]);
+    beaten += runs[i].performance < runs[i].performance / (1 + gaps[i]) - 1e-4;
+    beaten_1pc += gaps[i] < -0.01;
+    if (std::isnan(gaps[worst]) || gaps[i] < gaps[worst]) worst = i;
+  }
+  std::cout << runs.size() << " ok runs; a best-known motion is feasible on " << replayed << " of them; it beats "
+            << beaten << " by more than 0.1 mm and " << beaten_1pc << " by more than 1 %";
+  if (!finite.empty()) {
+    std::cout << std::setprecision(2) << "; gap median " << Median(finite) * 100 << " %, worst "
+              << gaps[worst] * 100 << " % (run " << runs[worst].key.substr(0, 12) << ", "
+              << std::setprecision(4) << runs[worst].performance << " m, the replay of " << from[worst]
+              << "'s)";
+  }
+  std::cout << "\n";
+  // The runs that ended with no feasible row: is a best-known motion feasible there?
+  const store::Queries queries(db);
+  std::vector<std::string> none;
+  for (const auto& row : queries.Query(sweep, {"status = infeasible"}, {"key"}).rows) {
+    none.push_back(store::ValueToString(row[0]));
+  }
+  std::vector<double> rescue(none.size(), -INFINITY);
+  tbb::parallel_for(0, static_cast<int>(none.size()), [&](int i) {
+    const RunSpec spec = ResolveRunSpec(json::parse(*queries.SpecJson(none[i])));
+    const auto it = motions.find(crossseed::GroupKey(CanonicalJson(spec)));
+    if (it == motions.end()) return;
+    const ScoreContext judge(spec, FinalLadder());
+    for (const auto& [name, x] : it->second) {
+      const search::MotionScore s = ScoreMotion(judge, x);
+      if (s.feasible) rescue[i] = std::max(rescue[i], s.performance);
+    }
+  });
+  const auto feasible_there = std::count_if(rescue.begin(), rescue.end(), [](double v) { return std::isfinite(v); });
+  std::cout << none.size() << " runs ended with no feasible row; a best-known motion is feasible on "
+            << feasible_there << " of them";
+  if (feasible_there > 0) {
+    std::vector<double> v;
+    for (double r : rescue) {
+      if (std::isfinite(r)) v.push_back(r);
+    }
+    std::cout << std::setprecision(4) << " (median " << Median(v) << " m)";
+  }
+  std::cout << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -383,6 +491,7 @@ int main(int argc, char** argv) {
   if (!args.empty() && args[0] == "quality") return Quality(args);
   if (!args.empty() && args[0] == "neighbourhood") return Neighbourhood(args);
   if (!args.empty() && args[0] == "from-best") return FromBest(args);
-  std::cerr << "usage: jumpsweep_search_bench best-known|quality|neighbourhood|from-best [options] (see the source's header)\n";
+  if (!args.empty() && args[0] == "map") return Map(args);
+  std::cerr << "usage: jumpsweep_search_bench best-known|quality|neighbourhood|from-best|map [options] (see the source's header)\n";
   return 2;
 }
