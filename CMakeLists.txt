@@ -86,7 +86,7 @@ target_link_libraries(js_opt PUBLIC js_spec Ceres::ceres)
 # One run's pipeline: its Judge, the search's score, the stages, the winner.
 add_library(js_pipeline engine/pipeline/judge.cpp engine/pipeline/search_score.cpp
             engine/pipeline/row_judge.cpp engine/pipeline/local_solve.cpp engine/pipeline/winner.cpp
-            engine/pipeline/optimize.cpp)
+            engine/pipeline/rescue.cpp engine/pipeline/optimize.cpp)
 target_link_libraries(js_pipeline PUBLIC js_opt js_search js_result)
 
 # Targets owned by their folders (included when present).

@@ -79,6 +79,7 @@ set_tests_properties(slurm_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 jumpsweep_test(search_test search/search_test.cpp js_pipeline)
 jumpsweep_test(box_transform_test search/box_transform_test.cpp js_search)
 jumpsweep_test(judge_test pipeline/judge_test.cpp js_pipeline)
+jumpsweep_test(rescue_test pipeline/rescue_test.cpp js_pipeline)
 jumpsweep_test(cross_seed_test crossseed/cross_seed_test.cpp js_crossseed js_sched)
 jumpsweep_test(stored_starts_test crossseed/stored_starts_test.cpp js_crossseed js_sched)
 jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_validate)
@@ -137,7 +138,7 @@ endif()
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
     spec_test design_test progress_test sweep_test store_test run_queue_test results_test queries_test
     read_only_sql_test merge_test stored_input_test motor_test html_test search_test box_transform_test
-    judge_test report_test validation_report_test cell_test best_known_test
+    judge_test rescue_test report_test validation_report_test cell_test best_known_test
     fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
     replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test

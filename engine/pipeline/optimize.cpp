@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/pipeline/judge.h"
+#include "engine/pipeline/rescue.h"
 #include "engine/pipeline/row_judge.h"
 #include "engine/pipeline/search_score.h"
 #include "engine/spec/design.h"
@@ -63,7 +64,7 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
   }
 }
 
-// 3. The stored motions' rows, after the run's own search (whose rows are a
+// 4. The stored motions' rows, after the run's own search (whose rows are a
 // function of its spec alone, whatever the database held): each replayed
 // as it is at the nominal design and judged by this run's final judge, the
 // kStoredPolish best feasible polished.
@@ -130,6 +131,10 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
   if (spec.search.evaluations > 0) {
     global = GlobalSearchOf(spec, context, StartSeed(spec), run);
     GlobalRows(spec, context, global, &starts);
+    // The global best, when the final judge rejected it (rescue.h).
+    if (auto rescued = Rescue(spec, context, global, starts, run, static_cast<int>(starts.size()))) {
+      starts.push_back(std::move(*rescued));
+    }
   }
   // 2. Local starts (at the nominal design) and the polish of the best
   // distinct global candidates (each at its own design), all independent,
@@ -154,7 +159,7 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
   }
   starts.resize(first_local + jobs.size());
   run(static_cast<int>(jobs.size()), [&](int j) { starts[first_local + j] = jobs[j](first_local + j); });
-  // 3. Stored motions.
+  // 4. Stored motions.
   StoredRows(spec, stored, run, &starts);
   RunResult r = CombineStarts(spec, std::move(starts));
   for (const auto& p : global.progress) {

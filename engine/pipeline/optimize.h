@@ -6,6 +6,8 @@
 //   1. global: restarted CMA-ES on the double simulation (engine/search/,
 //      ranked by search_score.h), one row per restart (search.evaluations
 //      simulations in all);
+//      When the final judge rejects the global stage's best point, the
+//      rescue (rescue.h): CMA-ES from it, ranked by the final judge, a row;
 //   2. local: `starts` Ceres Levenberg-Marquardt solves of the JumpCost
 //      penalty problem from the initial guesses (engine/opt/, MODEL.md §5),
 //      at the nominal design of a co-design run;

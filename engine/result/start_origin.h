@@ -17,11 +17,12 @@ enum class StartOrigin {
   kPolish,     // LM from a global candidate
   kStored,     // a stored winner of a compatible run, replayed or polished
   kCrossSeed,  // another run of the sweep's winner, replayed or polished
+  kRescue,     // CMA-ES from the global best, ranked by the final judge
 };
 
 inline constexpr StartOrigin kAllStartOrigins[] = {StartOrigin::kGlobal, StartOrigin::kLocal,
                                                    StartOrigin::kPolish, StartOrigin::kStored,
-                                                   StartOrigin::kCrossSeed};
+                                                   StartOrigin::kCrossSeed, StartOrigin::kRescue};
 
 inline const char* OriginName(StartOrigin o) {
   switch (o) {
@@ -30,6 +31,7 @@ inline const char* OriginName(StartOrigin o) {
     case StartOrigin::kPolish: return "polish";
     case StartOrigin::kStored: return "stored";
     case StartOrigin::kCrossSeed: return "cross-seed";
+    case StartOrigin::kRescue: return "rescue";
   }
   return "unknown";
 }

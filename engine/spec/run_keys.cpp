@@ -429,6 +429,12 @@ std::vector<RunKeyDef> MakeTable() {
       "search.stagnation_generations", {1, 100000},
       "the window of search.stagnation_m, generations",
       [](auto& s) -> auto& { return s.search.stagnation_generations; })));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.rescue", {0, 1000000},
+      "when the global search's best point fails the final judge: this many evaluations of CMA-ES "
+      "from it (population 12, step 0.001 rad) ranked by the final judge, its best a row of origin "
+      "rescue (0: none)",
+      [](auto& s) -> auto& { return s.search.rescue; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

@@ -72,6 +72,10 @@ struct SearchSettings {
   // budget goes to the restarts after it.
   double stagnation_m = 0;
   int stagnation_generations = 100;
+  // When the global stage's best point fails the final judge: this many
+  // evaluations of CMA-ES from it ranked by the final judge
+  // (engine/pipeline/rescue.h); 0: none.
+  int rescue = 360;
 };
 
 }  // namespace jumpsweep
