@@ -54,7 +54,19 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     const RunSpec& donor = *it->second;
     return DesignOfDonor(spec, d->design.empty() ? donor : ApplyDesignValues(donor, d->design));
   };
-  std::vector<Replay> feasible;
+  // A replay's value is its J_perf at h, the final ladder's first step, so
+  // every donor is first simulated at h alone, and the donors are judged on
+  // the final ladder best value first (ties by donor order: sweep order)
+  // until `polish` of them are feasible: the replays polished are those of
+  // judging every donor and sorting the feasible ones, for a few final
+  // judgements (127 simulations at h each) instead of one per donor.
+  const ScoreContext at_h(spec, std::vector<int>{1});
+  struct Offer {
+    const store::Winner* donor;
+    std::vector<double> x, design;
+    double value;  // J_perf at h, m
+  };
+  std::vector<Offer> offers;
   for (const store::Winner* d : donors) {
     if (d->free_points.size() != static_cast<size_t>(3 * spec.sim.layout.num_free)) continue;
     if (d->free_points == self.free_points) continue;
@@ -62,14 +74,17 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     std::vector<double> x = d->free_points;
     const std::vector<double> design = donor_design(d);
     for (size_t i = 0; i < design.size(); ++i) x.push_back(ToSearchUnits(ctx.design[i], design[i]));
-    const search::MotionScore s = ScoreMotion(ctx, x);
-    if (s.feasible) feasible.push_back({d, s, design});
+    const double value = ScoreMotion(at_h, x).performance;
+    offers.push_back({d, std::move(x), design, value});
+  }
+  std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) { return a.value > b.value; });
+  std::vector<Replay> feasible;  // best first
+  for (const Offer& o : offers) {
+    if (static_cast<int>(feasible.size()) >= opt.polish) break;
+    const search::MotionScore s = ScoreMotion(ctx, o.x);
+    if (s.feasible) feasible.push_back({o.donor, s, o.design});
   }
   rec.feasible_replays = static_cast<int>(feasible.size());
-  // Best first; ties by donor order (sweep order): deterministic.
-  std::stable_sort(feasible.begin(), feasible.end(), [](const Replay& a, const Replay& b) {
-    return a.score.performance > b.score.performance;
-  });
   std::vector<StartResult> rows;
   for (size_t i = 0; i < feasible.size() && static_cast<int>(i) < opt.polish; ++i) {
     const store::Winner* d = feasible[i].donor;

@@ -32,6 +32,9 @@ struct CrossSeedRecord {
   Winner before, after;
   bool improved = false;
   std::string donor_key;   // improved: whose winner gave it
+  // replays: the donors offered; feasible_replays: the feasible ones among
+  // those judged by the final judge (best value at h first, until `polish`
+  // are feasible: crossseed/cross_seed.cpp); polished: those polished.
   int replays = 0, feasible_replays = 0, polished = 0;
   double wall_time_s = 0;  // s
   RunResult result;        // improved: the new result; starts are the rows to append
