@@ -38,7 +38,7 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
   std::vector<std::vector<double>> xs(es.lambda());
   std::vector<search::MotionScore> scores(es.lambda());
   std::vector<double> fitness(es.lambda());
-  search::Candidate top;  // feasible first, then J_perf; else the least fitness
+  search::Candidate top;  // the best by search::Better
   top.score.fitness = INFINITY;
   int64_t evaluations = 0;
   while (es.stop() == search::SearchStop::kNone && evaluations + es.lambda() <= spec.search.rescue) {
@@ -52,11 +52,7 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
     }
     for (int k = 0; k < es.lambda(); ++k) {
       fitness[k] = scores[k].fitness;
-      const search::MotionScore& s = scores[k];
-      const bool better = s.feasible != top.score.feasible ? s.feasible
-                          : s.feasible ? s.performance > top.score.performance
-                                       : s.fitness < top.score.fitness;
-      if (better) top = {search::Clamp(context.box, xs[k]), s};
+      if (search::Better(scores[k], top.score)) top = {search::Clamp(context.box, xs[k]), scores[k]};
     }
     es.Tell(fitness);
     evaluations += es.lambda();

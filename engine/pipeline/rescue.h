@@ -26,10 +26,10 @@ inline constexpr double kRescueSigma = 0.001;
 // and `rows` (the global stage's, one per restart in restart order) show
 // that the final judge rejected it (its row is not ok, or fell back to an
 // earlier point): spec.search.rescue evaluations of CMA-ES from it (fewer
-// if CMA-ES stops), each generation's candidates judged through `run` (or
-// in turn when it is empty), and
-// the row of its best candidate (origin rescue, at `index`). Otherwise, or
-// with search.rescue 0, nullopt. A function of the spec and the search.
+// if CMA-ES stops), each generation's candidates judged through `run` (in
+// turn when it is empty), and the row of its best candidate (origin
+// rescue, at `index`). Otherwise, or with search.rescue 0, nullopt. A
+// function of the spec and the search.
 std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& context,
                                   const search::GlobalSearchResult& global,
                                   const std::vector<StartResult>& rows, const StartRunner& run,

@@ -19,14 +19,6 @@ uint64_t RestartSeed(uint64_t seed, int r) {
   return z ^ (z >> 31);
 }
 
-// The candidate to keep (its clamped point is stored): feasible before
-// infeasible; among feasible ones the value, J_perf; else by fitness.
-bool Better(const MotionScore& a, const MotionScore& b) {
-  if (a.feasible != b.feasible) return a.feasible;
-  if (a.feasible) return a.performance > b.performance;
-  return a.fitness < b.fitness;
-}
-
 // search.verify: the candidates that the search's ladder ranks feasible and
 // that beat `best` (the restart's best so far), up to `count` of them, best
 // J_perf first (ties by index), are judged by the final judge, in parallel.

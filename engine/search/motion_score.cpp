@@ -27,4 +27,10 @@ MotionScore RankMotion(bool feasible, double performance, double violation, doub
   return m;
 }
 
+bool Better(const MotionScore& a, const MotionScore& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  if (a.feasible) return a.performance > b.performance;
+  return a.fitness < b.fitness;
+}
+
 }  // namespace jumpsweep::search

@@ -47,4 +47,9 @@ std::vector<double> Clamp(const SearchBox& box, std::vector<double> x);
 MotionScore RankMotion(bool feasible, double performance, double violation, double box_distance,
                        double penalty);
 
+// The candidate to keep of two (a restart's best, the rescue's): feasible
+// before infeasible; among feasible ones the value, J_perf; else the lower
+// fitness.
+bool Better(const MotionScore& a, const MotionScore& b);
+
 }  // namespace jumpsweep::search

@@ -416,38 +416,42 @@ int Map(const std::vector<std::string>& args) {
   for (store::StoredWinner& w : store::Results(db).OkWinners()) {
     if (in_sweep.count(w.key)) runs.push_back(std::move(w));
   }
-  std::vector<double> gaps(runs.size(), NAN);  // stored / best replay - 1
-  std::vector<std::string> from(runs.size());
-  tbb::parallel_for(0, static_cast<int>(runs.size()), [&](int i) {
-    const RunSpec spec = ResolveRunSpec(json::parse(runs[i].spec_json));
+  // The best feasible best-known replay on a run's spec (-inf: none), and whose.
+  const auto best_replay = [&](const std::string& spec_json, std::string* name) {
+    const RunSpec spec = ResolveRunSpec(json::parse(spec_json));
     const auto it = motions.find(crossseed::GroupKey(CanonicalJson(spec)));
-    if (it == motions.end()) return;
-    const ScoreContext judge(spec, FinalLadder());
     double best = -INFINITY;
-    for (const auto& [name, x] : it->second) {
+    if (it == motions.end()) return best;
+    const ScoreContext judge(spec, FinalLadder());
+    for (const auto& [cell, x] : it->second) {
       const search::MotionScore s = ScoreMotion(judge, x);
-      if (s.feasible && s.performance > best) best = s.performance, from[i] = name;
+      if (s.feasible && s.performance > best) best = s.performance, *name = cell;
     }
-    if (std::isfinite(best)) gaps[i] = runs[i].performance / best - 1;
-  });
+    return best;
+  };
+  std::vector<double> replay(runs.size());
+  std::vector<std::string> from(runs.size());
+  tbb::parallel_for(0, static_cast<int>(runs.size()),
+                    [&](int i) { replay[i] = best_replay(runs[i].spec_json, &from[i]); });
   int replayed = 0, beaten = 0, beaten_1pc = 0;
-  std::vector<double> finite;
-  size_t worst = 0;
+  std::vector<double> gaps;  // stored / best replay - 1
+  int worst = -1;
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (std::isnan(gaps[i])) continue;
+    if (!std::isfinite(replay[i])) continue;
     ++replayed;
-    finite.push_back(gaps[i]);
-    beaten += runs[i].performance < runs[i].performance / (1 + gaps[i]) - 1e-4;
-    beaten_1pc += gaps[i] < -0.01;
-    if (std::isnan(gaps[worst]) || gaps[i] < gaps[worst]) worst = i;
+    const double gap = runs[i].performance / replay[i] - 1;
+    gaps.push_back(gap);
+    beaten += runs[i].performance < replay[i] - 1e-4;
+    beaten_1pc += gap < -0.01;
+    if (worst < 0 || runs[i].performance / replay[i] < runs[worst].performance / replay[worst]) worst = i;
   }
   std::cout << runs.size() << " ok runs; a best-known motion is feasible on " << replayed << " of them; it beats "
             << beaten << " by more than 0.1 mm and " << beaten_1pc << " by more than 1 %";
-  if (!finite.empty()) {
-    std::cout << std::setprecision(2) << "; gap median " << Median(finite) * 100 << " %, worst "
-              << gaps[worst] * 100 << " % (run " << runs[worst].key.substr(0, 12) << ", "
-              << std::setprecision(4) << runs[worst].performance << " m, the replay of " << from[worst]
-              << "'s)";
+  if (worst >= 0) {
+    std::cout << std::setprecision(2) << "; gap median " << Median(gaps) * 100 << " %, worst "
+              << (runs[worst].performance / replay[worst] - 1) * 100 << " % (run "
+              << runs[worst].key.substr(0, 12) << ", " << std::setprecision(4) << runs[worst].performance
+              << " m, the replay of " << from[worst] << "'s)";
   }
   std::cout << "\n";
   // The runs that ended with no feasible row: is a best-known motion feasible there?
@@ -456,27 +460,17 @@ int Map(const std::vector<std::string>& args) {
   for (const auto& row : queries.Query(sweep, {"status = infeasible"}, {"key"}).rows) {
     none.push_back(store::ValueToString(row[0]));
   }
-  std::vector<double> rescue(none.size(), -INFINITY);
-  tbb::parallel_for(0, static_cast<int>(none.size()), [&](int i) {
-    const RunSpec spec = ResolveRunSpec(json::parse(*queries.SpecJson(none[i])));
-    const auto it = motions.find(crossseed::GroupKey(CanonicalJson(spec)));
-    if (it == motions.end()) return;
-    const ScoreContext judge(spec, FinalLadder());
-    for (const auto& [name, x] : it->second) {
-      const search::MotionScore s = ScoreMotion(judge, x);
-      if (s.feasible) rescue[i] = std::max(rescue[i], s.performance);
-    }
-  });
-  const auto feasible_there = std::count_if(rescue.begin(), rescue.end(), [](double v) { return std::isfinite(v); });
-  std::cout << none.size() << " runs ended with no feasible row; a best-known motion is feasible on "
-            << feasible_there << " of them";
-  if (feasible_there > 0) {
-    std::vector<double> v;
-    for (double r : rescue) {
-      if (std::isfinite(r)) v.push_back(r);
-    }
-    std::cout << std::setprecision(4) << " (median " << Median(v) << " m)";
+  std::vector<double> rescue(none.size());
+  std::vector<std::string> unused(none.size());
+  tbb::parallel_for(0, static_cast<int>(none.size()),
+                    [&](int i) { rescue[i] = best_replay(*queries.SpecJson(none[i]), &unused[i]); });
+  std::vector<double> feasible_there;
+  for (double r : rescue) {
+    if (std::isfinite(r)) feasible_there.push_back(r);
   }
+  std::cout << none.size() << " runs ended with no feasible row; a best-known motion is feasible on "
+            << feasible_there.size() << " of them";
+  if (!feasible_there.empty()) std::cout << std::setprecision(4) << " (median " << Median(feasible_there) << " m)";
   std::cout << "\n";
   return 0;
 }
