@@ -39,11 +39,6 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   const RunSpec& spec = run.spec;
   // Replays are judged as the run's own rows are: on the final ladder h .. h/64.
   const ScoreContext ctx(spec, FinalLadder());
-  struct Replay {
-    const store::Winner* donor;
-    search::MotionScore score;
-    std::vector<double> design;  // co-design: where the replay sits
-  };
   // Where a donor's winner sits: at the design it was judged with (a
   // co-design donor's winner design, else its own fixed design), clamped
   // into this run's bounds.
@@ -63,8 +58,8 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
   const ScoreContext at_h(spec, std::vector<int>{1});
   struct Offer {
     const store::Winner* donor;
-    std::vector<double> x, design;
-    double value;  // J_perf at h, m
+    std::vector<double> x, design;  // design: where the replay sits (co-design)
+    double value;                   // J_perf at h, m
   };
   std::vector<Offer> offers;
   for (const store::Winner* d : donors) {
@@ -78,25 +73,23 @@ store::CrossSeedRecord CrossSeedRun(const SweepRun& run, const store::Winner& se
     offers.push_back({d, std::move(x), design, value});
   }
   std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) { return a.value > b.value; });
-  std::vector<Replay> feasible;  // best first
+  std::vector<const Offer*> feasible;  // best first, at most `polish`
   for (const Offer& o : offers) {
     if (static_cast<int>(feasible.size()) >= opt.polish) break;
-    const search::MotionScore s = ScoreMotion(ctx, o.x);
-    if (s.feasible) feasible.push_back({o.donor, s, o.design});
+    if (ScoreMotion(ctx, o.x).feasible) feasible.push_back(&o);
   }
   rec.feasible_replays = static_cast<int>(feasible.size());
   std::vector<StartResult> rows;
-  for (size_t i = 0; i < feasible.size() && static_cast<int>(i) < opt.polish; ++i) {
-    const store::Winner* d = feasible[i].donor;
-    StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()),
-                                         feasible[i].design);
+  for (const Offer* o : feasible) {
+    const store::Winner* d = o->donor;
+    StartResult replay = ReplayCandidate(spec, d->free_points, static_cast<int>(rows.size()), o->design);
     replay.origin = StartOrigin::kCrossSeed;
     replay.guess = "replay of " + d->key.substr(0, 12);
     replay.donor_key = d->key;
     replay.pass = pass;
     rows.push_back(replay);
     StartResult polished = PolishCandidate(spec, d->free_points, static_cast<int>(rows.size()),
-                                           "replay of " + d->key.substr(0, 12), feasible[i].design);
+                                           "replay of " + d->key.substr(0, 12), o->design);
     polished.origin = StartOrigin::kCrossSeed;
     polished.donor_key = d->key;
     polished.pass = pass;

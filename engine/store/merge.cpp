@@ -127,16 +127,8 @@ class InputMerger {
     MergeSweeps(report);
     Statement runs(in_, "SELECT " + ColumnList(run_cols_) + " FROM runs ORDER BY key");
     while (runs.Step()) MergeRun(runs, report, conflicts);
-    Statement members(in_, "SELECT sweep_name, run_key, position FROM sweep_runs");
-    Statement insert(out_,
-                     "INSERT INTO sweep_runs (sweep_name, run_key, position) VALUES (?, ?, ?) "
-                     "ON CONFLICT (sweep_name, run_key) DO NOTHING");
-    while (members.Step()) {
-      insert.Reset();
-      for (int c = 0; c < 3; ++c) insert.BindValue(c + 1, members.RawColumn(c));
-      insert.Run();
-      report->memberships_added += out_.Changes();
-    }
+    report->memberships_added += AddMissing("sweep_runs", "sweep_name, run_key, position", 3,
+                                            "sweep_name, run_key");
   }
 
  private:
@@ -149,17 +141,26 @@ class InputMerger {
     return sql;
   }
 
-  void MergeSweeps(MergeReport* report) {
-    Statement sweeps(in_, "SELECT name, title, path, created_at FROM sweeps");
-    Statement insert(out_,
-                     "INSERT INTO sweeps (name, title, path, created_at) VALUES (?, ?, ?, ?) "
-                     "ON CONFLICT (name) DO NOTHING");
-    while (sweeps.Step()) {
+  // Copies the input's rows of `table` (its `columns`, `count` of them)
+  // that the output lacks (by the unique `conflict` columns); returns how
+  // many were added.
+  int64_t AddMissing(const std::string& table, const std::string& columns, int count,
+                     const std::string& conflict) {
+    Statement rows(in_, "SELECT " + columns + " FROM " + table);
+    Statement insert(out_, "INSERT INTO " + table + " (" + columns + ") VALUES (" + Placeholders(count) +
+                               ") ON CONFLICT (" + conflict + ") DO NOTHING");
+    int64_t added = 0;
+    while (rows.Step()) {
       insert.Reset();
-      for (int c = 0; c < 4; ++c) insert.BindValue(c + 1, sweeps.RawColumn(c));
+      for (int c = 0; c < count; ++c) insert.BindValue(c + 1, rows.RawColumn(c));
       insert.Run();
-      report->sweeps_added += out_.Changes();
+      added += out_.Changes();
     }
+    return added;
+  }
+
+  void MergeSweeps(MergeReport* report) {
+    report->sweeps_added += AddMissing("sweeps", "name, title, path, created_at", 4, "name");
   }
 
   // `row` is an input runs row in run_cols_ order (key first).
