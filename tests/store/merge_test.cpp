@@ -50,6 +50,7 @@ TEST_CASE("merge: union, idempotent, conflicts and version mismatch refused") {
   }
   const MergeReport rep = Merge(out, {a, b});
   CHECK(rep.sweeps_added == 1);    // "u"
+  CHECK(rep.memberships_added == 4);  // t: runs 0, 1, 3 (OUT had 2); u: run 1
   CHECK(rep.runs_copied == 4);     // a:0, a:1 (failed), b:1 (replaces failed), b:2
   CHECK(rep.runs_unchanged == 1);  // b:0 == a:0
   {
