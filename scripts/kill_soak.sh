@@ -9,7 +9,7 @@
 #
 #   bash scripts/kill_soak.sh [JUMPSWEEP] [--runs N] [--kills N] [--seed S] [--cross-seed] [--keep DIR]
 #
-# The runs are cheap (one start, 1500 evaluations judged at h only, 30 LM
+# The runs are cheap (one start, no scouts, 1500 evaluations judged at h only, 30 LM
 # iterations; every row's final judge is still the full step ladder: 200
 # take about a minute on 2 cores). Without --cross-seed the sweep is run
 # with --no-cross-seed (cross-seeding 200 runs replays 40000 motions a pass);
@@ -54,7 +54,7 @@ ks=$(for ((i = 0; i < n_k; i++)); do printf '%s%d' "$([ $i -gt 0 ] && echo ', ')
 cat >"$tmp/soak.json" <<JSON
 { "name": "soak", "title": "kill -9 soak",
   "base": { "robot": "biarticular", "starts": 1, "search.evaluations": 1500, "solver.max_iterations": 30,
-            "search.polish": 0, "search.ladder": "h" },
+            "search.polish": 0, "search.ladder": "h", "search.scout": 0 },
   "grid": { "spring.stiffness": [$ks], "spring.activation_angle_deg": [$angles] } }
 JSON
 total=$("$JS" run "$tmp/soak.json" --dry-run --db "$tmp/none.db" 2>/dev/null | sed -n 's/.*: \([0-9]*\) unique runs.*/\1/p' | head -1)

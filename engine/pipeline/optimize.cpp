@@ -30,11 +30,14 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
     // BIPOP's restarts say their regime and step: "(lambda 7, small, sigma
     // 0.0213, from best)".
     std::ostringstream regime;
-    if (r.regime != search::RestartRecord::Regime::kNone) {
+    const bool scout = r.regime == search::RestartRecord::Regime::kScout;
+    if (scout) {
+      regime << ", sigma " << std::setprecision(3) << r.sigma << ", at h";
+    } else if (r.regime != search::RestartRecord::Regime::kNone) {
       regime << (r.regime == search::RestartRecord::Regime::kSmall ? ", small" : ", large")
              << ", sigma " << std::setprecision(3) << r.sigma;
     }
-    s.guess = "cmaes restart " + std::to_string(r.restart) + " (lambda " + std::to_string(r.lambda) +
+    s.guess = std::string(scout ? "cmaes scout " : "cmaes restart ") + std::to_string(r.restart) + " (lambda " + std::to_string(r.lambda) +
               regime.str() + ", from " + r.start + ")";
     s.evaluations = r.evaluations;
     s.iterations = r.generations;

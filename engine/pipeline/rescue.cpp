@@ -17,7 +17,8 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
   if (spec.search.rescue <= 0 || !global.best.score.feasible) return std::nullopt;
   int restart = -1;
   for (size_t r = 0; r < global.restarts.size(); ++r) {
-    if (global.restarts[r].best.x == global.best.x) {
+    if (global.restarts[r].regime != search::RestartRecord::Regime::kScout &&
+        global.restarts[r].best.x == global.best.x) {
       restart = static_cast<int>(r);
       break;
     }
@@ -63,7 +64,7 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
   s.index = index;
   s.origin = StartOrigin::kRescue;
   std::ostringstream guess;
-  guess << "rescue of restart " << restart << " (lambda " << es.lambda() << ", sigma "
+  guess << "rescue of restart " << global.restarts[restart].restart << " (lambda " << es.lambda() << ", sigma "
         << kRescueSigma << ", final judge)";
   s.guess = guess.str();
   s.evaluations = evaluations;

@@ -30,6 +30,11 @@ ScoreContext::ScoreContext(const RunSpec& spec, Judge j)
       design(judge.design()),
       num_motion(3 * spec.sim.layout.num_free) {
   if (spec.search.verify > 0) final_judge = std::make_shared<const Judge>(spec, FinalLadder());
+  if (spec.search.scout > 0) {
+    scout_judge = std::make_shared<const Judge>(
+        spec, std::vector<int>{1}, spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff : INFINITY,
+        SearchMargins(spec));
+  }
   const int F = spec.sim.layout.num_free;
   for (int i = 0; i < num_motion; ++i) {
     box.lower.push_back(kJointLower[i / F]);
@@ -81,6 +86,10 @@ search::MotionScore VerifyMotion(const ScoreContext& c, const std::vector<double
   return ScoreWith(c, *c.final_judge, x);
 }
 
+search::MotionScore ScoutMotion(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, *c.scout_judge, x);
+}
+
 search::GlobalSearchResult GlobalSearchOf(const RunSpec& spec, const ScoreContext& context,
                                           uint64_t seed, const search::BatchRunner& for_each) {
   search::SearchProblem problem{spec.sim.layout, spec.sim.q_start, spec.sim.q_final, spec.Model(),
@@ -90,7 +99,8 @@ search::GlobalSearchResult GlobalSearchOf(const RunSpec& spec, const ScoreContex
     problem.design_start.push_back(ToSearchUnits(context.design[d], nominal[d]));
   }
   search::Fitness fitness{[&](const std::vector<double>& x) { return ScoreMotion(context, x); },
-                          [&](const std::vector<double>& x) { return VerifyMotion(context, x); }};
+                          [&](const std::vector<double>& x) { return VerifyMotion(context, x); },
+                          [&](const std::vector<double>& x) { return ScoutMotion(context, x); }};
   return search::GlobalSearch(spec.search, problem, fitness, seed, for_each);
 }
 

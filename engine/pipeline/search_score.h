@@ -36,6 +36,9 @@ struct ScoreContext {
   Judge judge;
   // The final judge (FinalLadder, no margins) for search.verify > 0.
   std::shared_ptr<const Judge> final_judge;
+  // The scouts's judge for search.scout > 0: the search's cutoff and
+  // margins at h alone.
+  std::shared_ptr<const Judge> scout_judge;
   double penalty = 0;                    // search.penalty
   // Per coordinate: the joint limits on the free points (rad), then
   // [0, kDesignSpan] for each design coordinate.
@@ -60,6 +63,9 @@ search::MotionScore ScoreMotion(const ScoreContext& context, const std::vector<d
 
 // The same rank by the final judge (search.verify); context.final_judge set.
 search::MotionScore VerifyMotion(const ScoreContext& context, const std::vector<double>& x);
+
+// The same rank by the scouts' judge (search.scout); context.scout_judge set.
+search::MotionScore ScoutMotion(const ScoreContext& context, const std::vector<double>& x);
 
 // The global stage of the run: search::GlobalSearch over spec.search, the
 // spec's layout, postures and joint limits, ranked by ScoreMotion (and

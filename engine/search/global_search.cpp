@@ -50,6 +50,84 @@ void Verify(const Fitness& fitness, int count, RestartRecord& rec,
   }
 }
 
+
+// One restart's generations: CMA-ES until its own stop, the search's budget
+// (*spent + lambda > budget), the restart's budget, or stagnation (the best
+// fitness gained at most stagnation_m over the last stagnation_generations).
+// Each generation is scored by `score` (and verified when `verify` is set),
+// the restart's best and its history kept in `rec`; on_feasible hears every
+// feasible candidate (the evaluation count it came at, its J_perf).
+struct Descent {
+  const SearchBox* transform;  // CMA-ES over R^n, folded into this box; null: clamped
+  const SearchBox* box;
+  std::function<MotionScore(const std::vector<double>&)> score;
+  const Fitness* verify;  // search.verify: the final judge's, `verify_count` a generation
+  int verify_count;
+  int64_t budget;
+  int64_t* spent;
+  int64_t restart_budget;
+  double stagnation_m;
+  int stagnation_generations;
+  std::function<void(int64_t, double)> on_feasible;
+  std::vector<double> best_fitness = {};  // per generation, the best so far (kept when resumed)
+
+  template <class Runner>
+  void Run(Cmaes& es, RestartRecord& rec, const Runner& run_batch) {
+    const int n = static_cast<int>(box->lower.size());
+    std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
+    std::vector<MotionScore> scores(es.lambda());
+    std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
+    std::vector<char> eligible(es.lambda(), true);
+    while (es.stop() == SearchStop::kNone) {
+      if (*spent + es.lambda() > budget) {
+        rec.stop = SearchStop::kBudget;
+        break;
+      }
+      if (restart_budget > 0 && rec.evaluations + es.lambda() > restart_budget) {
+        rec.stop = SearchStop::kRestartBudget;
+        break;
+      }
+      const auto& pop = es.Ask();
+      for (int k = 0; k < es.lambda(); ++k) {
+        for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
+        if (transform) xs[k] = ToBox(*transform, xs[k]);
+      }
+      run_batch(es.lambda(), [&](int k) { scores[k] = score(xs[k]); });
+      std::fill(eligible.begin(), eligible.end(), true);
+      if (verify) Verify(*verify, verify_count, rec, xs, scores, eligible, run_batch);
+      for (int k = 0; k < es.lambda(); ++k) {
+        if (!eligible[k]) {
+          told[k] = scores[k].fitness;
+          continue;
+        }
+        if (scores[k].feasible && on_feasible) on_feasible(*spent + k + 1, scores[k].performance);
+        told[k] = scores[k].fitness;
+        if (Better(scores[k], rec.best.score)) {
+          if (rec.best.score.feasible) {
+            rec.history.push_back(rec.best);
+            if (static_cast<int>(rec.history.size()) > kHistory) rec.history.erase(rec.history.begin());
+          }
+          rec.best.score = scores[k];
+          rec.best.x = Clamp(*box, xs[k]);
+        }
+      }
+      es.Tell(told);
+      *spent += es.lambda();
+      rec.evaluations += es.lambda();
+      if (stagnation_m > 0) {
+        best_fitness.push_back(std::min(best_fitness.empty() ? INFINITY : best_fitness.back(),
+                                        *std::min_element(told.begin(), told.end())));
+        const size_t G = stagnation_generations;
+        if (best_fitness.size() > G &&
+            best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= stagnation_m) {
+          rec.stop = SearchStop::kStagnation;
+          break;
+        }
+      }
+    }
+  }
+};
+
 }  // namespace
 
 GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
@@ -72,6 +150,101 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       for (int i = 0; i < count; ++i) fn(i);
     }
   };
+  // A point's mean inside the box spanned by q_start and q_final, widened by
+  // sigma0 and clipped to the joint limits (rad), uniform from `rng`; the
+  // other coordinates uniform in their bounds.
+  const auto uniform_mean = [&](Rng& rng, Eigen::VectorXd& mean) {
+    for (int i = 0; i < 3 * F; ++i) {
+      const int j = i / F;
+      const double lo = std::max(std::min(p.q_start[j], p.q_final[j]) - g.sigma0, box.lower[i]);
+      const double hi = std::min(std::max(p.q_start[j], p.q_final[j]) + g.sigma0, box.upper[i]);
+      mean(i) = lo + (hi - lo) * rng.Uniform();
+    }
+    for (int i = 3 * F; i < n; ++i) mean(i) = box.lower[i] + (box.upper[i] - box.lower[i]) * rng.Uniform();
+  };
+  const auto to_search_space = [&](Eigen::VectorXd& mean) {
+    if (g.bounds != SearchSettings::Bounds::kTransform) return;
+    const std::vector<double> y = FromBox(box, std::vector<double>(mean.data(), mean.data() + n));
+    for (int i = 0; i < n; ++i) mean(i) = y[i];
+  };
+  const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
+
+  // The scouts: descents at h alone from squat-first means, raced by
+  // successive halving. Rung k runs every scout still in the race until it
+  // has spent scout_rung 2^k evaluations (or stopped by its own criteria or
+  // stagnation), then the better half (by Better, ties by index) goes on;
+  // the last one runs until it stops or the scouts' budget is spent.
+  Candidate scout_best;
+  scout_best.score.fitness = INFINITY;
+  const int64_t scout_budget = std::llround(g.scout * static_cast<double>(g.evaluations));
+  const int64_t scout_rung =
+      g.scout_rung > 0 ? g.scout_rung
+                       : std::max<int64_t>(lambda0, std::llround(scout_budget / (2.5 * std::max(1, g.scouts))));
+  if (scout_budget > 0 && g.scouts > 0 && fitness.scout) {
+    const std::vector<double> squat = CountermovementGuess(p.model, layout, p.q_start, p.q_final);
+    struct Scout {
+      RestartRecord rec;
+      Cmaes es;
+      Descent descent;
+      double wall = 0;
+      bool stopped = false;
+    };
+    std::vector<Scout> scouts;
+    scouts.reserve(g.scouts);
+    for (int d = 0; d < g.scouts; ++d) {
+      RestartRecord rec;
+      rec.restart = d;
+      rec.regime = RestartRecord::Regime::kScout;
+      rec.start = "squat";
+      rec.best.score.fitness = INFINITY;
+      rec.sigma = g.scout_sigma;
+      const uint64_t dseed = RestartSeed(seed ^ 0x6A09E667F3BCC909ull, d);
+      Eigen::VectorXd mean(n);
+      Rng rng(dseed ^ 0x5851F42D4C957F2Dull);
+      uniform_mean(rng, mean);
+      for (int j = 0; j < 3; ++j) {
+        for (int i = 0; i < F / 2; ++i) mean(j * F + i) = squat[j * F + i];
+      }
+      to_search_space(mean);
+      CmaesOptions opt;
+      opt.lambda = lambda0;
+      Cmaes es(mean, g.scout_sigma, dseed, opt);
+      rec.lambda = es.lambda();
+      Descent descent{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box,
+                      fitness.scout, nullptr, 0, scout_budget, &result.scout_evaluations, 0,
+                      kScoutStagnation_m, g.stagnation_generations, {}};
+      scouts.push_back({std::move(rec), std::move(es), std::move(descent)});
+    }
+    std::vector<int> racing(g.scouts);
+    for (int d = 0; d < g.scouts; ++d) racing[d] = d;
+    for (int64_t cap = scout_rung; !racing.empty() && result.scout_evaluations < scout_budget; cap *= 2) {
+      const bool last = racing.size() == 1;
+      for (int d : racing) {
+        Scout& sc = scouts[d];
+        if (sc.stopped) continue;
+        const auto t0 = std::chrono::steady_clock::now();
+        sc.rec.stop = SearchStop::kNone;
+        sc.descent.restart_budget = last ? 0 : cap;
+        sc.descent.Run(sc.es, sc.rec, run_batch);
+        if (sc.rec.stop == SearchStop::kNone) sc.rec.stop = sc.es.stop();
+        sc.stopped = sc.rec.stop != SearchStop::kRestartBudget;
+        sc.rec.generations = sc.es.generation();
+        sc.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        sc.rec.wall_time_s = sc.wall;
+      }
+      if (last) break;
+      std::stable_sort(racing.begin(), racing.end(),
+                       [&](int a, int b) { return Better(scouts[a].rec.best.score, scouts[b].rec.best.score); });
+      racing.resize((racing.size() + 1) / 2);
+    }
+    for (Scout& sc : scouts) {
+      if (sc.rec.evaluations == 0) continue;
+      if (Better(sc.rec.best.score, scout_best.score)) scout_best = sc.rec.best;
+      result.restarts.push_back(std::move(sc.rec));
+    }
+  }
+  const int shift = scout_best.x.empty() ? 0 : 1;  // restart 0 refines the scouts' best
+
   for (int r = 0; result.evaluations < g.evaluations; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     RestartRecord rec;
@@ -79,8 +252,11 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     rec.best.score.fitness = INFINITY;
     const uint64_t rseed = RestartSeed(seed, r);
     Eigen::VectorXd mean(n);
-    const int guess_index = r - g.countermovement;  // -1: the countermovement guess
-    if (guess_index < 3) {
+    const int guess_index = r - shift - g.countermovement;  // -1: the countermovement guess
+    if (r < shift) {
+      rec.start = "scouts";
+      for (int i = 0; i < n; ++i) mean(i) = scout_best.x[i];
+    } else if (guess_index < 3) {
       const InitialGuess guess = guess_index <= 0 ? InitialGuess::kHoldExtend
                                  : guess_index == 1 ? InitialGuess::kSequenced
                                                     : InitialGuess::kLinear;
@@ -92,23 +268,11 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     } else {
       rec.start = "uniform";
       Rng rng(rseed ^ 0x5851F42D4C957F2Dull);
-      for (int i = 0; i < 3 * F; ++i) {
-        const int j = i / F;
-        const double lo = std::max(std::min(p.q_start[j], p.q_final[j]) - g.sigma0, box.lower[i]);
-        const double hi = std::min(std::max(p.q_start[j], p.q_final[j]) + g.sigma0, box.upper[i]);
-        mean(i) = lo + (hi - lo) * rng.Uniform();
-      }
-      // Other coordinates: uniform in their bounds.
-      for (int i = 3 * F; i < n; ++i) mean(i) = box.lower[i] + (box.upper[i] - box.lower[i]) * rng.Uniform();
+      uniform_mean(rng, mean);
     }
-    if (g.bounds == SearchSettings::Bounds::kTransform) {
-      const std::vector<double> x(mean.data(), mean.data() + n);
-      const std::vector<double> y = FromBox(box, x);
-      for (int i = 0; i < n; ++i) mean(i) = y[i];
-    }
+    to_search_space(mean);
     CmaesOptions opt;
-    const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-    double sigma = g.sigma0;
+    double sigma = r < shift ? g.refine_sigma : g.sigma0;
     int64_t restart_budget = g.restart_budget;
     if (g.restarts == SearchSettings::Restarts::kIpop) {
       opt.lambda = g.population_growth == 2 ? lambda0 << std::min(r, 10) : lambda0;
@@ -144,66 +308,17 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     rec.sigma = sigma;
     Cmaes es(mean, sigma, rseed, opt);
     rec.lambda = es.lambda();
-    std::vector<std::vector<double>> xs(es.lambda(), std::vector<double>(n));
-    std::vector<MotionScore> scores(es.lambda());
-    std::vector<double> told(es.lambda());  // the fitness told to CMA-ES
-    std::vector<char> eligible(es.lambda(), true);
-    std::vector<double> best_fitness;  // search.stagnation_m: per generation, the best so far
-    while (es.stop() == SearchStop::kNone) {
-      if (result.evaluations + es.lambda() > g.evaluations) {
-        rec.stop = SearchStop::kBudget;
-        break;
-      }
-      if (restart_budget > 0 && rec.evaluations + es.lambda() > restart_budget) {
-        rec.stop = SearchStop::kRestartBudget;
-        break;
-      }
-      const auto& pop = es.Ask();
-      for (int k = 0; k < es.lambda(); ++k) {
-        for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
-        if (g.bounds == SearchSettings::Bounds::kTransform) xs[k] = ToBox(box, xs[k]);
-      }
-      run_batch(es.lambda(), [&](int k) { scores[k] = fitness.score(xs[k]); });
-      std::fill(eligible.begin(), eligible.end(), true);
-      if (g.verify > 0) Verify(fitness, g.verify, rec, xs, scores, eligible, run_batch);
-      for (int k = 0; k < es.lambda(); ++k) {
-        if (!eligible[k]) {
-          told[k] = scores[k].fitness;
-          continue;
-        }
-        if (scores[k].feasible && scores[k].performance > best_feasible) {
-          best_feasible = scores[k].performance;
-          result.progress.push_back(
-              {result.evaluations + k + 1,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-               best_feasible});
-        }
-        told[k] = scores[k].fitness;
-        if (Better(scores[k], rec.best.score)) {
-          if (rec.best.score.feasible) {
-            rec.history.push_back(rec.best);
-            if (static_cast<int>(rec.history.size()) > kHistory) rec.history.erase(rec.history.begin());
-          }
-          rec.best.score = scores[k];
-          rec.best.x = Clamp(box, xs[k]);
-        }
-      }
-      es.Tell(told);
-      result.evaluations += es.lambda();
-      rec.evaluations += es.lambda();
-      // search.stagnation: the restart ends when its best fitness has gained
-      // at most stagnation_m over the last stagnation_generations.
-      if (g.stagnation_m > 0) {
-        best_fitness.push_back(std::min(best_fitness.empty() ? INFINITY : best_fitness.back(),
-                                        *std::min_element(told.begin(), told.end())));
-        const size_t G = g.stagnation_generations;
-        if (best_fitness.size() > G &&
-            best_fitness[best_fitness.size() - 1 - G] - best_fitness.back() <= g.stagnation_m) {
-          rec.stop = SearchStop::kStagnation;
-          break;
-        }
-      }
-    }
+    Descent d{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box, fitness.score,
+              g.verify > 0 ? &fitness : nullptr, g.verify, g.evaluations, &result.evaluations, restart_budget,
+              g.stagnation_m, g.stagnation_generations};
+    d.on_feasible = [&](int64_t evaluations, double performance) {
+      if (performance <= best_feasible) return;
+      best_feasible = performance;
+      result.progress.push_back(
+          {evaluations, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+           best_feasible});
+    };
+    d.Run(es, rec, run_batch);
     if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
     rec.generations = es.generation();
     rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -225,7 +340,7 @@ std::vector<const RestartRecord*> DistinctBest(const GlobalSearchResult& result,
                                                double min_distance) {
   std::vector<const RestartRecord*> order;
   for (const auto& r : result.restarts) {
-    if (!r.best.x.empty()) order.push_back(&r);
+    if (!r.best.x.empty() && r.regime != RestartRecord::Regime::kScout) order.push_back(&r);
   }
   std::stable_sort(order.begin(), order.end(), [](const RestartRecord* a, const RestartRecord* b) {
     return Better(a->best.score, b->best.score);

@@ -14,6 +14,16 @@
 // joint limits. Every random number comes from `seed` (derived from the
 // run's content) and the restart index.
 //
+// The scouts (search.scout > 0; SearchSettings): first, search.scouts
+// CMA-ES descents of population lambda_0 and step scout_sigma judged at h
+// alone (a quarter of the work of h and h/8), each from a squat-first mean
+// (the countermovement guess's squat in the first half of each joint's free
+// points, the rest uniform as a uniform restart's), raced by successive
+// halving (each to scout_rung evaluations, the better half to twice that,
+// ..., the last until it stops), until search.scout evaluations at h are
+// spent; restart 0 then starts from the best of them with step
+// refine_sigma, and the restarts follow as above, one later each.
+//
 // Off by default (SearchSettings): a stagnation stop that ends a restart
 // early; BIPOP's schedule (large restarts as above, interleaved with small
 // ones of population lambda_0 (lambda_L / 2 lambda_0)^(U^2) and step
@@ -58,7 +68,9 @@ struct RestartRecord {
   SearchStop stop = SearchStop::kNone;  // Cmaes::stop(), or the search's budgets
   // Under BIPOP, the restart's regime and its first step (rad); under IPOP
   // kNone and sigma0.
-  enum class Regime { kNone, kLarge, kSmall };
+  // kScout: a scout, ranked at h alone (its best is not
+  // comparable with the other restarts' and is not the search's best).
+  enum class Regime { kNone, kLarge, kSmall, kScout };
   Regime regime = Regime::kNone;
   double sigma = 0;
   Candidate best;     // best candidate of this restart
@@ -81,8 +93,9 @@ struct ProgressPoint {
 };
 
 struct GlobalSearchResult {
-  std::vector<RestartRecord> restarts;
-  int64_t evaluations = 0;
+  std::vector<RestartRecord> restarts;  // the scouts first
+  int64_t evaluations = 0;         // on the search's ladder
+  int64_t scout_evaluations = 0;  // the scouts', at h
   Candidate best;  // best over all restarts
   std::vector<ProgressPoint> progress;
 };
@@ -102,13 +115,14 @@ struct SearchProblem {
 struct Fitness {
   std::function<MotionScore(const std::vector<double>&)> score;
   std::function<MotionScore(const std::vector<double>&)> verify;
+  std::function<MotionScore(const std::vector<double>&)> scout;  // at h alone, for settings.scout > 0
 };
 
 GlobalSearchResult GlobalSearch(const SearchSettings& settings, const SearchProblem& problem,
                                 const Fitness& fitness, uint64_t seed,
                                 const BatchRunner& for_each = {});
 
-// Up to `count` restart bests in rank order, each at least `min_distance`
+// Up to `count` restart bests (not the scouts') in rank order, each at least `min_distance`
 // (rad, max norm) from those before it: the candidates worth polishing.
 std::vector<const RestartRecord*> DistinctBest(const GlobalSearchResult& result, int count,
                                                double min_distance = 0.05);

@@ -356,7 +356,8 @@ std::vector<RunKeyDef> MakeTable() {
                       "penalty continuation stages of each LM start (1: none)",
                       [](auto& s) -> auto& { return s.solver.continuation_stages; }));
   t.push_back(Integer("search.evaluations", {0, 100000000},
-                      "simulations of the global stage (0: none)",
+                      "simulations of the global stage's restarts on the search's ladder, after "
+                      "the scouts (0: none, and no scouts)",
                       [](auto& s) -> auto& { return s.search.evaluations; }));
   t.push_back(Number("search.sigma0", "rad", {0.0, 10.0, true}, "initial CMA-ES step size",
                      [](auto& s) -> auto& { return s.search.sigma0; }));
@@ -435,6 +436,28 @@ std::vector<RunKeyDef> MakeTable() {
       "from it (population 12, step 0.001 rad) ranked by the final judge, its best a row of origin "
       "rescue (0: none)",
       [](auto& s) -> auto& { return s.search.rescue; })));
+  t.push_back(Number(
+      "search.scout", "", {0.0, 1000.0},
+      "evaluations at h of the scouts, per search.evaluations, before the restarts: search.scouts "
+      "CMA-ES descents (population search.popsize, step search.scout_sigma) from squat-first "
+      "starts, raced by successive halving; restart 0 then refines the best of them with step "
+      "search.refine_sigma (0: none)",
+      [](auto& s) -> auto& { return s.search.scout; }));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.scouts", {1, 100000}, "the scouts raced (search.scout)",
+      [](auto& s) -> auto& { return s.search.scouts; })));
+  t.push_back(OmittedAtDefault(Integer(
+      "search.scout_rung", {0, 100000000},
+      "evaluations of each scout in the race's first rung; rung k's survivors run to "
+      "scout_rung 2^k (0: the scouts' budget / (2.5 search.scouts))",
+      [](auto& s) -> auto& { return s.search.scout_rung; })));
+  t.push_back(OmittedAtDefault(Number(
+      "search.scout_sigma", "rad", {0.0, 10.0, true}, "the scouts' initial step",
+      [](auto& s) -> auto& { return s.search.scout_sigma; })));
+  t.push_back(OmittedAtDefault(Number(
+      "search.refine_sigma", "rad", {0.0, 10.0, true},
+      "the step of restart 0 from the scouts' best point",
+      [](auto& s) -> auto& { return s.search.refine_sigma; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

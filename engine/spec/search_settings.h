@@ -6,7 +6,7 @@
 namespace jumpsweep {
 
 struct SearchSettings {
-  int evaluations = 40000;   // simulations of the global stage (0: none)
+  int evaluations = 16000;   // simulations of the global stage after the scouts (0: none)
   double sigma0 = 0.5;       // initial CMA-ES step size, rad
   int popsize = 24;          // first restart's population (0: 4 + floor(3 ln n) = 12)
   // Each restart's population is the first's times population_growth^r
@@ -76,6 +76,28 @@ struct SearchSettings {
   // evaluations of CMA-ES from it ranked by the final judge
   // (engine/pipeline/rescue.h); 0: none.
   int rescue = 360;
+  // The scouts (0: none): before the restarts above, `scouts` CMA-ES
+  // descents judged at h alone (a quarter of the work of the search's
+  // ladder), each of population popsize and step scout_sigma from a
+  // squat-first mean (the countermovement guess's deep squat in the first
+  // half of each joint's free points, the rest uniform as a uniform
+  // restart's), raced by successive halving: each runs scout_rung
+  // evaluations, the better half goes on to 2 scout_rung, the better half
+  // of those to 4 scout_rung, ..., the last one until it stops (its own
+  // criteria, or a gain of at most kScoutStagnation_m over
+  // stagnation_generations generations), until scout x evaluations
+  // evaluations at h are spent. scout_rung 0: that budget / (2.5 scouts),
+  // at least one generation, so that the race spends it by its fourth rung
+  // (24 scouts: 24 to the rung, 12 to twice it, 6 to 4x, 3 to 8x). Restart 0
+  // then starts from the scouts' best point with step refine_sigma, on the
+  // search's ladder.
+  double scout = 9;
+  int scouts = 24;
+  int scout_rung = 0;
+  double scout_sigma = 0.3;    // rad
+  double refine_sigma = 0.02;  // rad
 };
+
+inline constexpr double kScoutStagnation_m = 1e-4;
 
 }  // namespace jumpsweep

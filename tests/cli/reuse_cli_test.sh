@@ -8,7 +8,7 @@ JS="$1"
 fail=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
-cheap=(--set starts=1 --set search.evaluations=600 --set search.polish=1 --set solver.max_iterations=20)
+cheap=(--set starts=1 --set search.evaluations=600 --set search.scout=0 --set search.polish=1 --set solver.max_iterations=20)
 rows() { sqlite3 "$tmp/r.db" "select count(*) from starts where origin = 'stored' $1"; }
 
 "$JS" optimize "${cheap[@]}" --set robot=conventional --db "$tmp/r.db" > /dev/null 2> "$tmp/e1"; rc=$?
@@ -32,7 +32,7 @@ check "another group (broad) is offered nothing" "[ $rc -eq 0 ] && ! grep -q 'st
 # A sweep: its runs start from the loose runs, never from each other.
 cat > "$tmp/s.json" <<'JSON'
 { "name": "reuse", "title": "two cheap runs",
-  "base": { "robot": "biarticular", "starts": 1, "search.evaluations": 600, "search.polish": 1,
+  "base": { "robot": "biarticular", "starts": 1, "search.evaluations": 600, "search.scout": 0, "search.polish": 1,
             "solver.max_iterations": 20, "seed": 7 },
   "grid": { "spring.stiffness": [4000, 8000] } }
 JSON

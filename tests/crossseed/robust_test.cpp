@@ -118,7 +118,7 @@ TEST_CASE("cross-seeded, a robust run is never worse in its worst case than the 
   // version 4), which makes the comparison below vacuous.
   const std::vector<std::string> names = {"friction=0.8", "mass.foot-5%"};
   const nlohmann::json base = {{"robot", "conventional"}, {"search.evaluations", 1200},
-                               {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20}};
+                               {"search.scout", 0}, {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20}};
   std::vector<nlohmann::json> cases = {base, base};
   cases[1]["robust"] = names;
   std::vector<SweepRun> runs;

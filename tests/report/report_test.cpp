@@ -87,7 +87,7 @@ TEST_CASE("Table III in markdown: values, marks, ratio, settings") {
                 "paper 1.2268") != std::string::npos);
   CHECK(md.find("Ratio monoarticular/conventional (height): engine n/a (monoarticular "
                 "infeasible), paper 1.0520") != std::string::npos);
-  CHECK(md.find("search.evaluations 40000, search.polish 4, starts 3, solver.max_iterations 100, "
+  CHECK(md.find("search.evaluations 16000, search.polish 4, starts 3, solver.max_iterations 100, "
                 "solver.function_tolerance 1e-06") != std::string::npos);
   CHECK(md.find("Value: each cell is the best task performance") != std::string::npos);
   CHECK(md.find("test-engine 9.9") != std::string::npos);

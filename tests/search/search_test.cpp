@@ -2,6 +2,8 @@
 // seed, independence from the evaluation schedule, and the motion score.
 #include <doctest/doctest.h>
 
+#include <atomic>
+#include <mutex>
 #include <thread>
 
 #include "engine/search/cmaes.h"
@@ -182,7 +184,8 @@ TEST_CASE("search.verify: only motions the final judge accepts become bests, on 
   // No touchdown margin: the search's ladder (h, h/8) ranks feasible what the
   // final judge (h..h/64) rejects, and the verification must catch it.
   const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 2400},
-                                       {"search.touchdown_margin", 0}, {"search.verify", 2}});
+                                       {"search.touchdown_margin", 0}, {"search.verify", 2},
+                                       {"search.scout", 0}});  // scouts are judged at h alone
   const ScoreContext ctx(spec);
   REQUIRE(ctx.final_judge);
   const ScoreContext final_ctx(spec, FinalLadder());
@@ -240,15 +243,22 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
   // search.countermovement = 1: restart 0 starts there, hold-extend moves to restart 1.
   const RunSpec spec = ResolveRunSpec({{"search.countermovement", 1}, {"search.evaluations", 96},
                                        {"search.restart_budget", 24}, {"search.popsize", 12},
-                                       {"search.population_growth", 1}});
+                                       {"search.population_growth", 1}, {"search.scout", 0}});
   const GlobalSearchResult r = GlobalSearchOf(spec, ScoreContext(spec), 7);
   REQUIRE(r.restarts.size() >= 4);
   CHECK(r.restarts[0].start == "countermovement");
   CHECK(r.restarts[1].start == "hold-extend");
   CHECK(r.restarts[2].start == "sequenced");
   CHECK(r.restarts[3].start == "linear");
-  const RunSpec plain = ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}});
+  const RunSpec plain =
+      ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}, {"search.scout", 0}});
   CHECK(GlobalSearchOf(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
+  // With the scouts (the default) restart 0 refines their best, hold-extend is restart 1.
+  const RunSpec scouted = ResolveRunSpec({{"search.evaluations", 48}, {"search.popsize", 12}});
+  const GlobalSearchResult sr = GlobalSearchOf(scouted, ScoreContext(scouted), 7);
+  REQUIRE(sr.restarts.size() >= 25);
+  CHECK(sr.restarts[0].start == "squat");
+  CHECK(sr.restarts[24].start == "scouts");
 }
 
 namespace {
@@ -348,4 +358,105 @@ TEST_CASE("search.bounds = transform: every point scored lies in the box, and fa
   }
   CHECK(outside);
   CHECK(r.best.score.performance > -1e-3);  // the faces found: gap below 1 mm-rad in all
+}
+
+TEST_CASE("search.scout: descents at h from squat-first means, raced, then restart 0 refines their best") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.evaluations = 24 * 60;
+  g.scout = 2.5;  // 3600 evaluations at h
+  g.scouts = 8;
+  g.scout_rung = 24 * 3;
+  // The face problem at `scale`: the scouts rank with their own (x10), so
+  // that their scores cannot be mistaken for the search's.
+  const auto face = [&f](const std::vector<double>& x, double scale) {
+    double gap = 0, outside = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+      const double c = std::clamp(x[i], f.ctx.box.lower[i], f.ctx.box.upper[i]);
+      gap += f.ctx.box.upper[i] - c;
+      outside += std::abs(x[i] - c);
+    }
+    return RankMotion(true, -scale * gap, 0, scale * outside, 3);
+  };
+  std::atomic<int> scouted{0};
+  std::vector<std::vector<double>> scout_seen;
+  std::mutex m;
+  f.fitness.scout = [&](const std::vector<double>& x) {
+    ++scouted;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      scout_seen.push_back(x);
+    }
+    return face(x, 10);
+  };
+  f.seen.clear();
+  const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
+  // The scouts first, all at h, raced: 8 to 72 evaluations, the better 4 to
+  // 144, 2 to 288, the last until the scouts' budget is spent.
+  const int descents = 8;
+  REQUIRE(r.restarts.size() > descents);
+  std::vector<int64_t> spent;
+  for (int d = 0; d < descents; ++d) {
+    const RestartRecord& s = r.restarts[d];
+    CHECK(s.regime == RestartRecord::Regime::kScout);
+    CHECK(s.restart == d);
+    CHECK(s.start == "squat");
+    CHECK(s.sigma == g.scout_sigma);
+    CHECK(s.lambda == g.popsize);
+    spent.push_back(s.evaluations);
+  }
+  CHECK(r.restarts[descents].regime != RestartRecord::Regime::kScout);
+  std::sort(spent.begin(), spent.end());
+  CHECK(spent == std::vector<int64_t>{72, 72, 72, 72, 144, 144, 288, spent[7]});
+  CHECK(r.scout_evaluations <= 3600);
+  CHECK(r.scout_evaluations > 3600 - g.popsize);
+  CHECK(scouted == r.scout_evaluations);
+  CHECK(static_cast<int64_t>(f.seen.size()) == r.evaluations);  // the search's own judge otherwise
+  // A squat-first mean: the countermovement guess's squat (hip and knee on
+  // their limits) in the first half of each joint's points; the first
+  // generation is sampled around it.
+  const auto squat = CountermovementGuess(f.problem.model, f.problem.layout, f.problem.q_start,
+                                          f.problem.q_final);
+  const int F = f.problem.layout.num_free;
+  CHECK(squat[0] == f.ctx.box.upper[0]);
+  CHECK(squat[F] == f.ctx.box.lower[F]);
+  for (int k = 0; k < g.popsize; ++k) CHECK(std::abs(scout_seen[k][0] - squat[0]) < 2.0);
+  // Restart 0 starts from the scouts' best with the refining step; the
+  // search's best is one of its own restarts' (the scouts' scores, x10, are
+  // another scale), and the polish takes no scout.
+  const RestartRecord& refine = r.restarts[descents];
+  CHECK(refine.restart == 0);
+  CHECK(refine.start == "scouts");
+  CHECK(refine.sigma == g.refine_sigma);
+  bool own = false;
+  for (size_t i = descents; i < r.restarts.size(); ++i) own = own || r.restarts[i].best.x == r.best.x;
+  CHECK(own);
+  for (const RestartRecord* d : DistinctBest(r, 8)) CHECK(d->regime != RestartRecord::Regime::kScout);
+  // The same for any schedule of the evaluations.
+  f.fitness.score = [&](const std::vector<double>& x) { return face(x, 1); };
+  const auto threads = [](int n, const std::function<void(int)>& fn) {
+    std::vector<std::thread> t;
+    for (int i = 0; i < n; ++i) t.emplace_back(fn, i);
+    for (auto& x : t) x.join();
+  };
+  const GlobalSearchResult p = GlobalSearch(g, f.problem, f.fitness, 3, threads);
+  REQUIRE(p.restarts.size() == r.restarts.size());
+  for (size_t i = 0; i < r.restarts.size(); ++i) CHECK(p.restarts[i].best.x == r.restarts[i].best.x);
+  CHECK(p.best.x == r.best.x);
+  // One scout runs until it stops: here until the budget is spent.
+  g.scouts = 1;
+  const GlobalSearchResult one = GlobalSearch(g, f.problem, f.fitness, 3);
+  CHECK(one.restarts[0].evaluations > 3600 - g.popsize);
+  CHECK(one.restarts[1].start == "scouts");
+  // scout_rung 0: the budget / (2.5 scouts), so 8 scouts' first rung is 180
+  // evaluations (7 generations of 24: 168).
+  g.scouts = 8;
+  g.scout_rung = 0;
+  const GlobalSearchResult derived = GlobalSearch(g, f.problem, f.fitness, 3);
+  int64_t least = INT64_MAX;
+  for (int d = 0; d < 8; ++d) least = std::min(least, derived.restarts[d].evaluations);
+  CHECK(least == 168);
+  // Off (the default): no scouts.
+  g.scout = 0;
+  CHECK(GlobalSearch(g, f.problem, f.fitness, 3).restarts[0].regime != RestartRecord::Regime::kScout);
 }

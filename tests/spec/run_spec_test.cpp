@@ -82,18 +82,21 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // touchdown and drift margins, MODEL.md §7-§8): a change
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
-TEST_CASE("run keys are those of model version 4, bit for bit") {
+// Every key changed on 2026-12-24 with the scouts (search.scout, always in
+// the key, and search.evaluations 16000): a run of the old default search is
+// not a run of the new one.
+TEST_CASE("run keys are those of model version 4 with the scouts, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "f9594006ce621abd7321536b231b9da48be1388dbfe0a075b3635e998b987b65"},
-    {R"({"task":"broad"})", "8a4f075277c808b85395187ec8d29f45e108388a7ac7a4fa1281fe15b8d656f7"},
-    {R"({"masses":"III","robot":"conventional"})", "738a4e027dd7f3a2acad8de0f51bdb98fe3b4eae53b8a737bfabd6d3408f6bff"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "7491fc0bb544a5086c0d660910759a115d67693a301bcd8d455dde8403aac3ff"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "85ce5ff3552db3c1a20d63f08799d7d6007241c05d406f59e540168b121ff2e0"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "6afdde1ce4d79157e303bfe6ece260eab5a94c0d5e6da11724fab32e53781cdb"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "a245e98cdc4575a4f3948fc72466de397b065fc04b1811e5f21f623ddedb2303"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "7120d86d8ea540eaec8d6d11c13a6aa7225d1159d53039e57bf59bbdee5e3f9f"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "6faee90f0afc25b5c32c32c0a43891b91baeb11901326daac289ba8eb876496f"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "3417c3685773c3af6c0c1a16f80f708b93cd1c01cb36e49d282adc471cb3a8e7"},
+    {R"({})", "c8284374931308db024523f19a2e9e22679569e7d5209d85b8b9e94236be9ee1"},
+    {R"({"task":"broad"})", "fded9aed8a0c983fe19a349760a3b12a77f9c9ab5994d192968eb26c1b7a7edc"},
+    {R"({"masses":"III","robot":"conventional"})", "503d74cf6b2e714276698876fa0ba294660f4c1342a77d05330bedd3a26134fd"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f175c3dc87f335544dda31a42638e8e90536f0deb7b969012aef6cd59b90978b"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "f96e24291f715a07ec5f0bbe18bbf9b724e3692c091dd8a09c5dcd756d2dcd78"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "0f775b129e4c2dd1a1ef0cbf82012ee854103998a5566094ed89eefa711c2b97"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "b6589fc1b3d1d94a00ee88bdaa45ee01e6b2bf5e2844120e91edb5eaa25875cb"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "04d7fd613c59e78afb78099c379533cbc719265149ac4b6d5680681ddf41be40"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "96b97b096decee59df03491ca99013dd4b4da566f071d82a21a94162acab2f3a"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "520c399ad44e0ede13f07c16dac561f95a877d731be0fe81d4825f08744aacbe"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);
