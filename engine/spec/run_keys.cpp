@@ -441,7 +441,8 @@ std::vector<RunKeyDef> MakeTable() {
       "evaluations at h of the scouts, per search.evaluations, before the restarts: search.scouts "
       "CMA-ES descents (population search.popsize, step search.scout_sigma) from squat-first "
       "starts, raced by successive halving; restart 0 then refines the best of them with step "
-      "search.refine_sigma (0: none)",
+      "search.refine_sigma (0: none; task broad: 0 and search.evaluations 40000 unless "
+      "search.scout is given)",
       [](auto& s) -> auto& { return s.search.scout; }));
   t.push_back(OmittedAtDefault(Integer(
       "search.scouts", {1, 100000}, "the scouts raced (search.scout)",

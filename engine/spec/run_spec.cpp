@@ -82,6 +82,14 @@ RunSpec ResolveRunSpec(const json& given) {
     const auto it = given.find(k.name);
     k.set(it != given.end() ? *it : k.default_value, &s);
   }
+  // The broad jump keeps the search before the scouts (40000 evaluations,
+  // restart 0 from hold-extend) unless search.scout is given: the scouts'
+  // squat-first starts, raced on their early values, lose its tall descents,
+  // which squat late (reports/search-quality.md, "The scouts").
+  if (s.task == Task::kBroad && !given.contains("search.scout")) {
+    s.search.scout = 0;
+    if (!given.contains("search.evaluations")) s.search.evaluations = kBroadEvaluations;
+  }
 
   // Checks across keys.
   const double ratio = s.sim.t_final_s / s.sim.dt_s;

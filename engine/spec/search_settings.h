@@ -99,5 +99,7 @@ struct SearchSettings {
 };
 
 inline constexpr double kScoutStagnation_m = 1e-4;
+// A broad jump's defaults (run_spec.cpp): no scouts, this many evaluations.
+inline constexpr int kBroadEvaluations = 40000;
 
 }  // namespace jumpsweep

@@ -83,12 +83,12 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
 // Every key changed on 2026-12-24 with the scouts (search.scout, always in
-// the key, and search.evaluations 16000): a run of the old default search is
-// not a run of the new one.
+// the key, and search.evaluations 16000; a broad jump 0 and 40000): a run
+// of the old default search is not a run of the new one.
 TEST_CASE("run keys are those of model version 4 with the scouts, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
     {R"({})", "c8284374931308db024523f19a2e9e22679569e7d5209d85b8b9e94236be9ee1"},
-    {R"({"task":"broad"})", "fded9aed8a0c983fe19a349760a3b12a77f9c9ab5994d192968eb26c1b7a7edc"},
+    {R"({"task":"broad"})", "70ec8b26571a1b738c5c47c3cfd4d5f0ee301e29b8517f43566a4f0a89bc1b83"},
     {R"({"masses":"III","robot":"conventional"})", "503d74cf6b2e714276698876fa0ba294660f4c1342a77d05330bedd3a26134fd"},
     {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f175c3dc87f335544dda31a42638e8e90536f0deb7b969012aef6cd59b90978b"},
     {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "f96e24291f715a07ec5f0bbe18bbf9b724e3692c091dd8a09c5dcd756d2dcd78"},
@@ -216,4 +216,22 @@ TEST_CASE("key roles: what a motion shares, what sets a cell apart, how it is se
     CAPTURE(k.dump());
     CHECK(std::string(KeyRoleName(FindRunKey(k["name"])->role)) == k["role"].get<std::string>());
   }
+}
+
+TEST_CASE("a broad jump keeps the search before the scouts unless search.scout is given") {
+  const RunSpec vertical = ResolveRunSpec(json::object());
+  CHECK(vertical.search.scout == 9);
+  CHECK(vertical.search.evaluations == 16000);
+  const RunSpec broad = ResolveRunSpec({{"task", "broad"}});
+  CHECK(broad.search.scout == 0);
+  CHECK(broad.search.evaluations == kBroadEvaluations);
+  const RunSpec budget = ResolveRunSpec({{"task", "broad"}, {"search.evaluations", 500}});
+  CHECK(budget.search.scout == 0);
+  CHECK(budget.search.evaluations == 500);
+  const RunSpec scouted = ResolveRunSpec({{"task", "broad"}, {"search.scout", 9}});
+  CHECK(scouted.search.scout == 9);
+  CHECK(scouted.search.evaluations == 16000);
+  // The key says what ran.
+  CHECK(CanonicalJson(broad).at("search.scout") == 0);
+  CHECK(CanonicalJson(broad).at("search.evaluations") == kBroadEvaluations);
 }
