@@ -44,6 +44,10 @@ own=$(sqlite3 "$tmp/r.db" "select count(*) from starts s join sweep_runs m on m.
   (select run_key from sweep_runs where sweep_name = 'reuse')")
 donors=$(sqlite3 "$tmp/r.db" "select count(distinct s.donor_key) from starts s join sweep_runs m on \
   m.run_key = s.run_key where m.sweep_name = 'reuse' and s.origin = 'stored' and s.pass = 0")
-check "the sweep's runs replay the three loose vertical runs, none of the sweep's own" \
-  "[ $own -eq 0 ] && [ $donors -eq 3 ]"
+# Each motion is offered once: the loose vertical runs' distinct winners.
+motions=$(sqlite3 "$tmp/r.db" "select count(distinct r.free_points_json) from results r join runs u on \
+  u.key = r.run_key where u.key not in (select run_key from sweep_runs) and \
+  json_extract(u.spec_json, '$.task') = 'vertical'")
+check "the sweep's runs replay the loose vertical runs' $motions distinct motions, none of the sweep's own" \
+  "[ $own -eq 0 ] && [ $motions -ge 1 ] && [ $donors -eq $motions ]"
 exit $fail

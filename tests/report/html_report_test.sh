@@ -168,13 +168,16 @@ PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 "$repo/scripts/screenshot
 # performance_m, whose second run lacks its hip torque, whose third run has
 # no page, and which is wider than the window; heat maps without their best
 # cell; the co-design optimum's mark gone.
-pages=($(ls "$tmp/broken/runs/"*.html))
+c3=$tmp/broken/compare/table3-row1.html
+cmp=($(sed -n 's|.*<div id="compare" data-runs="\([^"]*\)">.*|\1|p' "$c3" | tr ',' ' '))
+# The pages broken are those of ok runs (a page with a motion, its plots and
+# its card), in key order, but the third compared run's (removed below).
+pages=($(sqlite3 "$tmp/s.db" "select substr(key, 1, 12) from runs where status = 'ok' order by key" |
+         grep -vx "${cmp[2]}" | while read -r k; do echo "$tmp/broken/runs/$k.html"; done))
 sed -i 's|assets/report.js|assets/missing.js|' "${pages[0]}"
 sed -i 's|<h1>|<div style="width: 1200px">wide</div><h1>|' "${pages[1]}"
 sed -i 's|"figure":{|"figurz":{|; s|"phases":{|"phasez":{|' "${pages[2]%.html}.js"
 sed -i 's|"leg_m":{"a":\([0-9.]*\),"b":\([0-9.]*\),"c":\([0-9.]*\),"d":[0-9.]*|"leg_m":{"a":\1,"b":\2,"c":\3,"d":0.12|' "${pages[4]%.html}.js"
-c3=$tmp/broken/compare/table3-row1.html
-cmp=($(sed -n 's|.*<div id="compare" data-runs="\([^"]*\)">.*|\1|p' "$c3" | tr ',' ' '))
 sed -i 's|"value_m":"[-0-9.]*"|"value_m":"9.9999"|' "$tmp/broken/runs/${cmp[0]}.js"
 sed -i 's|"tau_hip_Nm":|"tau_hip_Nz":|' "$tmp/broken/runs/${cmp[1]}.js"
 rm "$tmp/broken/runs/${cmp[2]}.html"
