@@ -36,7 +36,7 @@ struct ScoreContext {
   Judge judge;
   // The final judge (FinalLadder, no margins) for search.verify > 0.
   std::shared_ptr<const Judge> final_judge;
-  // The scouts's judge for search.scout > 0: the search's cutoff and
+  // The scouts' judge for search.scout > 0: the search's cutoff and
   // margins at h alone.
   std::shared_ptr<const Judge> scout_judge;
   double penalty = 0;                    // search.penalty

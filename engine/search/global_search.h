@@ -14,15 +14,16 @@
 // joint limits. Every random number comes from `seed` (derived from the
 // run's content) and the restart index.
 //
-// The scouts (search.scout > 0; SearchSettings): first, search.scouts
-// CMA-ES descents of population lambda_0 and step scout_sigma judged at h
-// alone (a quarter of the work of h and h/8), each from a squat-first mean
-// (the countermovement guess's squat in the first half of each joint's free
-// points, the rest uniform as a uniform restart's), raced by successive
-// halving (each to scout_rung evaluations, the better half to twice that,
-// ..., the last until it stops), until search.scout evaluations at h are
-// spent; restart 0 then starts from the best of them with step
-// refine_sigma, and the restarts follow as above, one later each.
+// The scouts (search.scout > 0, the default; SearchSettings): first,
+// search.scouts CMA-ES descents of population lambda_0 and step scout_sigma
+// judged at h alone (a quarter of the work of h and h/8), each from a
+// squat-first mean (the countermovement guess's squat in the first half of
+// each joint's free points, the rest uniform as a uniform restart's), raced
+// by successive halving (each to scout_rung evaluations, the better half to
+// twice that, ..., the last until it stops), until search.scout x
+// search.evaluations evaluations at h are spent; restart 0 then starts from
+// the best of them with step refine_sigma, and the restarts follow as
+// above, one later each.
 //
 // Off by default (SearchSettings): a stagnation stop that ends a restart
 // early; BIPOP's schedule (large restarts as above, interleaved with small
@@ -68,8 +69,8 @@ struct RestartRecord {
   SearchStop stop = SearchStop::kNone;  // Cmaes::stop(), or the search's budgets
   // Under BIPOP, the restart's regime and its first step (rad); under IPOP
   // kNone and sigma0.
-  // kScout: a scout, ranked at h alone (its best is not
-  // comparable with the other restarts' and is not the search's best).
+  // kScout: a scout, ranked at h alone (its best is not comparable with
+  // the other restarts' and is never the search's best).
   enum class Regime { kNone, kLarge, kSmall, kScout };
   Regime regime = Regime::kNone;
   double sigma = 0;
