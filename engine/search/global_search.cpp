@@ -186,8 +186,8 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       RestartRecord rec;
       Cmaes es;
       Descent descent;
-      double wall = 0;
-      bool stopped = false;
+      // Stopped by its own criteria, stagnation or the budget (not by a rung's cap).
+      bool stopped() const { return rec.stop != SearchStop::kNone && rec.stop != SearchStop::kRestartBudget; }
     };
     std::vector<Scout> scouts;
     scouts.reserve(g.scouts);
@@ -221,16 +221,14 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       const bool last = racing.size() == 1;
       for (int d : racing) {
         Scout& sc = scouts[d];
-        if (sc.stopped) continue;
+        if (sc.stopped()) continue;
         const auto t0 = std::chrono::steady_clock::now();
         sc.rec.stop = SearchStop::kNone;
         sc.descent.restart_budget = last ? 0 : cap;
         sc.descent.Run(sc.es, sc.rec, run_batch);
         if (sc.rec.stop == SearchStop::kNone) sc.rec.stop = sc.es.stop();
-        sc.stopped = sc.rec.stop != SearchStop::kRestartBudget;
         sc.rec.generations = sc.es.generation();
-        sc.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        sc.rec.wall_time_s = sc.wall;
+        sc.rec.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
       if (last) break;
       std::stable_sort(racing.begin(), racing.end(),
