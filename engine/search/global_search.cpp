@@ -251,9 +251,14 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     const uint64_t rseed = RestartSeed(seed, r);
     Eigen::VectorXd mean(n);
     const int guess_index = r - shift - g.countermovement;  // -1: the countermovement guess
+    const bool from_best = g.restarts == SearchSettings::Restarts::kRefine && r > 0 &&
+                           !result.best.x.empty() && result.best.score.feasible;
     if (r < shift) {
       rec.start = "scouts";
       for (int i = 0; i < n; ++i) mean(i) = scout_best.x[i];
+    } else if (from_best) {
+      rec.start = "best";
+      for (int i = 0; i < n; ++i) mean(i) = result.best.x[i];
     } else if (guess_index < 3) {
       const InitialGuess guess = guess_index <= 0 ? InitialGuess::kHoldExtend
                                  : guess_index == 1 ? InitialGuess::kSequenced
@@ -270,9 +275,12 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     }
     to_search_space(mean);
     CmaesOptions opt;
-    double sigma = r < shift ? g.refine_sigma : g.sigma0;
+    double sigma = r < shift || from_best ? g.refine_sigma : g.sigma0;
     int64_t restart_budget = g.restart_budget;
-    if (g.restarts == SearchSettings::Restarts::kIpop) {
+    if (from_best) {
+      opt.lambda = lambda0;
+    } else if (g.restarts == SearchSettings::Restarts::kIpop ||
+               g.restarts == SearchSettings::Restarts::kRefine) {
       opt.lambda = g.population_growth == 2 ? lambda0 << std::min(r, 10) : lambda0;
     } else {
       // BIPOP (Hansen 2009): restart 0 and then whichever regime has spent

@@ -416,10 +416,12 @@ std::vector<RunKeyDef> MakeTable() {
       "search.restarts",
       {{"ipop", SearchSettings::Restarts::kIpop},
        {"bipop", SearchSettings::Restarts::kBipop},
-       {"bipop-best", SearchSettings::Restarts::kBipopBest}},
+       {"bipop-best", SearchSettings::Restarts::kBipopBest},
+       {"refine", SearchSettings::Restarts::kRefine}},
       "the global search's restarts: populations growing by search.population_growth (ipop), or "
       "large ones interleaved with small-population, small-step ones (bipop; bipop-best starts "
-      "those at the best feasible point so far)",
+      "those at the best feasible point so far), or each after the first from the best feasible "
+      "point so far with step search.refine_sigma and population search.popsize (refine)",
       [](auto& s) -> auto& { return s.search.restarts; })));
   t.push_back(OmittedAtDefault(Number(
       "search.stagnation_m", "m", {0.0, 1.0},

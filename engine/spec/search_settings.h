@@ -65,7 +65,10 @@ struct SearchSettings {
   // interleaved with small-population, small-step ones that spend as many
   // evaluations in all; kBipopBest starts the small ones at the best feasible
   // point so far instead of a guess or a uniform mean).
-  enum class Restarts { kIpop, kBipop, kBipopBest };
+  // kRefine: every restart after the first starts from the best feasible
+  // point so far with step refine_sigma and population popsize (before a
+  // feasible point exists, as kIpop).
+  enum class Restarts { kIpop, kBipop, kBipopBest, kRefine };
   Restarts restarts = Restarts::kIpop;
   // A restart ends when its best fitness has gained at most stagnation_m (m)
   // over the last stagnation_generations generations (0: never), so that the

@@ -38,9 +38,10 @@
 //     and on how many of the runs that ended with no feasible row a replay
 //     is feasible.
 //
-// Cells: Table III's three, two corners of Table IV (the softest spring
-// engaged earliest, the stiffest engaged latest) and Table VIII's two broad
-// jumps (their value is the distance).
+// Cells: Table III's three, five cells of Table IV (its four corners, the
+// softest and stiffest springs engaged earliest and latest, and k = 10000 at
+// -80 deg; Table III's biarticular cell, k = 10000 at -90 deg, is a sixth)
+// and Table VIII's two broad jumps (their value is the distance).
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -81,6 +82,9 @@ std::vector<Cell> Cells() {
           {"III mono k=10000 t0=-90", {{"robot", "monoarticular"}, {"spring.stiffness", 10000}, {"spring.activation_angle_deg", -90}}},
           {"III bi k=10000 t0=-90", bi(10000, -90)},
           {"IV bi k=5000 t0=-70", bi(5000, -70)},
+          {"IV bi k=5000 t0=-110", bi(5000, -110)},
+          {"IV bi k=10000 t0=-80", bi(10000, -80)},
+          {"IV bi k=15000 t0=-70", bi(15000, -70)},
           {"IV bi k=15000 t0=-110", bi(15000, -110)},
           {"VIII broad conventional", {{"task", "broad"}, {"robot", "conventional"}}},
           {"VIII broad bi k=5000 t0=-80",

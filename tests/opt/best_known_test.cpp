@@ -48,5 +48,5 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
     CHECK(f.feasible);
     CHECK(std::abs(f.performance - v.performance) <= 0.01 * v.performance);
   }
-  CHECK(cells == 7);  // Table III's three, two of Table IV, Table VIII's two broad jumps
+  CHECK(cells == 10);  // Table III's three, five of Table IV, Table VIII's two broad jumps
 }

@@ -333,6 +333,43 @@ TEST_CASE("search.restarts = bipop interleaves large and small restarts by evalu
   CHECK(b.restarts[1].start == "best");
 }
 
+TEST_CASE("search.restarts = refine: each restart after the first starts at the best feasible point") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.scout = 0;
+  g.evaluations = 24 * 60;
+  g.restart_budget = 24 * 5;
+  g.restarts = SearchSettings::Restarts::kRefine;
+  const GlobalSearchResult r = GlobalSearch(g, f.problem, f.fitness, 3);
+  REQUIRE(r.restarts.size() >= 3);
+  CHECK(r.restarts[0].start == "hold-extend");
+  CHECK(r.restarts[0].sigma == g.sigma0);
+  REQUIRE(r.restarts[0].evaluations == g.restart_budget);
+  // The best after each restart is where the next one's first generation
+  // lies, within a few steps of refine_sigma.
+  Candidate best = r.restarts[0].best;
+  for (size_t k = 1; k < r.restarts.size(); ++k) {
+    const RestartRecord& rk = r.restarts[k];
+    CAPTURE(k);
+    CHECK(rk.start == "best");
+    CHECK(rk.sigma == g.refine_sigma);
+    CHECK(rk.lambda == g.popsize);
+    REQUIRE(rk.evaluations == g.restart_budget);
+    REQUIRE(f.seen.size() >= (k + 1) * g.restart_budget);
+    double far = 0;
+    for (int i = 0; i < g.popsize; ++i) {
+      const std::vector<double>& x = f.seen[k * g.restart_budget + i];
+      for (size_t c = 0; c < x.size(); ++c) far = std::max(far, std::abs(x[c] - best.x[c]));
+    }
+    CHECK(far < 0.2);
+    if (Better(rk.best.score, best.score)) best = rk.best;
+  }
+  CHECK(r.best.x == best.x);
+  // The face problem's optimum is a corner: restarts from the best gain on
+  // restart 0.
+  CHECK(r.best.score.fitness < r.restarts[0].best.score.fitness);
+}
+
 TEST_CASE("search.bounds = transform: every point scored lies in the box, and faces are reached") {
   FaceProblem f;
   SearchSettings g = f.spec.search;
