@@ -16,10 +16,17 @@ std::vector<int> SearchLadder(const RunSpec& spec) {
   return FullLadder();
 }
 
+namespace {
+
+// search.ladder_cutoff as the judges' stop_above (0: never stop early).
+double LadderCutoff(const RunSpec& spec) {
+  return spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff : INFINITY;
+}
+
+}  // namespace
+
 ScoreContext::ScoreContext(const RunSpec& spec)
-    : ScoreContext(spec, Judge(spec, SearchLadder(spec),
-                               spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff : INFINITY,
-                               SearchMargins(spec))) {}
+    : ScoreContext(spec, Judge(spec, SearchLadder(spec), LadderCutoff(spec), SearchMargins(spec))) {}
 
 ScoreContext::ScoreContext(const RunSpec& spec, const std::vector<int>& divisors)
     : ScoreContext(spec, Judge(spec, divisors)) {}
@@ -31,9 +38,8 @@ ScoreContext::ScoreContext(const RunSpec& spec, Judge j)
       num_motion(3 * spec.sim.layout.num_free) {
   if (spec.search.verify > 0) final_judge = std::make_shared<const Judge>(spec, FinalLadder());
   if (spec.search.scout > 0) {
-    scout_judge = std::make_shared<const Judge>(
-        spec, std::vector<int>{1}, spec.search.ladder_cutoff > 0 ? spec.search.ladder_cutoff : INFINITY,
-        SearchMargins(spec));
+    scout_judge = std::make_shared<const Judge>(spec, std::vector<int>{1}, LadderCutoff(spec),
+                                                SearchMargins(spec));
   }
   const int F = spec.sim.layout.num_free;
   for (int i = 0; i < num_motion; ++i) {

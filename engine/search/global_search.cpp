@@ -96,12 +96,9 @@ struct Descent {
       std::fill(eligible.begin(), eligible.end(), true);
       if (verify) Verify(*verify, verify_count, rec, xs, scores, eligible, run_batch);
       for (int k = 0; k < es.lambda(); ++k) {
-        if (!eligible[k]) {
-          told[k] = scores[k].fitness;
-          continue;
-        }
-        if (scores[k].feasible && on_feasible) on_feasible(*spent + k + 1, scores[k].performance);
         told[k] = scores[k].fitness;
+        if (!eligible[k]) continue;
+        if (scores[k].feasible && on_feasible) on_feasible(*spent + k + 1, scores[k].performance);
         if (Better(scores[k], rec.best.score)) {
           if (rec.best.score.feasible) {
             rec.history.push_back(rec.best);
@@ -128,6 +125,106 @@ struct Descent {
   }
 };
 
+// A point's mean inside the box spanned by q_start and q_final, widened by
+// sigma0 and clipped to the joint limits (rad), uniform from `rng`; the
+// other coordinates uniform in their bounds.
+void UniformMean(const SearchProblem& p, const SearchSettings& g, Rng& rng, Eigen::VectorXd& mean) {
+  const int F = p.layout.num_free, n = static_cast<int>(mean.size());
+  for (int i = 0; i < 3 * F; ++i) {
+    const int j = i / F;
+    const double lo = std::max(std::min(p.q_start[j], p.q_final[j]) - g.sigma0, p.box.lower[i]);
+    const double hi = std::min(std::max(p.q_start[j], p.q_final[j]) + g.sigma0, p.box.upper[i]);
+    mean(i) = lo + (hi - lo) * rng.Uniform();
+  }
+  for (int i = 3 * F; i < n; ++i) mean(i) = p.box.lower[i] + (p.box.upper[i] - p.box.lower[i]) * rng.Uniform();
+}
+
+// A mean in the box, moved to CMA-ES's space (search.bounds = transform).
+void ToSearchSpace(const SearchSettings& g, const SearchBox& box, Eigen::VectorXd& mean) {
+  if (g.bounds != SearchSettings::Bounds::kTransform) return;
+  const int n = static_cast<int>(mean.size());
+  const std::vector<double> y = FromBox(box, std::vector<double>(mean.data(), mean.data() + n));
+  for (int i = 0; i < n; ++i) mean(i) = y[i];
+}
+
+// The scouts: descents at h alone from squat-first means, raced by
+// successive halving. Rung k runs every scout still in the race until it
+// has spent scout_rung 2^k evaluations (or stopped by its own criteria or
+// stagnation), then the better half (by Better, ties by index) goes on;
+// the last one runs until it stops or the scouts' budget is spent. Returns
+// the records of the scouts that ran, in index order; *spent counts their
+// evaluations.
+template <class Runner>
+std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
+                                      uint64_t seed, int lambda0, const Runner& run_batch, int64_t* spent) {
+  const SearchBox& box = p.box;
+  const int F = p.layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
+  const int64_t scout_budget = std::llround(g.scout * static_cast<double>(g.evaluations));
+  const int64_t scout_rung =
+      g.scout_rung > 0 ? g.scout_rung
+                       : std::max<int64_t>(lambda0, std::llround(scout_budget / (2.5 * std::max(1, g.scouts))));
+  std::vector<RestartRecord> records;
+  if (scout_budget <= 0 || g.scouts <= 0 || !fitness.scout) return records;
+  const std::vector<double> squat = CountermovementGuess(p.model, p.layout, p.q_start, p.q_final);
+  struct Scout {
+    RestartRecord rec;
+    Cmaes es;
+    Descent descent;
+    // Stopped by its own criteria, stagnation or the budget (not by a rung's cap).
+    bool stopped() const { return rec.stop != SearchStop::kNone && rec.stop != SearchStop::kRestartBudget; }
+  };
+  std::vector<Scout> scouts;
+  scouts.reserve(g.scouts);
+  for (int d = 0; d < g.scouts; ++d) {
+    RestartRecord rec;
+    rec.restart = d;
+    rec.regime = RestartRecord::Regime::kScout;
+    rec.start = "squat";
+    rec.best.score.fitness = INFINITY;
+    rec.sigma = g.scout_sigma;
+    const uint64_t dseed = RestartSeed(seed ^ 0x6A09E667F3BCC909ull, d);
+    Eigen::VectorXd mean(n);
+    Rng rng(dseed ^ 0x5851F42D4C957F2Dull);
+    UniformMean(p, g, rng, mean);
+    for (int j = 0; j < 3; ++j) {
+      for (int i = 0; i < F / 2; ++i) mean(j * F + i) = squat[j * F + i];
+    }
+    ToSearchSpace(g, box, mean);
+    CmaesOptions opt;
+    opt.lambda = lambda0;
+    Cmaes es(mean, g.scout_sigma, dseed, opt);
+    rec.lambda = es.lambda();
+    Descent descent{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box,
+                    fitness.scout, nullptr, 0, scout_budget, spent, 0,
+                    kScoutStagnation_m, g.stagnation_generations, {}};
+    scouts.push_back({std::move(rec), std::move(es), std::move(descent)});
+  }
+  std::vector<int> racing(g.scouts);
+  for (int d = 0; d < g.scouts; ++d) racing[d] = d;
+  for (int64_t cap = scout_rung; !racing.empty() && *spent < scout_budget; cap *= 2) {
+    const bool last = racing.size() == 1;
+    for (int d : racing) {
+      Scout& sc = scouts[d];
+      if (sc.stopped()) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      sc.rec.stop = SearchStop::kNone;
+      sc.descent.restart_budget = last ? 0 : cap;
+      sc.descent.Run(sc.es, sc.rec, run_batch);
+      if (sc.rec.stop == SearchStop::kNone) sc.rec.stop = sc.es.stop();
+      sc.rec.generations = sc.es.generation();
+      sc.rec.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (last) break;
+    std::stable_sort(racing.begin(), racing.end(),
+                     [&](int a, int b) { return Better(scouts[a].rec.best.score, scouts[b].rec.best.score); });
+    racing.resize((racing.size() + 1) / 2);
+  }
+  for (Scout& sc : scouts) {
+    if (sc.rec.evaluations > 0) records.push_back(std::move(sc.rec));
+  }
+  return records;
+}
+
 }  // namespace
 
 GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
@@ -150,96 +247,13 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       for (int i = 0; i < count; ++i) fn(i);
     }
   };
-  // A point's mean inside the box spanned by q_start and q_final, widened by
-  // sigma0 and clipped to the joint limits (rad), uniform from `rng`; the
-  // other coordinates uniform in their bounds.
-  const auto uniform_mean = [&](Rng& rng, Eigen::VectorXd& mean) {
-    for (int i = 0; i < 3 * F; ++i) {
-      const int j = i / F;
-      const double lo = std::max(std::min(p.q_start[j], p.q_final[j]) - g.sigma0, box.lower[i]);
-      const double hi = std::min(std::max(p.q_start[j], p.q_final[j]) + g.sigma0, box.upper[i]);
-      mean(i) = lo + (hi - lo) * rng.Uniform();
-    }
-    for (int i = 3 * F; i < n; ++i) mean(i) = box.lower[i] + (box.upper[i] - box.lower[i]) * rng.Uniform();
-  };
-  const auto to_search_space = [&](Eigen::VectorXd& mean) {
-    if (g.bounds != SearchSettings::Bounds::kTransform) return;
-    const std::vector<double> y = FromBox(box, std::vector<double>(mean.data(), mean.data() + n));
-    for (int i = 0; i < n; ++i) mean(i) = y[i];
-  };
   const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
 
-  // The scouts: descents at h alone from squat-first means, raced by
-  // successive halving. Rung k runs every scout still in the race until it
-  // has spent scout_rung 2^k evaluations (or stopped by its own criteria or
-  // stagnation), then the better half (by Better, ties by index) goes on;
-  // the last one runs until it stops or the scouts' budget is spent.
-  Candidate scout_best;
+  result.restarts = RaceScouts(g, p, fitness, seed, lambda0, run_batch, &result.scout_evaluations);
+  Candidate scout_best;  // restart 0 refines it
   scout_best.score.fitness = INFINITY;
-  const int64_t scout_budget = std::llround(g.scout * static_cast<double>(g.evaluations));
-  const int64_t scout_rung =
-      g.scout_rung > 0 ? g.scout_rung
-                       : std::max<int64_t>(lambda0, std::llround(scout_budget / (2.5 * std::max(1, g.scouts))));
-  if (scout_budget > 0 && g.scouts > 0 && fitness.scout) {
-    const std::vector<double> squat = CountermovementGuess(p.model, layout, p.q_start, p.q_final);
-    struct Scout {
-      RestartRecord rec;
-      Cmaes es;
-      Descent descent;
-      // Stopped by its own criteria, stagnation or the budget (not by a rung's cap).
-      bool stopped() const { return rec.stop != SearchStop::kNone && rec.stop != SearchStop::kRestartBudget; }
-    };
-    std::vector<Scout> scouts;
-    scouts.reserve(g.scouts);
-    for (int d = 0; d < g.scouts; ++d) {
-      RestartRecord rec;
-      rec.restart = d;
-      rec.regime = RestartRecord::Regime::kScout;
-      rec.start = "squat";
-      rec.best.score.fitness = INFINITY;
-      rec.sigma = g.scout_sigma;
-      const uint64_t dseed = RestartSeed(seed ^ 0x6A09E667F3BCC909ull, d);
-      Eigen::VectorXd mean(n);
-      Rng rng(dseed ^ 0x5851F42D4C957F2Dull);
-      uniform_mean(rng, mean);
-      for (int j = 0; j < 3; ++j) {
-        for (int i = 0; i < F / 2; ++i) mean(j * F + i) = squat[j * F + i];
-      }
-      to_search_space(mean);
-      CmaesOptions opt;
-      opt.lambda = lambda0;
-      Cmaes es(mean, g.scout_sigma, dseed, opt);
-      rec.lambda = es.lambda();
-      Descent descent{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box,
-                      fitness.scout, nullptr, 0, scout_budget, &result.scout_evaluations, 0,
-                      kScoutStagnation_m, g.stagnation_generations, {}};
-      scouts.push_back({std::move(rec), std::move(es), std::move(descent)});
-    }
-    std::vector<int> racing(g.scouts);
-    for (int d = 0; d < g.scouts; ++d) racing[d] = d;
-    for (int64_t cap = scout_rung; !racing.empty() && result.scout_evaluations < scout_budget; cap *= 2) {
-      const bool last = racing.size() == 1;
-      for (int d : racing) {
-        Scout& sc = scouts[d];
-        if (sc.stopped()) continue;
-        const auto t0 = std::chrono::steady_clock::now();
-        sc.rec.stop = SearchStop::kNone;
-        sc.descent.restart_budget = last ? 0 : cap;
-        sc.descent.Run(sc.es, sc.rec, run_batch);
-        if (sc.rec.stop == SearchStop::kNone) sc.rec.stop = sc.es.stop();
-        sc.rec.generations = sc.es.generation();
-        sc.rec.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      }
-      if (last) break;
-      std::stable_sort(racing.begin(), racing.end(),
-                       [&](int a, int b) { return Better(scouts[a].rec.best.score, scouts[b].rec.best.score); });
-      racing.resize((racing.size() + 1) / 2);
-    }
-    for (Scout& sc : scouts) {
-      if (sc.rec.evaluations == 0) continue;
-      if (Better(sc.rec.best.score, scout_best.score)) scout_best = sc.rec.best;
-      result.restarts.push_back(std::move(sc.rec));
-    }
+  for (const RestartRecord& sc : result.restarts) {
+    if (Better(sc.best.score, scout_best.score)) scout_best = sc.best;
   }
   const int shift = scout_best.x.empty() ? 0 : 1;  // restart 0 refines the scouts' best
 
@@ -271,9 +285,9 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     } else {
       rec.start = "uniform";
       Rng rng(rseed ^ 0x5851F42D4C957F2Dull);
-      uniform_mean(rng, mean);
+      UniformMean(p, g, rng, mean);
     }
-    to_search_space(mean);
+    ToSearchSpace(g, box, mean);
     CmaesOptions opt;
     double sigma = r < shift || from_best ? g.refine_sigma : g.sigma0;
     int64_t restart_budget = g.restart_budget;
