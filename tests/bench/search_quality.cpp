@@ -12,10 +12,13 @@
 //     file's other cells are kept as they are. The file's own motions are
 //     replayed with the others, so that a cell's best known never falls;
 //     `--seeds 0 --replay RUN.json` adds only what those runs found.
-//   jumpsweep_search_bench quality [--seeds 5] [--jobs 2] [--best FILE] [--cell TEXT] [--set KEY=VALUE ...]
+//   jumpsweep_search_bench quality [--seeds 5] [--first-seed 0] [--jobs 2] [--best FILE] [--cell TEXT]
+//                                  [--set KEY=VALUE ...]
 //     Default-budget runs against those values: per cell the median value,
 //     its gap to best known, the success rate (feasible and within 1 %),
-//     and the median time to reach within 1 %.
+//     and the median time to reach within 1 %. The runs' seeds are
+//     first-seed .. first-seed + seeds - 1 (fresh seeds confirm a choice
+//     made on others).
 //   jumpsweep_search_bench neighbourhood [--best FILE] [--cell TEXT] [--samples 400] [--set KEY=VALUE ...]
 //     How wide the best-known optimum is: per radius r (rad), `samples`
 //     motions x* + r N(0, I) around each cell's best-known free points,
@@ -243,6 +246,7 @@ int BestKnown(const std::vector<std::string>& args) {
 
 int Quality(const std::vector<std::string>& args) {
   const int seeds = std::stoi(Arg(args, "--seeds", "5"));
+  const int first_seed = std::stoi(Arg(args, "--first-seed", "0"));
   const std::optional<json> best_known = ReadBestKnown(args);
   if (!best_known) return 2;
   const json& known = *best_known;
@@ -255,7 +259,7 @@ int Quality(const std::vector<std::string>& args) {
     const double bk = known.at(cell.name).at("value_m").get<double>();
     std::vector<double> v, t1, wall;
     int success = 0;
-    for (int seed = 0; seed < seeds; ++seed) {
+    for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       json keys = cell.keys;
       keys["seed"] = seed;
       for (const auto& [k, x] : extra.items()) keys[k] = x;

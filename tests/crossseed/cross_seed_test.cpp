@@ -232,7 +232,11 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
   fixed["spring.stiffness"] = k, fixed["spring.activation_angle_deg"] = theta;
   fixed["spline.free_points"] = w[codesign].free_points;
   const RunSpec replay = ResolveRunSpec(fixed);
-  const search::MotionScore s = ScoreMotion(ScoreContext(replay), w[codesign].free_points);
+  // Judged as every stored row is (the final judge, h .. h/64, the limits
+  // themselves): the search's judge adds margins, which a stored winner need
+  // not keep (a rescue or a refinement may use them).
+  const search::MotionScore s =
+      ScoreMotion(ScoreContext(replay, FinalLadder()), w[codesign].free_points);
   CHECK(s.feasible);
   CHECK(s.performance == doctest::Approx(std::get<double>(row.rows[0][1])).epsilon(1e-12));
 }

@@ -243,7 +243,8 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
   // search.countermovement = 1: restart 0 starts there, hold-extend moves to restart 1.
   const RunSpec spec = ResolveRunSpec({{"search.countermovement", 1}, {"search.evaluations", 96},
                                        {"search.restart_budget", 24}, {"search.popsize", 12},
-                                       {"search.population_growth", 1}, {"search.scout", 0}});
+                                       {"search.population_growth", 1}, {"search.scout", 0},
+                                       {"search.restarts", "ipop"}});
   const GlobalSearchResult r = GlobalSearchOf(spec, ScoreContext(spec), 7);
   REQUIRE(r.restarts.size() >= 4);
   CHECK(r.restarts[0].start == "countermovement");
