@@ -248,6 +248,12 @@ def check_layout(driver, page, failures):
     """No element makes the page wider than the window, at each width."""
     for width in WIDTHS:
         driver.set_window_size(width, 1000)
+        # The resize reaches the page asynchronously: on a loaded machine the
+        # first script can still see the old width and miss an overflow.
+        for _ in range(100):
+            if driver.execute_script("return window.innerWidth;") <= width:
+                break
+            time.sleep(0.05)
         sw, iw, wide = driver.execute_script(
             "const w = window.innerWidth;"
             "const wide = Array.from(document.body.querySelectorAll('*'))"
