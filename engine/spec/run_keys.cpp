@@ -412,7 +412,7 @@ std::vector<RunKeyDef> MakeTable() {
       "distance outside (penalty), or map every point into them by a transform that folds back "
       "at the faces (transform)",
       [](auto& s) -> auto& { return s.search.bounds; })));
-  t.push_back(Choice<SearchSettings::Restarts>(
+  t.push_back(OmittedAtDefault(Choice<SearchSettings::Restarts>(
       "search.restarts",
       {{"ipop", SearchSettings::Restarts::kIpop},
        {"bipop", SearchSettings::Restarts::kBipop},
@@ -421,9 +421,8 @@ std::vector<RunKeyDef> MakeTable() {
       "the global search's restarts: populations growing by search.population_growth (ipop), or "
       "large ones interleaved with small-population, small-step ones (bipop; bipop-best starts "
       "those at the best feasible point so far), or each after the first from the best feasible "
-      "point so far with step search.refine_sigma and population search.popsize (refine; task "
-      "broad: ipop unless given)",
-      [](auto& s) -> auto& { return s.search.restarts; }));
+      "point so far with step search.refine_sigma and population search.popsize (refine)",
+      [](auto& s) -> auto& { return s.search.restarts; })));
   t.push_back(OmittedAtDefault(Number(
       "search.stagnation_m", "m", {0.0, 1.0},
       "a restart ends when its best fitness has gained at most this over the last "
@@ -458,11 +457,10 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(OmittedAtDefault(Number(
       "search.scout_sigma", "rad", {0.0, 10.0, true}, "the scouts' initial step",
       [](auto& s) -> auto& { return s.search.scout_sigma; })));
-  t.push_back(Number(
+  t.push_back(OmittedAtDefault(Number(
       "search.refine_sigma", "rad", {0.0, 10.0, true},
-      "the step of restart 0 from the scouts' best point, and of search.restarts refine's "
-      "restarts from the best feasible point so far",
-      [](auto& s) -> auto& { return s.search.refine_sigma; }));
+      "the step of restart 0 from the scouts' best point",
+      [](auto& s) -> auto& { return s.search.refine_sigma; })));
   t.push_back(Number("search.ladder_cutoff", "", {0.0, 1e6},
                      "a candidate this far from feasible (graded violation) at the coarser steps "
                      "is not simulated at the finer ones (0: always every step)",

@@ -83,14 +83,12 @@ RunSpec ResolveRunSpec(const json& given) {
     k.set(it != given.end() ? *it : k.default_value, &s);
   }
   // The broad jump keeps the search before the scouts (40000 evaluations,
-  // restart 0 from hold-extend, IPOP's restarts) unless search.scout is
-  // given: the scouts' squat-first starts, raced on their early values, lose
-  // its tall descents, which squat late (reports/search-quality.md, "The
-  // scouts"), and refining restarts gave it no better (the same file).
+  // restart 0 from hold-extend) unless search.scout is given: the scouts'
+  // squat-first starts, raced on their early values, lose its tall descents,
+  // which squat late (reports/search-quality.md, "The scouts").
   if (s.task == Task::kBroad && !given.contains("search.scout")) {
     s.search.scout = 0;
     if (!given.contains("search.evaluations")) s.search.evaluations = kBroadEvaluations;
-    if (!given.contains("search.restarts")) s.search.restarts = SearchSettings::Restarts::kIpop;
   }
 
   // Checks across keys.

@@ -65,13 +65,11 @@ struct SearchSettings {
   // interleaved with small-population, small-step ones that spend as many
   // evaluations in all; kBipopBest starts the small ones at the best feasible
   // point so far instead of a guess or a uniform mean).
-  // kRefine (the default): every restart after the first starts from the
-  // best feasible point so far with step refine_sigma and population popsize
-  // (before a feasible point exists, as kIpop), so that the budget after the
-  // scouts refines the tall motion they found instead of starting over from
-  // hold-extend (a broad jump keeps kIpop: run_spec.cpp).
+  // kRefine: every restart after the first starts from the best feasible
+  // point so far with step refine_sigma and population popsize (before a
+  // feasible point exists, as kIpop).
   enum class Restarts { kIpop, kBipop, kBipopBest, kRefine };
-  Restarts restarts = Restarts::kRefine;
+  Restarts restarts = Restarts::kIpop;
   // A restart ends when its best fitness has gained at most stagnation_m (m)
   // over the last stagnation_generations generations (0: never), so that the
   // budget goes to the restarts after it.
@@ -100,7 +98,7 @@ struct SearchSettings {
   int scouts = 24;
   int scout_rung = 0;
   double scout_sigma = 0.3;    // rad
-  double refine_sigma = 0.005;  // rad
+  double refine_sigma = 0.02;  // rad
 };
 
 inline constexpr double kScoutStagnation_m = 1e-4;

@@ -84,22 +84,19 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // (a new model version, or a new key's default) and show here.
 // Every key changed on 2026-12-24 with the scouts (search.scout, always in
 // the key, and search.evaluations 16000; a broad jump 0 and 40000): a run
-// of the old default search is not a run of the new one. And again (the same
-// day) with the refining restarts: search.restarts and search.refine_sigma
-// are always in the key (a vertical jump refine and 0.005 rad, a broad jump
-// ipop).
-TEST_CASE("run keys are those of model version 4 with the scouts and refining restarts, bit for bit") {
+// of the old default search is not a run of the new one.
+TEST_CASE("run keys are those of model version 4 with the scouts, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "bd3ad74309d55a2cb63df30326c972ccd2daaa2f617df8a03fcdc573b854ac01"},
-    {R"({"task":"broad"})", "68a49921baf3a0b5924eb3cbb974783b4b92791fbe68262b765129ed28fb8974"},
-    {R"({"masses":"III","robot":"conventional"})", "439499298e3fbc4b6c73f4d7f4a6d11418cc24da8dfb337a4efc0a8a66d5a175"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "022e72b27b0d46a82a5dee4876ac6555c81ed432000563bbc6ca46e7b7bec87f"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "67ae1771a1e7445fabb0764641de1b23d208275018dbc1cac1456e6c7a593328"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "bdbe2a34814b0f7f838f4c69adf588b0e8ab97621f3c4ab1e6d5250396e72132"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "fac8d42844c7499e69b8a2701062ec3f1f720ca1724c7c4175e2a5dfd8629b5b"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "ab104855304ee31cf236d60be8d985105b8b9ace3d2ad5776a2bf7c3bfe54514"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "cf48899ee9886393b50f80970988608b4fc7e32e06ea9e49a95bcac6ae1c3fd8"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "ded15d45040a854fbe39f9e07f7a5d23634c9ad40ba08cb1547a393c3d5f1cf6"},
+    {R"({})", "c8284374931308db024523f19a2e9e22679569e7d5209d85b8b9e94236be9ee1"},
+    {R"({"task":"broad"})", "70ec8b26571a1b738c5c47c3cfd4d5f0ee301e29b8517f43566a4f0a89bc1b83"},
+    {R"({"masses":"III","robot":"conventional"})", "503d74cf6b2e714276698876fa0ba294660f4c1342a77d05330bedd3a26134fd"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f175c3dc87f335544dda31a42638e8e90536f0deb7b969012aef6cd59b90978b"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "f96e24291f715a07ec5f0bbe18bbf9b724e3692c091dd8a09c5dcd756d2dcd78"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "0f775b129e4c2dd1a1ef0cbf82012ee854103998a5566094ed89eefa711c2b97"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "b6589fc1b3d1d94a00ee88bdaa45ee01e6b2bf5e2844120e91edb5eaa25875cb"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "04d7fd613c59e78afb78099c379533cbc719265149ac4b6d5680681ddf41be40"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "96b97b096decee59df03491ca99013dd4b4da566f071d82a21a94162acab2f3a"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "520c399ad44e0ede13f07c16dac561f95a877d731be0fe81d4825f08744aacbe"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);
@@ -221,28 +218,20 @@ TEST_CASE("key roles: what a motion shares, what sets a cell apart, how it is se
   }
 }
 
-TEST_CASE("a broad jump keeps the search before the scouts (and IPOP's restarts) unless search.scout is given") {
+TEST_CASE("a broad jump keeps the search before the scouts unless search.scout is given") {
   const RunSpec vertical = ResolveRunSpec(json::object());
   CHECK(vertical.search.scout == 9);
   CHECK(vertical.search.evaluations == 16000);
-  CHECK(vertical.search.restarts == SearchSettings::Restarts::kRefine);
   const RunSpec broad = ResolveRunSpec({{"task", "broad"}});
   CHECK(broad.search.scout == 0);
   CHECK(broad.search.evaluations == kBroadEvaluations);
-  CHECK(broad.search.restarts == SearchSettings::Restarts::kIpop);
-  CHECK(ResolveRunSpec({{"task", "broad"}, {"search.restarts", "refine"}}).search.restarts ==
-        SearchSettings::Restarts::kRefine);
   const RunSpec budget = ResolveRunSpec({{"task", "broad"}, {"search.evaluations", 500}});
   CHECK(budget.search.scout == 0);
   CHECK(budget.search.evaluations == 500);
   const RunSpec scouted = ResolveRunSpec({{"task", "broad"}, {"search.scout", 9}});
   CHECK(scouted.search.scout == 9);
   CHECK(scouted.search.evaluations == 16000);
-  CHECK(scouted.search.restarts == SearchSettings::Restarts::kRefine);
   // The key says what ran.
   CHECK(CanonicalJson(broad).at("search.scout") == 0);
-  CHECK(CanonicalJson(broad).at("search.restarts") == "ipop");
-  CHECK(CanonicalJson(vertical).at("search.restarts") == "refine");
-  CHECK(CanonicalJson(vertical).at("search.refine_sigma") == 0.005);
   CHECK(CanonicalJson(broad).at("search.evaluations") == kBroadEvaluations);
 }
