@@ -249,9 +249,11 @@ def check_layout(driver, page, failures):
     for width in WIDTHS:
         driver.set_window_size(width, 1000)
         # The resize reaches the page asynchronously: on a loaded machine the
-        # first script can still see the old width and miss an overflow.
+        # first script can still see the old width (and miss an overflow at
+        # 800 px, or measure 1400 px at 800). Wait until the window is within
+        # 50 px of the width asked for (the window's frame, if any).
         for _ in range(100):
-            if driver.execute_script("return window.innerWidth;") <= width:
+            if width - 50 <= driver.execute_script("return window.innerWidth;") <= width:
                 break
             time.sleep(0.05)
         sw, iw, wide = driver.execute_script(
