@@ -265,8 +265,8 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     const uint64_t rseed = RestartSeed(seed, r);
     Eigen::VectorXd mean(n);
     const int guess_index = r - shift - g.countermovement;  // -1: the countermovement guess
-    const bool from_best = g.restarts == SearchSettings::Restarts::kRefine && r > 0 &&
-                           !result.best.x.empty() && result.best.score.feasible;
+    const bool have_best = !result.best.x.empty() && result.best.score.feasible;
+    const bool from_best = g.restarts == SearchSettings::Restarts::kRefine && r > 0 && have_best;
     if (r < shift) {
       rec.start = "scouts";
       for (int i = 0; i < n; ++i) mean(i) = scout_best.x[i];
@@ -315,13 +315,10 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
                                                                    u * u))));
         sigma = g.sigma0 * std::pow(10.0, -2 * u);
         restart_budget = std::max<int64_t>(opt.lambda, bipop.last_large_evaluations / 2);
-        if (g.restarts == SearchSettings::Restarts::kBipopBest && !result.best.x.empty() &&
-            result.best.score.feasible) {
+        if (g.restarts == SearchSettings::Restarts::kBipopBest && have_best) {
           rec.start = "best";
-          const std::vector<double> y = g.bounds == SearchSettings::Bounds::kTransform
-                                            ? FromBox(box, result.best.x)
-                                            : result.best.x;
-          for (int i = 0; i < n; ++i) mean(i) = y[i];
+          for (int i = 0; i < n; ++i) mean(i) = result.best.x[i];
+          ToSearchSpace(g, box, mean);
         }
       }
     }
