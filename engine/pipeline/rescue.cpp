@@ -64,8 +64,10 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
   s.index = index;
   s.origin = StartOrigin::kRescue;
   std::ostringstream guess;
-  guess << "rescue of restart " << global.restarts[restart].restart << " (lambda " << es.lambda() << ", sigma "
-        << kRescueSigma << ", final judge)";
+  const search::RestartRecord& rescued = global.restarts[restart];
+  guess << "rescue of restart " << rescued.restart << " ("
+        << (rescued.round > 0 ? "round " + std::to_string(rescued.round) + ", " : "") << "lambda "
+        << es.lambda() << ", sigma " << kRescueSigma << ", final judge)";
   s.guess = guess.str();
   s.evaluations = evaluations;
   s.iterations = es.generation();

@@ -225,54 +225,57 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
   return records;
 }
 
-}  // namespace
-
-GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
-                                uint64_t seed, const BatchRunner& for_each) {
-  GlobalSearchResult result;
+// One round of the global stage (search.rounds): the scouts' race from
+// `seed`, then restarts until the round has spent search.evaluations on the
+// search's ladder: restart 0 refines the scouts' best, the later ones start
+// from the guesses, then uniformly (or, search.restarts refine and
+// bipop-best, from the round's best feasible point). Appends the round's
+// records to result.restarts (its scouts first), adds its evaluations, and
+// keeps result.best and result.progress (best_feasible: the best feasible
+// J_perf of the run so far).
+template <class Runner>
+void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness, int round, uint64_t seed,
+           int lambda0, const Runner& run_batch, std::chrono::steady_clock::time_point start,
+           double& best_feasible, GlobalSearchResult& result) {
   const SplineLayout& layout = p.layout;
   const SearchBox& box = p.box;
   const int F = layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
-  result.best.score.fitness = INFINITY;
-  const auto start = std::chrono::steady_clock::now();
-  double best_feasible = -INFINITY;
   struct {
     int64_t small_evaluations = 0, large_evaluations = 0, last_large_evaluations = 0;
     int large_restarts = 0, last_large_lambda = 0;
   } bipop;
-  const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
-    if (for_each) {
-      for_each(count, fn);
-    } else {
-      for (int i = 0; i < count; ++i) fn(i);
-    }
-  };
-  const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-
-  result.restarts = RaceScouts(g, p, fitness, seed, lambda0, run_batch, &result.scout_evaluations);
+  int64_t scout_spent = 0, spent = 0;  // this round's evaluations (at h; on the search's ladder)
+  const int64_t spent_before = result.evaluations;
+  std::vector<RestartRecord> scouts = RaceScouts(g, p, fitness, seed, lambda0, run_batch, &scout_spent);
+  result.scout_evaluations += scout_spent;
   Candidate scout_best;  // restart 0 refines it
   scout_best.score.fitness = INFINITY;
-  for (const RestartRecord& sc : result.restarts) {
+  for (RestartRecord& sc : scouts) {
     if (Better(sc.best.score, scout_best.score)) scout_best = sc.best;
+    sc.round = round;
+    result.restarts.push_back(std::move(sc));
   }
   const int shift = scout_best.x.empty() ? 0 : 1;  // restart 0 refines the scouts' best
+  Candidate round_best;  // the best of this round's restarts
+  round_best.score.fitness = INFINITY;
 
-  for (int r = 0; result.evaluations < g.evaluations; ++r) {
+  for (int r = 0; spent < g.evaluations; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     RestartRecord rec;
+    rec.round = round;
     rec.restart = r;
     rec.best.score.fitness = INFINITY;
     const uint64_t rseed = RestartSeed(seed, r);
     Eigen::VectorXd mean(n);
     const int guess_index = r - shift - g.countermovement;  // -1: the countermovement guess
-    const bool have_best = !result.best.x.empty() && result.best.score.feasible;
+    const bool have_best = !round_best.x.empty() && round_best.score.feasible;
     const bool from_best = g.restarts == SearchSettings::Restarts::kRefine && r > 0 && have_best;
     if (r < shift) {
       rec.start = "scouts";
       for (int i = 0; i < n; ++i) mean(i) = scout_best.x[i];
     } else if (from_best) {
       rec.start = "best";
-      for (int i = 0; i < n; ++i) mean(i) = result.best.x[i];
+      for (int i = 0; i < n; ++i) mean(i) = round_best.x[i];
     } else if (guess_index < 3) {
       const InitialGuess guess = guess_index <= 0 ? InitialGuess::kHoldExtend
                                  : guess_index == 1 ? InitialGuess::kSequenced
@@ -317,7 +320,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
         restart_budget = std::max<int64_t>(opt.lambda, bipop.last_large_evaluations / 2);
         if (g.restarts == SearchSettings::Restarts::kBipopBest && have_best) {
           rec.start = "best";
-          for (int i = 0; i < n; ++i) mean(i) = result.best.x[i];
+          for (int i = 0; i < n; ++i) mean(i) = round_best.x[i];
           ToSearchSpace(g, box, mean);
         }
       }
@@ -326,14 +329,14 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     Cmaes es(mean, sigma, rseed, opt);
     rec.lambda = es.lambda();
     Descent d{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box, fitness.score,
-              g.verify > 0 ? &fitness : nullptr, g.verify, g.evaluations, &result.evaluations, restart_budget,
+              g.verify > 0 ? &fitness : nullptr, g.verify, g.evaluations, &spent, restart_budget,
               g.stagnation_m, g.stagnation_generations};
     d.on_feasible = [&](int64_t evaluations, double performance) {
       if (performance <= best_feasible) return;
       best_feasible = performance;
       result.progress.push_back(
-          {evaluations, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-           best_feasible});
+          {spent_before + evaluations,
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), best_feasible});
     };
     d.Run(es, rec, run_batch);
     if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
@@ -347,8 +350,36 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
       bipop.last_large_evaluations = rec.evaluations;
       ++bipop.large_restarts;
     }
+    if (Better(rec.best.score, round_best.score)) round_best = rec.best;
     if (Better(rec.best.score, result.best.score)) result.best = rec.best;
     result.restarts.push_back(std::move(rec));
+  }
+  result.evaluations = spent_before + spent;
+}
+
+}  // namespace
+
+GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
+                                uint64_t seed, const BatchRunner& for_each) {
+  GlobalSearchResult result;
+  const int n = 3 * p.layout.num_free + static_cast<int>(p.design_start.size());
+  result.best.score.fitness = INFINITY;
+  const auto start = std::chrono::steady_clock::now();
+  double best_feasible = -INFINITY;
+  const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
+    if (for_each) {
+      for_each(count, fn);
+    } else {
+      for (int i = 0; i < count; ++i) fn(i);
+    }
+  };
+  const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
+
+  for (int round = 0; round < g.rounds; ++round) {
+    // Round 0 draws from the run's seed, as a one-round search does; round k > 0
+    // from its own seed.
+    const uint64_t round_seed = round == 0 ? seed : RestartSeed(seed ^ 0xBB67AE8584CAA73Bull, round);
+    Round(g, p, fitness, round, round_seed, lambda0, run_batch, start, best_feasible, result);
   }
   return result;
 }

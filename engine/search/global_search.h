@@ -61,7 +61,8 @@ struct Candidate {
 inline constexpr int kHistory = 8;
 
 struct RestartRecord {
-  int restart = 0;
+  int round = 0;  // search.rounds: the round it ran in
+  int restart = 0;  // its index in its round
   int lambda = 0;
   int generations = 0;
   int64_t evaluations = 0;
@@ -94,7 +95,7 @@ struct ProgressPoint {
 };
 
 struct GlobalSearchResult {
-  std::vector<RestartRecord> restarts;  // the scouts first
+  std::vector<RestartRecord> restarts;  // per round, its scouts first
   int64_t evaluations = 0;         // on the search's ladder
   int64_t scout_evaluations = 0;  // the scouts', at h
   Candidate best;  // best over all restarts

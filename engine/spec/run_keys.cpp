@@ -449,6 +449,11 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(OmittedAtDefault(Integer(
       "search.scouts", {1, 100000}, "the scouts raced (search.scout)",
       [](auto& s) -> auto& { return s.search.scouts; })));
+  t.push_back(Integer(
+      "search.rounds", {1, 1000},
+      "independent rounds of the global stage, each the scouts' race and the restarts with "
+      "search.evaluations of its own (its own random streams; the broad jump: 1 unless given)",
+      [](auto& s) -> auto& { return s.search.rounds; }));
   t.push_back(OmittedAtDefault(Integer(
       "search.scout_rung", {0, 100000000},
       "evaluations of each scout in the race's first rung; rung k's survivors run to "

@@ -90,6 +90,10 @@ RunSpec ResolveRunSpec(const json& given) {
     s.search.scout = 0;
     if (!given.contains("search.evaluations")) s.search.evaluations = kBroadEvaluations;
   }
+  // It keeps one round unless search.rounds is given: its runs miss its
+  // optimum by the touchdown rule at the finer steps, not by the basin a
+  // round enters, and four rounds of 40000 evaluations would cost 4 x.
+  if (s.task == Task::kBroad && !given.contains("search.rounds")) s.search.rounds = 1;
 
   // Checks across keys.
   const double ratio = s.sim.t_final_s / s.sim.dt_s;

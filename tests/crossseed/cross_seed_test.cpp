@@ -20,11 +20,11 @@ using jumpsweep::testing::TestCrossSeedOptions;
 
 namespace {
 
-// A small sweep of one group (vertical, paper masses) with cheap searches,
+// A small sweep of one group (vertical, paper masses) with cheap searches (one round each),
 // plus a broad-jump run, which is in another group.
 std::vector<SweepRun> SmallSweep() {
-  const nlohmann::json base = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
-                               {"solver.max_iterations", 20}};
+  const nlohmann::json base = {{"search.evaluations", 600}, {"search.rounds", 1}, {"search.polish", 1},
+                               {"starts", 1}, {"solver.max_iterations", 20}};
   std::vector<nlohmann::json> cases = {
       {{"robot", "conventional"}},
       {{"robot", "biarticular"}, {"spring.stiffness", 5000}, {"spring.activation_angle_deg", -100}},
@@ -176,8 +176,8 @@ TEST_CASE("runs added to a cross-seeded sweep are cross-seeded with it") {
 // cross-seeding the co-design value is at least every such cell's value.
 TEST_CASE("co-design: the design run is never beaten by a fixed-design cell inside its bounds") {
   TempDir dir;
-  const nlohmann::json base = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
-                               {"solver.max_iterations", 20}};
+  const nlohmann::json base = {{"search.evaluations", 600}, {"search.rounds", 1}, {"search.polish", 1},
+                               {"starts", 1}, {"solver.max_iterations", 20}};
   // A 3 x 3 grid of fixed designs inside the bounds, a conventional cell
   // outside them, and the co-design run, all with the same search budget.
   std::vector<nlohmann::json> cases;
@@ -250,7 +250,7 @@ TEST_CASE("co-design donors are replayed at their winning design") {
   std::vector<SweepRun> runs;
   for (int seed : {0, 1}) {
     runs.push_back(MakeRun({{"robot", "conventional"}, {"seed", seed}, {"search.evaluations", 600},
-                             {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20},
+                             {"search.rounds", 1}, {"search.polish", 1}, {"starts", 1}, {"solver.max_iterations", 20},
                              {"design", {{"masses", {0.2, 3.0}}}}}));
   }
   store::Store db = store::Store::Open(dir.File("m.db"));

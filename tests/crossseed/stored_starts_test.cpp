@@ -20,8 +20,9 @@ using jumpsweep::testing::TempDir;
 
 namespace {
 
-const nlohmann::json kCheap = {{"search.evaluations", 600}, {"search.polish", 1}, {"starts", 1},
-                               {"solver.max_iterations", 20}};
+// One round (search.rounds): a cheap run, whose search is not under test.
+const nlohmann::json kCheap = {{"search.evaluations", 600}, {"search.rounds", 1}, {"search.polish", 1},
+                               {"starts", 1}, {"solver.max_iterations", 20}};
 
 nlohmann::json Cheap(nlohmann::json keys) {
   for (auto& [k, v] : kCheap.items()) keys[k] = v;

@@ -166,3 +166,21 @@ TEST_CASE("solver.max_iterations = 0 evaluates the starts without failing") {
     CHECK(s.iterations == 0);
   }
 }
+
+TEST_CASE("search.rounds: each round's rows, a later round's saying which") {
+  const json keys = {{"robot", "biarticular"}, {"starts", 1}, {"solver.max_iterations", 0}, {"search.polish", 0},
+                     {"search.rescue", 0}, {"search.evaluations", 48}, {"search.popsize", 12},
+                     {"search.scout", 1}, {"search.scouts", 2}, {"search.scout_rung", 12}, {"search.rounds", 3}};
+  const RunResult r = Optimize(ResolveRunSpec(keys));
+  std::vector<int> rows(3, 0);
+  for (const StartResult& s : r.starts) {
+    if (s.origin != StartOrigin::kGlobal) continue;
+    CAPTURE(s.guess);
+    const bool one = s.guess.find("(round 1, lambda 12") != std::string::npos;
+    const bool two = s.guess.find("(round 2, lambda 12") != std::string::npos;
+    CHECK(s.guess.find("round 0") == std::string::npos);
+    ++rows[one ? 1 : two ? 2 : 0];
+  }
+  // Two scouts and restart 0 (its 48 evaluations) a round.
+  CHECK(rows == std::vector<int>{3, 3, 3});
+}

@@ -18,12 +18,13 @@ using jumpsweep::testing::TempDir;
 
 namespace {
 
-// n cheap runs (a short global search, one LM start), distinct springs.
+// n cheap runs (a short global search of one round, one LM start), distinct springs.
 std::vector<SweepRun> CheapRuns(int n) {
   std::vector<SweepRun> runs;
   for (int i = 0; i < n; ++i) {
     SweepRun r;
     r.spec = ResolveRunSpec({{"search.evaluations", 240},
+                             {"search.rounds", 1},
                              {"search.polish", 1},
                              {"starts", 1},
                              {"solver.max_iterations", 20},

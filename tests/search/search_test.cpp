@@ -109,7 +109,9 @@ TEST_CASE("a seeded global search of a jump reproduces itself on any number of t
   });
   const GlobalSearchResult c = GlobalSearchOf(spec, ctx, 124);
   REQUIRE(a.restarts.size() >= 2);
-  CHECK(a.evaluations <= 1200);
+  CHECK(spec.search.rounds == 4);  // the default: four rounds, each its own budget
+  CHECK(a.evaluations <= 4 * 1200);
+  CHECK(a.restarts.back().round == 3);
   CHECK(a.evaluations == b.evaluations);
   REQUIRE(a.restarts.size() == b.restarts.size());
   for (size_t r = 0; r < a.restarts.size(); ++r) {
@@ -146,7 +148,7 @@ TEST_CASE("the score: strictly feasible first, or a graded penalty") {
 }
 
 TEST_CASE("with a penalty the search still keeps only feasible motions as its best") {
-  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
+  const RunSpec spec = ResolveRunSpec({{"search.rounds", 1}, {"robot", "conventional"}, {"search.evaluations", 1200}});
   REQUIRE(spec.search.penalty > 0);
   const ScoreContext ctx(spec);
   const GlobalSearchResult r = GlobalSearchOf(spec, ctx, 5);
@@ -161,7 +163,7 @@ TEST_CASE("with a penalty the search still keeps only feasible motions as its be
 }
 
 TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, improving") {
-  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 1200}});
+  const RunSpec spec = ResolveRunSpec({{"search.rounds", 1}, {"robot", "conventional"}, {"search.evaluations", 1200}});
   const ScoreContext ctx(spec);
   const GlobalSearchResult r = GlobalSearchOf(spec, ctx, 5);
   int with_history = 0;
@@ -183,7 +185,7 @@ TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, i
 TEST_CASE("search.verify: only motions the final judge accepts become bests, on any number of threads") {
   // No touchdown margin: the search's ladder (h, h/8) ranks feasible what the
   // final judge (h..h/64) rejects, and the verification must catch it.
-  const RunSpec spec = ResolveRunSpec({{"robot", "conventional"}, {"search.evaluations", 2400},
+  const RunSpec spec = ResolveRunSpec({{"search.rounds", 1}, {"robot", "conventional"}, {"search.evaluations", 2400},
                                        {"search.touchdown_margin", 0}, {"search.verify", 2},
                                        {"search.scout", 0}});  // scouts are judged at h alone
   const ScoreContext ctx(spec);
@@ -241,7 +243,7 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
     }
   }
   // search.countermovement = 1: restart 0 starts there, hold-extend moves to restart 1.
-  const RunSpec spec = ResolveRunSpec({{"search.countermovement", 1}, {"search.evaluations", 96},
+  const RunSpec spec = ResolveRunSpec({{"search.rounds", 1}, {"search.countermovement", 1}, {"search.evaluations", 96},
                                        {"search.restart_budget", 24}, {"search.popsize", 12},
                                        {"search.population_growth", 1}, {"search.scout", 0},
                                        {"search.restarts", "ipop"}});
@@ -252,10 +254,10 @@ TEST_CASE("the countermovement guess: the deepest squat over the foot, then exte
   CHECK(r.restarts[2].start == "sequenced");
   CHECK(r.restarts[3].start == "linear");
   const RunSpec plain =
-      ResolveRunSpec({{"search.evaluations", 24}, {"search.popsize", 12}, {"search.scout", 0}});
+      ResolveRunSpec({{"search.rounds", 1}, {"search.evaluations", 24}, {"search.popsize", 12}, {"search.scout", 0}});
   CHECK(GlobalSearchOf(plain, ScoreContext(plain), 7).restarts[0].start == "hold-extend");
   // With the scouts (the default) restart 0 refines their best, hold-extend is restart 1.
-  const RunSpec scouted = ResolveRunSpec({{"search.evaluations", 48}, {"search.popsize", 12}});
+  const RunSpec scouted = ResolveRunSpec({{"search.rounds", 1}, {"search.evaluations", 48}, {"search.popsize", 12}});
   const GlobalSearchResult sr = GlobalSearchOf(scouted, ScoreContext(scouted), 7);
   REQUIRE(sr.restarts.size() >= 25);
   CHECK(sr.restarts[0].start == "squat");
@@ -268,7 +270,7 @@ namespace {
 // every coordinate wants to sit on its box's upper face (as the tallest jumps'
 // hip points do), and every point scored is recorded.
 struct FaceProblem {
-  RunSpec spec = ResolveRunSpec(nlohmann::json::object());
+  RunSpec spec = ResolveRunSpec({{"search.rounds", 1}});  // one round unless a case says more
   ScoreContext ctx{spec};
   SearchProblem problem{spec.sim.layout, spec.sim.q_start, spec.sim.q_final, spec.Model(), ctx.box, {}};
   std::vector<std::vector<double>> seen;
@@ -497,4 +499,87 @@ TEST_CASE("search.scout: descents at h from squat-first means, raced, then resta
   // Off (the default): no scouts.
   g.scout = 0;
   CHECK(GlobalSearch(g, f.problem, f.fitness, 3).restarts[0].regime != RestartRecord::Regime::kScout);
+}
+
+TEST_CASE("search.rounds: independent rounds, each its scouts' race and its restarts; round 0 a one-round search's") {
+  FaceProblem f;
+  SearchSettings g = f.spec.search;
+  g.evaluations = 24 * 20;
+  g.scout = 2.0;  // 960 evaluations at h a round
+  g.scouts = 4;
+  g.scout_rung = 24 * 2;
+  f.fitness.scout = f.fitness.score;
+  const GlobalSearchResult one = GlobalSearch(g, f.problem, f.fitness, 5);
+  g.rounds = 3;
+  const GlobalSearchResult three = GlobalSearch(g, f.problem, f.fitness, 5);
+  // Round 0 is the one-round search, record by record.
+  REQUIRE(three.restarts.size() > one.restarts.size());
+  for (size_t i = 0; i < one.restarts.size(); ++i) {
+    CAPTURE(i);
+    CHECK(three.restarts[i].round == 0);
+    CHECK(three.restarts[i].restart == one.restarts[i].restart);
+    CHECK(three.restarts[i].evaluations == one.restarts[i].evaluations);
+    CHECK(three.restarts[i].best.x == one.restarts[i].best.x);
+  }
+  // Each round: its scouts (restart 0..3), then restart 0 from their best,
+  // its budgets its own; the rounds' streams differ.
+  std::vector<int64_t> evaluations(3, 0), scout_evaluations(3, 0);
+  std::vector<const RestartRecord*> first_scout(3, nullptr);
+  int last_round = 0;
+  for (size_t i = 0; i < three.restarts.size(); ++i) {
+    const RestartRecord& rec = three.restarts[i];
+    CAPTURE(i);
+    REQUIRE(rec.round >= last_round);  // in round order
+    if (rec.round != last_round || i == 0) {
+      CHECK(rec.regime == RestartRecord::Regime::kScout);
+      CHECK(rec.restart == 0);
+      first_scout[rec.round] = &rec;
+      REQUIRE(i + 4 < three.restarts.size());
+      CHECK(three.restarts[i + 4].start == "scouts");
+      CHECK(three.restarts[i + 4].restart == 0);
+    }
+    last_round = rec.round;
+    (rec.regime == RestartRecord::Regime::kScout ? scout_evaluations : evaluations)[rec.round] += rec.evaluations;
+  }
+  CHECK(last_round == 2);
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(evaluations[k] <= g.evaluations);
+    CHECK(evaluations[k] > g.evaluations - g.popsize);
+    CHECK(scout_evaluations[k] <= 960);
+    CHECK(scout_evaluations[k] > 960 - g.popsize);
+  }
+  CHECK(three.evaluations == evaluations[0] + evaluations[1] + evaluations[2]);
+  CHECK(three.scout_evaluations == scout_evaluations[0] + scout_evaluations[1] + scout_evaluations[2]);
+  CHECK(first_scout[1]->best.x != first_scout[0]->best.x);
+  CHECK(first_scout[2]->best.x != first_scout[1]->best.x);
+  // The run's best is the best over every round's restarts (not scouts),
+  // and the progress counts every round's evaluations.
+  for (const RestartRecord& rec : three.restarts) {
+    if (rec.regime != RestartRecord::Regime::kScout) CHECK_FALSE(Better(rec.best.score, three.best.score));
+  }
+  CHECK_FALSE(Better(one.best.score, three.best.score));
+  for (size_t i = 1; i < three.progress.size(); ++i) {
+    CHECK(three.progress[i].evaluations > three.progress[i - 1].evaluations);
+  }
+  // The same for any schedule of the evaluations.
+  const auto threads = [](int n, const std::function<void(int)>& fn) {
+    std::vector<std::thread> t;
+    for (int i = 0; i < n; ++i) t.emplace_back(fn, i);
+    for (auto& x : t) x.join();
+  };
+  FaceProblem q;
+  q.fitness.scout = q.fitness.score = [&f](const std::vector<double>& x) {
+    double gap = 0, outside = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+      const double c = std::clamp(x[i], f.ctx.box.lower[i], f.ctx.box.upper[i]);
+      gap += f.ctx.box.upper[i] - c;
+      outside += std::abs(x[i] - c);
+    }
+    return RankMotion(true, -gap, 0, outside, 3);
+  };
+  const GlobalSearchResult p = GlobalSearch(g, q.problem, q.fitness, 5, threads);
+  REQUIRE(p.restarts.size() == three.restarts.size());
+  for (size_t i = 0; i < p.restarts.size(); ++i) CHECK(p.restarts[i].best.x == three.restarts[i].best.x);
+  CHECK(p.best.x == three.best.x);
 }

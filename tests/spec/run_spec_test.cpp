@@ -83,20 +83,21 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
 // Every key changed on 2026-12-24 with the scouts (search.scout, always in
-// the key, and search.evaluations 16000; a broad jump 0 and 40000): a run
-// of the old default search is not a run of the new one.
-TEST_CASE("run keys are those of model version 4 with the scouts, bit for bit") {
+// the key, and search.evaluations 16000; a broad jump 0 and 40000), and
+// again with the rounds (search.rounds 4, always in the key; a broad jump
+// 1): a run of the old default search is not a run of the new one.
+TEST_CASE("run keys are those of model version 4 with the scouts and four rounds, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "c8284374931308db024523f19a2e9e22679569e7d5209d85b8b9e94236be9ee1"},
-    {R"({"task":"broad"})", "70ec8b26571a1b738c5c47c3cfd4d5f0ee301e29b8517f43566a4f0a89bc1b83"},
-    {R"({"masses":"III","robot":"conventional"})", "503d74cf6b2e714276698876fa0ba294660f4c1342a77d05330bedd3a26134fd"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f175c3dc87f335544dda31a42638e8e90536f0deb7b969012aef6cd59b90978b"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "f96e24291f715a07ec5f0bbe18bbf9b724e3692c091dd8a09c5dcd756d2dcd78"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "0f775b129e4c2dd1a1ef0cbf82012ee854103998a5566094ed89eefa711c2b97"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "b6589fc1b3d1d94a00ee88bdaa45ee01e6b2bf5e2844120e91edb5eaa25875cb"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "04d7fd613c59e78afb78099c379533cbc719265149ac4b6d5680681ddf41be40"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "96b97b096decee59df03491ca99013dd4b4da566f071d82a21a94162acab2f3a"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "520c399ad44e0ede13f07c16dac561f95a877d731be0fe81d4825f08744aacbe"},
+    {R"({})", "467404d6983a83c5f98e9e7581a713fcd7f70a40ef164e406361e13c83a9932f"},
+    {R"({"task":"broad"})", "489871b76a8b7635661fb54f136d92abc5723be13163b1f7eaf99a8cfcf7e9fb"},
+    {R"({"masses":"III","robot":"conventional"})", "09cfbdb7fc3108c0957c5f61ec094636943290218b4889bd02b56d348f450c64"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f3906eec83ddb1eb3232c6eebe17da6cbafeebf8a690637565c4101c76dbf64c"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "88eedcf4a0894a1d20755d7c02f72fce6b9e124fdda824a73b34517670f98846"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "e990e13168310509ff82e4d749ae40f8e9c0e8484c8529d2bf3a0cc77cc50046"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "dbdd132d883eb35610761960792eaabce6daa950fbe5c4529b223a84fb8fe1c4"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "3f10e00f4366ffa89d66904809e6e4c4db31977548d5f0b0d245e093ee25347f"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "087c5329682efdd7af470fe220ab2a3e3018c90c4301bccd85800d739aacba70"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "0a0cb6a2cedbee77e55ed3eaea5ca7502f852194261e69e168b08d48692ebda7"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);
