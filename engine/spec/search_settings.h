@@ -99,10 +99,10 @@ struct SearchSettings {
   int scout_rung = 0;
   // Independent rounds of the global stage: each round is the scouts' race
   // (its own seed) and the restarts after it, with search.evaluations of its
-  // own; the run's global best is the best over the rounds. A round ends in the tall family and within
-  // 1 % of best known in about 4 of 9 runs (reports/search-quality.md), so
-  // four rounds miss in about 1 of 10. (The broad jump keeps 1 unless
-  // given: run_spec.cpp.)
+  // own; the run's global best is the best over the rounds. One round ends
+  // within 1 % of best known in about 4 of 9 vertical runs, so four miss in
+  // about 1 of 10 (measured: 4 of 40; reports/search-quality.md). (The broad
+  // jump keeps 1 unless given: run_spec.cpp.)
   int rounds = 4;
   double scout_sigma = 0.3;    // rad
   double refine_sigma = 0.02;  // rad
