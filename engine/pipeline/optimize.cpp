@@ -37,10 +37,9 @@ void GlobalRows(const RunSpec& spec, const ScoreContext& context, const search::
       regime << (r.regime == search::RestartRecord::Regime::kSmall ? ", small" : ", large")
              << ", sigma " << std::setprecision(3) << r.sigma;
     }
-    // A round after the first says which: "cmaes restart 0 (round 2, lambda 24, from scouts)".
-    const std::string round = r.round > 0 ? "round " + std::to_string(r.round) + ", " : "";
     s.guess = std::string(scout ? "cmaes scout " : "cmaes restart ") + std::to_string(r.restart) + " (" +
-              round + "lambda " + std::to_string(r.lambda) + regime.str() + ", from " + r.start + ")";
+              search::RoundLabel(r) + "lambda " + std::to_string(r.lambda) + regime.str() + ", from " +
+              r.start + ")";
     s.evaluations = r.evaluations;
     s.iterations = r.generations;
     s.termination = search::SearchStopName(r.stop);

@@ -65,8 +65,7 @@ std::optional<StartResult> Rescue(const RunSpec& spec, const ScoreContext& conte
   s.origin = StartOrigin::kRescue;
   std::ostringstream guess;
   const search::RestartRecord& rescued = global.restarts[restart];
-  guess << "rescue of restart " << rescued.restart << " ("
-        << (rescued.round > 0 ? "round " + std::to_string(rescued.round) + ", " : "") << "lambda "
+  guess << "rescue of restart " << rescued.restart << " (" << search::RoundLabel(rescued) << "lambda "
         << es.lambda() << ", sigma " << kRescueSigma << ", final judge)";
   s.guess = guess.str();
   s.evaluations = evaluations;

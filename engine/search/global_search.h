@@ -87,6 +87,12 @@ struct RestartRecord {
   double wall_time_s = 0;
 };
 
+// The round in a row's label: "round 2, " for a record of round 2 (as in
+// "cmaes restart 0 (round 2, lambda 24, from scouts)"), "" for round 0.
+inline std::string RoundLabel(const RestartRecord& r) {
+  return r.round > 0 ? "round " + std::to_string(r.round) + ", " : "";
+}
+
 // The best feasible performance found so far, each time it improves.
 struct ProgressPoint {
   int64_t evaluations = 0;
