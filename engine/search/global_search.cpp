@@ -231,12 +231,12 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
 // from the guesses, then uniformly (or, search.restarts refine and
 // bipop-best, from the round's best feasible point). Appends the round's
 // records to result.restarts (its scouts first), adds its evaluations, and
-// keeps result.best and result.progress (best_feasible: the best feasible
-// J_perf of the run so far).
+// keeps result.best and result.progress (whose last point is the best
+// feasible J_perf of the run so far).
 template <class Runner>
 void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness, int round, uint64_t seed,
            int lambda0, const Runner& run_batch, std::chrono::steady_clock::time_point start,
-           double& best_feasible, GlobalSearchResult& result) {
+           GlobalSearchResult& result) {
   const SplineLayout& layout = p.layout;
   const SearchBox& box = p.box;
   const int F = layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
@@ -332,11 +332,10 @@ void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitne
               g.verify > 0 ? &fitness : nullptr, g.verify, g.evaluations, &spent, restart_budget,
               g.stagnation_m, g.stagnation_generations};
     d.on_feasible = [&](int64_t evaluations, double performance) {
-      if (performance <= best_feasible) return;
-      best_feasible = performance;
+      if (!result.progress.empty() && performance <= result.progress.back().performance) return;
       result.progress.push_back(
           {spent_before + evaluations,
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), best_feasible});
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), performance});
     };
     d.Run(es, rec, run_batch);
     if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
@@ -365,7 +364,6 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
   const int n = 3 * p.layout.num_free + static_cast<int>(p.design_start.size());
   result.best.score.fitness = INFINITY;
   const auto start = std::chrono::steady_clock::now();
-  double best_feasible = -INFINITY;
   const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
     if (for_each) {
       for_each(count, fn);
@@ -379,7 +377,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     // Round 0 draws from the run's seed, as a one-round search does; round k > 0
     // from its own seed.
     const uint64_t round_seed = round == 0 ? seed : RestartSeed(seed ^ 0xBB67AE8584CAA73Bull, round);
-    Round(g, p, fitness, round, round_seed, lambda0, run_batch, start, best_feasible, result);
+    Round(g, p, fitness, round, round_seed, lambda0, run_batch, start, result);
   }
   return result;
 }
