@@ -147,6 +147,18 @@ void ToSearchSpace(const SearchSettings& g, const SearchBox& box, Eigen::VectorX
   for (int i = 0; i < n; ++i) mean(i) = y[i];
 }
 
+// What every round of a run shares: its settings, problem and fitness, the
+// first restart's population lambda_0, how a generation's candidates are
+// run (in any order, on any threads) and when the search began.
+struct SearchRun {
+  const SearchSettings& g;
+  const SearchProblem& p;
+  const Fitness& fitness;
+  int lambda0;
+  const BatchRunner& run_batch;
+  std::chrono::steady_clock::time_point start;
+};
+
 // The scouts: descents at h alone from squat-first means, raced by
 // successive halving. Rung k runs every scout still in the race until it
 // has spent scout_rung 2^k evaluations (or stopped by its own criteria or
@@ -154,9 +166,10 @@ void ToSearchSpace(const SearchSettings& g, const SearchBox& box, Eigen::VectorX
 // the last one runs until it stops or the scouts' budget is spent. Returns
 // the records of the scouts that ran, in index order; *spent counts their
 // evaluations.
-template <class Runner>
-std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness,
-                                      uint64_t seed, int lambda0, const Runner& run_batch, int64_t* spent) {
+std::vector<RestartRecord> RaceScouts(const SearchRun& run, uint64_t seed, int64_t* spent) {
+  const SearchSettings& g = run.g;
+  const SearchProblem& p = run.p;
+  const int lambda0 = run.lambda0;
   const SearchBox& box = p.box;
   const int F = p.layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
   const int64_t scout_budget = std::llround(g.scout * static_cast<double>(g.evaluations));
@@ -164,7 +177,7 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
       g.scout_rung > 0 ? g.scout_rung
                        : std::max<int64_t>(lambda0, std::llround(scout_budget / (2.5 * std::max(1, g.scouts))));
   std::vector<RestartRecord> records;
-  if (scout_budget <= 0 || g.scouts <= 0 || !fitness.scout) return records;
+  if (scout_budget <= 0 || g.scouts <= 0 || !run.fitness.scout) return records;
   const std::vector<double> squat = CountermovementGuess(p.model, p.layout, p.q_start, p.q_final);
   struct Scout {
     RestartRecord rec;
@@ -195,7 +208,7 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
     Cmaes es(mean, g.scout_sigma, dseed, opt);
     rec.lambda = es.lambda();
     Descent descent{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box,
-                    fitness.scout, nullptr, 0, scout_budget, spent, 0,
+                    run.fitness.scout, nullptr, 0, scout_budget, spent, 0,
                     kScoutStagnation_m, g.stagnation_generations, {}};
     scouts.push_back({std::move(rec), std::move(es), std::move(descent)});
   }
@@ -209,7 +222,7 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
       const auto t0 = std::chrono::steady_clock::now();
       sc.rec.stop = SearchStop::kNone;
       sc.descent.restart_budget = last ? 0 : cap;
-      sc.descent.Run(sc.es, sc.rec, run_batch);
+      sc.descent.Run(sc.es, sc.rec, run.run_batch);
       if (sc.rec.stop == SearchStop::kNone) sc.rec.stop = sc.es.stop();
       sc.rec.generations = sc.es.generation();
       sc.rec.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -233,10 +246,12 @@ std::vector<RestartRecord> RaceScouts(const SearchSettings& g, const SearchProbl
 // records to result.restarts (its scouts first), adds its evaluations, and
 // keeps result.best and result.progress (whose last point is the best
 // feasible J_perf of the run so far).
-template <class Runner>
-void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitness, int round, uint64_t seed,
-           int lambda0, const Runner& run_batch, std::chrono::steady_clock::time_point start,
-           GlobalSearchResult& result) {
+void Round(const SearchRun& run, int round, uint64_t seed, GlobalSearchResult& result) {
+  const SearchSettings& g = run.g;
+  const SearchProblem& p = run.p;
+  const Fitness& fitness = run.fitness;
+  const int lambda0 = run.lambda0;
+  const BatchRunner& run_batch = run.run_batch;
   const SplineLayout& layout = p.layout;
   const SearchBox& box = p.box;
   const int F = layout.num_free, n = 3 * F + static_cast<int>(p.design_start.size());
@@ -246,7 +261,7 @@ void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitne
   } bipop;
   int64_t scout_spent = 0, spent = 0;  // this round's evaluations (at h; on the search's ladder)
   const int64_t spent_before = result.evaluations;
-  std::vector<RestartRecord> scouts = RaceScouts(g, p, fitness, seed, lambda0, run_batch, &scout_spent);
+  std::vector<RestartRecord> scouts = RaceScouts(run, seed, &scout_spent);
   result.scout_evaluations += scout_spent;
   Candidate scout_best;  // restart 0 refines it
   scout_best.score.fitness = INFINITY;
@@ -333,9 +348,9 @@ void Round(const SearchSettings& g, const SearchProblem& p, const Fitness& fitne
               g.stagnation_m, g.stagnation_generations};
     d.on_feasible = [&](int64_t evaluations, double performance) {
       if (!result.progress.empty() && performance <= result.progress.back().performance) return;
-      result.progress.push_back(
-          {spent_before + evaluations,
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), performance});
+      const double since_start =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+      result.progress.push_back({spent_before + evaluations, since_start, performance});
     };
     d.Run(es, rec, run_batch);
     if (rec.stop == SearchStop::kNone) rec.stop = es.stop();
@@ -364,7 +379,7 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
   const int n = 3 * p.layout.num_free + static_cast<int>(p.design_start.size());
   result.best.score.fitness = INFINITY;
   const auto start = std::chrono::steady_clock::now();
-  const auto run_batch = [&](int count, const std::function<void(int)>& fn) {
+  const BatchRunner run_batch = [&](int count, const std::function<void(int)>& fn) {
     if (for_each) {
       for_each(count, fn);
     } else {
@@ -372,12 +387,12 @@ GlobalSearchResult GlobalSearch(const SearchSettings& g, const SearchProblem& p,
     }
   };
   const int lambda0 = g.popsize > 0 ? g.popsize : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-
+  const SearchRun run{g, p, fitness, lambda0, run_batch, start};
   for (int round = 0; round < g.rounds; ++round) {
     // Round 0 draws from the run's seed, as a one-round search does; round k > 0
     // from its own seed.
     const uint64_t round_seed = round == 0 ? seed : RestartSeed(seed ^ 0xBB67AE8584CAA73Bull, round);
-    Round(g, p, fitness, round, round_seed, lambda0, run_batch, start, result);
+    Round(run, round, round_seed, result);
   }
   return result;
 }
