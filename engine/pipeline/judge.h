@@ -32,9 +32,10 @@ class Judge {
   explicit Judge(const RunSpec& spec, std::vector<int> divisors = FinalLadder(),
                  double stop_above = INFINITY, JudgeMargins margins = {});
 
-  // Judges the motion `points` at `design` (design().size() values).
+  // Judges the motion `points` at `design` (design().size() values);
+  // `nominal_at_h` as MotionJudge::Judge's.
   MotionVerdict operator()(const double* points, const std::vector<double>& design,
-                           bool describe = true) const;
+                           bool describe = true, const LadderJudgement* nominal_at_h = nullptr) const;
   MotionVerdict operator()(const std::vector<double>& points, const std::vector<double>& design,
                            bool describe = true) const {
     return (*this)(points.data(), design, describe);

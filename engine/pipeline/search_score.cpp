@@ -37,9 +37,9 @@ ScoreContext::ScoreContext(const RunSpec& spec, Judge j)
       design(judge.design()),
       num_motion(3 * spec.sim.layout.num_free) {
   if (spec.search.verify > 0) final_judge = std::make_shared<const Judge>(spec, FinalLadder());
-  if (spec.search.scout > 0) {
-    scout_judge = std::make_shared<const Judge>(spec, std::vector<int>{1}, LadderCutoff(spec),
-                                                SearchMargins(spec));
+  if (spec.search.scout > 0 || LazyLadder(spec)) {
+    h_judge = std::make_shared<const Judge>(spec, std::vector<int>{1}, LadderCutoff(spec),
+                                            SearchMargins(spec));
   }
   const int F = spec.sim.layout.num_free;
   for (int i = 0; i < num_motion; ++i) {
@@ -64,7 +64,13 @@ SplitPoint Split(const ScoreContext& c, const std::vector<double>& x) {
 
 namespace {
 
-search::MotionScore ScoreWith(const ScoreContext& c, const Judge& judge, const std::vector<double>& x) {
+// The verdict of `judge` on clamp(x), and x's distance outside the box.
+struct Judged {
+  MotionVerdict verdict;
+  double box = 0;  // sum_i |x_i - clamp(x_i)|
+};
+Judged JudgeWith(const ScoreContext& c, const Judge& judge, const std::vector<double>& x,
+                 const LadderJudgement* nominal_at_h = nullptr) {
   // Reused per thread: this is the search's inner loop.
   thread_local std::vector<double> clamped;
   thread_local std::vector<double> design;
@@ -78,8 +84,16 @@ search::MotionScore ScoreWith(const ScoreContext& c, const Judge& judge, const s
   for (size_t d = 0; d < design.size(); ++d) {
     design[d] = FromSearchUnits(c.design[d], clamped[c.num_motion + d]);
   }
-  const MotionVerdict v = judge(clamped.data(), design, /*describe=*/false);
-  return search::RankMotion(v.feasible, v.performance, v.violation, box, c.penalty);
+  return {judge(clamped.data(), design, /*describe=*/false, nominal_at_h), box};
+}
+
+search::MotionScore Rank(const ScoreContext& c, const Judged& j) {
+  return search::RankMotion(j.verdict.feasible, j.verdict.performance, j.verdict.violation, j.box,
+                            c.penalty);
+}
+
+search::MotionScore ScoreWith(const ScoreContext& c, const Judge& judge, const std::vector<double>& x) {
+  return Rank(c, JudgeWith(c, judge, x));
 }
 
 }  // namespace
@@ -92,8 +106,15 @@ search::MotionScore VerifyMotion(const ScoreContext& c, const std::vector<double
   return ScoreWith(c, *c.final_judge, x);
 }
 
-search::MotionScore ScoutMotion(const ScoreContext& c, const std::vector<double>& x) {
-  return ScoreWith(c, *c.scout_judge, x);
+search::MotionScore ScoreAtH(const ScoreContext& c, const std::vector<double>& x) {
+  return ScoreWith(c, *c.h_judge, x);
+}
+
+bool LazyLadder(const RunSpec& spec) { return SearchLadder(spec).size() > 1 && spec.search.verify == 0; }
+
+search::Fitness::Bounded BoundMotion(const ScoreContext& c, const std::vector<double>& x) {
+  auto at_h = std::make_shared<const Judged>(JudgeWith(c, *c.h_judge, x));
+  return {Rank(c, *at_h), [&c, x, at_h] { return Rank(c, JudgeWith(c, c.judge, x, &at_h->verdict.nominal)); }};
 }
 
 search::GlobalSearchResult GlobalSearchOf(const RunSpec& spec, const ScoreContext& context,
@@ -106,7 +127,12 @@ search::GlobalSearchResult GlobalSearchOf(const RunSpec& spec, const ScoreContex
   }
   search::Fitness fitness{[&](const std::vector<double>& x) { return ScoreMotion(context, x); },
                           [&](const std::vector<double>& x) { return VerifyMotion(context, x); },
-                          [&](const std::vector<double>& x) { return ScoutMotion(context, x); }};
+                          {},
+                          {}};
+  if (spec.search.scout > 0) fitness.scout = [&](const std::vector<double>& x) { return ScoreAtH(context, x); };
+  if (context.lazy_ladder && LazyLadder(spec)) {
+    fitness.bound = [&](const std::vector<double>& x) { return BoundMotion(context, x); };
+  }
   return search::GlobalSearch(spec.search, problem, fitness, seed, for_each);
 }
 

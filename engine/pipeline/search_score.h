@@ -36,9 +36,12 @@ struct ScoreContext {
   Judge judge;
   // The final judge (FinalLadder, no margins) for search.verify > 0.
   std::shared_ptr<const Judge> final_judge;
-  // The scouts' judge for search.scout > 0: the search's cutoff and
-  // margins at h alone.
-  std::shared_ptr<const Judge> scout_judge;
+  // The search's cutoff and margins at h alone (search.scout > 0 or
+  // LazyLadder): the scouts' judge and the lazy ladder's first step.
+  std::shared_ptr<const Judge> h_judge;
+  // The lazy ladder (Fitness::bound) on, where LazyLadder allows it; off
+  // only to compare (the search's result is the same either way).
+  bool lazy_ladder = true;
   double penalty = 0;                    // search.penalty
   // Per coordinate: the joint limits on the free points (rad), then
   // [0, kDesignSpan] for each design coordinate.
@@ -64,8 +67,17 @@ search::MotionScore ScoreMotion(const ScoreContext& context, const std::vector<d
 // The same rank by the final judge (search.verify); context.final_judge set.
 search::MotionScore VerifyMotion(const ScoreContext& context, const std::vector<double>& x);
 
-// The same rank by the scouts' judge (search.scout); context.scout_judge set.
-search::MotionScore ScoutMotion(const ScoreContext& context, const std::vector<double>& x);
+// The same rank at h alone (the scouts'); context.h_judge set.
+search::MotionScore ScoreAtH(const ScoreContext& context, const std::vector<double>& x);
+
+// Whether the search's judge has steps beyond h for the lazy ladder to
+// skip: a ladder of more than h, and no search.verify (which judges every
+// candidate by the final judge).
+bool LazyLadder(const RunSpec& spec);
+
+// The lazy ladder's bound: ScoreAtH, and how to go on to ScoreMotion from
+// it (its first step not simulated again; the same score, bit for bit).
+search::Fitness::Bounded BoundMotion(const ScoreContext& context, const std::vector<double>& x);
 
 // The global stage of the run: search::GlobalSearch over spec.search, the
 // spec's layout, postures and joint limits, ranked by ScoreMotion (and

@@ -50,6 +50,7 @@ class Cmaes {
   Cmaes(const Eigen::VectorXd& mean, double sigma, uint64_t seed, const CmaesOptions& options = {});
 
   int lambda() const { return lambda_; }
+  int mu() const { return mu_; }  // the candidates recombined (lambda / 2)
   int generation() const { return generation_; }
   double sigma() const { return sigma_; }
   const Eigen::VectorXd& mean() const { return mean_; }

@@ -70,6 +70,70 @@ struct Descent {
   int stagnation_generations;
   std::function<void(int64_t, double)> on_feasible;
   std::vector<double> best_fitness = {};  // per generation, the best so far (kept when resumed)
+  // Fitness::bound: the lazy ladder (empty: every candidate judged by `score`).
+  std::function<Fitness::Bounded(const std::vector<double>&)> bound = {};
+
+  // The lazy ladder, once the restart's best is feasible (before, nearly
+  // every candidate could replace it, and judging a generation in one batch
+  // keeps both cores busy): every candidate is judged at h alone first, and
+  // its LadderBound is at most its fitness on the ladder. The ladder then
+  // goes on for (a) each candidate that could replace the restart's best
+  // (the best's history and the run's progress follow the best): those
+  // feasible at h with a higher J_perf; and (b) the others in order of
+  // their bound (ties by index), until mu judged
+  // candidates rank strictly ahead of every bound left. The mu candidates
+  // that CMA-ES recombines, their order, the generation's best fitness and
+  // the restart's best are then those that judging every candidate on the
+  // ladder gives, bit for bit; a candidate not judged is told its bound (it
+  // ranks after those mu) and is not eligible (`judged` false).
+  template <class Runner>
+  void JudgeLazily(int mu, const RestartRecord& rec, const std::vector<std::vector<double>>& xs,
+                   std::vector<MotionScore>& scores, std::vector<char>& judged,
+                   const Runner& run_batch) {
+    constexpr size_t kBatch = 4;  // candidates judged at once after the first batch
+    const int lambda = static_cast<int>(xs.size());
+    std::vector<Fitness::Bounded> at_h(lambda);
+    run_batch(lambda, [&](int k) { at_h[k] = bound(xs[k]); });
+    std::fill(judged.begin(), judged.end(), false);
+    const MotionScore& best = rec.best.score;  // feasible
+    std::vector<int> batch;
+    std::vector<char> queued(lambda, false);
+    for (int k = 0; k < lambda; ++k) {
+      const MotionScore& h = at_h[k].at_h;
+      if (h.feasible && h.performance > best.performance) batch.push_back(k), queued[k] = true;
+    }
+    std::vector<int> by_bound(lambda);
+    for (int k = 0; k < lambda; ++k) by_bound[k] = k;
+    std::stable_sort(by_bound.begin(), by_bound.end(), [&](int a, int b) {
+      return LadderBound(at_h[a].at_h) < LadderBound(at_h[b].at_h);
+    });
+    size_t next = 0;  // by_bound[next]: the lowest bound not yet queued
+    const auto fill = [&](size_t size) {
+      for (; next < by_bound.size() && batch.size() < size; ++next) {
+        if (!queued[by_bound[next]]) batch.push_back(by_bound[next]), queued[by_bound[next]] = true;
+      }
+      while (next < by_bound.size() && queued[by_bound[next]]) ++next;
+    };
+    fill(static_cast<size_t>(mu));
+    std::vector<double> done;  // the judged candidates' fitness
+    while (!batch.empty()) {
+      run_batch(static_cast<int>(batch.size()), [&](int i) { scores[batch[i]] = at_h[batch[i]].ladder(); });
+      for (int k : batch) judged[k] = true, done.push_back(scores[k].fitness);
+      batch.clear();
+      if (next == by_bound.size()) break;
+      if (static_cast<int>(done.size()) >= mu) {
+        std::nth_element(done.begin(), done.begin() + (mu - 1), done.end());
+        if (done[mu - 1] < LadderBound(at_h[by_bound[next]].at_h)) break;
+      }
+      fill(std::max(kBatch, static_cast<size_t>(std::max(0, mu - static_cast<int>(done.size())))));
+    }
+    for (int k = 0; k < lambda; ++k) {
+      if (judged[k]) continue;
+      scores[k] = at_h[k].at_h;
+      scores[k].feasible = false;
+      scores[k].fitness = LadderBound(at_h[k].at_h);
+    }
+  }
 
   template <class Runner>
   void Run(Cmaes& es, RestartRecord& rec, const Runner& run_batch) {
@@ -92,9 +156,13 @@ struct Descent {
         for (int i = 0; i < n; ++i) xs[k][i] = pop[k](i);
         if (transform) xs[k] = ToBox(*transform, xs[k]);
       }
-      run_batch(es.lambda(), [&](int k) { scores[k] = score(xs[k]); });
-      std::fill(eligible.begin(), eligible.end(), true);
-      if (verify) Verify(*verify, verify_count, rec, xs, scores, eligible, run_batch);
+      if (bound && !verify && rec.best.score.feasible) {
+        JudgeLazily(es.mu(), rec, xs, scores, eligible, run_batch);
+      } else {
+        run_batch(es.lambda(), [&](int k) { scores[k] = score(xs[k]); });
+        std::fill(eligible.begin(), eligible.end(), true);
+        if (verify) Verify(*verify, verify_count, rec, xs, scores, eligible, run_batch);
+      }
       for (int k = 0; k < es.lambda(); ++k) {
         told[k] = scores[k].fitness;
         if (!eligible[k]) continue;
@@ -346,6 +414,7 @@ void Round(const SearchRun& run, int round, uint64_t seed, GlobalSearchResult& r
     Descent d{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box, fitness.score,
               g.verify > 0 ? &fitness : nullptr, g.verify, g.evaluations, &spent, restart_budget,
               g.stagnation_m, g.stagnation_generations};
+    d.bound = fitness.bound;
     d.on_feasible = [&](int64_t evaluations, double performance) {
       if (!result.progress.empty() && performance <= result.progress.back().performance) return;
       const double since_start =

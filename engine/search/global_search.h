@@ -36,6 +36,7 @@
 // same for any number of threads.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -124,7 +125,24 @@ struct Fitness {
   std::function<MotionScore(const std::vector<double>&)> score;
   std::function<MotionScore(const std::vector<double>&)> verify;
   std::function<MotionScore(const std::vector<double>&)> scout;  // at h alone, for settings.scout > 0
+  // The lazy ladder (empty: off): a point judged at h alone, whose
+  // LadderBound is at most score's fitness, and how to go on from there to
+  // score's own judgement (the same, bit for bit, without simulating h
+  // again). A restart then judges on the ladder only the candidates whose
+  // finer steps can change what it keeps (global_search.cpp): the search's
+  // result is the same as without it.
+  struct Bounded {
+    MotionScore at_h;
+    std::function<MotionScore()> ladder;
+  };
+  std::function<Bounded(const std::vector<double>&)> bound;
 };
+
+// The lower bound of the ladder's fitness that a judgement at h alone gives:
+// the ladder's J_perf is J_perf at h and its violation is h's plus the finer
+// steps' (never less), so its fitness (motion_score.h) is at least h's, or
+// at least kInfeasibleOffset where the ladder's violation reaches that.
+inline double LadderBound(const MotionScore& at_h) { return std::min(at_h.fitness, kInfeasibleOffset); }
 
 GlobalSearchResult GlobalSearch(const SearchSettings& settings, const SearchProblem& problem,
                                 const Fitness& fitness, uint64_t seed,

@@ -33,7 +33,12 @@ std::string StepName(int divisor) { return divisor == 1 ? "h" : "h/" + std::to_s
 
 LadderJudgement JudgeOnLadder(const RobotModel& model, const StepLadder& ladder,
                               const FeasibilityLimits& limits, const double* free, bool describe,
-                              Trajectory<double>* tr_out, double stop_above) {
+                              Trajectory<double>* tr_out, double stop_above,
+                              const LadderJudgement* at_h) {
+  if (at_h && (at_h->steps.size() != 1 || at_h->dt_s[0] != ladder.sim(0).dt_s || tr_out)) {
+    throw std::invalid_argument("JudgeOnLadder: at_h is a one-step judgement at the ladder's h, "
+                                "and then there is no trajectory at h to keep");
+  }
   // Reused per thread: the search calls this in its inner loop.
   thread_local Trajectory<double> scratch;
   LadderJudgement j;
@@ -41,17 +46,26 @@ LadderJudgement JudgeOnLadder(const RobotModel& model, const StepLadder& ladder,
   j.divisors = ladder.divisors();
   for (int i = 0; i < ladder.size(); ++i) j.dt_s.push_back(ladder.sim(i).dt_s);
   for (int i = 0; i < ladder.size(); ++i) {
-    Trajectory<double>& tr = (i == 0 && tr_out) ? *tr_out : scratch;
-    Simulate<double>(model, ladder.sim(i), ladder.splines(i), free, &tr);
-    j.steps.push_back(Summarize(limits, model, tr, describe));
-    const MotionSummary& s = j.steps.back();
-    if (i == 0) {
-      j.simulated_at_h = tr.ok;
-      j.lcp_fallbacks = tr.lcp_fallbacks;
+    bool ok = true;     // the simulation reached t_f
+    std::string error;  // else why not
+    if (i == 0 && at_h) {  // judged already: the same summary the simulation here would give
+      j.steps.push_back(at_h->steps[0]);
+      ok = at_h->simulated_at_h;
+      error = at_h->error;  // a one-step judgement's error has no "at h: "
+      j.lcp_fallbacks = at_h->lcp_fallbacks;
+    } else {
+      Trajectory<double>& tr = (i == 0 && tr_out) ? *tr_out : scratch;
+      Simulate<double>(model, ladder.sim(i), ladder.splines(i), free, &tr);
+      j.steps.push_back(Summarize(limits, model, tr, describe));
+      ok = tr.ok;
+      error = tr.error;
+      if (i == 0) j.lcp_fallbacks = tr.lcp_fallbacks;
     }
-    if (!tr.ok && j.simulated) {
+    const MotionSummary& s = j.steps.back();
+    if (i == 0) j.simulated_at_h = ok;
+    if (!ok && j.simulated) {
       j.simulated = false;
-      j.error = (ladder.size() > 1 ? "at " + StepName(ladder.divisor(i)) + ": " : "") + tr.error;
+      j.error = (ladder.size() > 1 ? "at " + StepName(ladder.divisor(i)) + ": " : "") + error;
     }
     j.feasible = j.feasible && s.feasibility.feasible;
     j.violation += s.feasibility.violation;

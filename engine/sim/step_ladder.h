@@ -87,10 +87,17 @@ struct LadderJudgement {
 // not simulated; the motion is infeasible, `complete` is false and its
 // violation is extrapolated as (sum so far) x (ladder size / steps judged).
 // The final judge never stops early.
+//
+// `at_h` (may be null; then `tr` must be): the same motion already judged
+// on the one-step ladder {1} of the same h, model and limits (with the same
+// `describe`); its step is taken as this ladder's first instead of being
+// simulated again, and the judgement is the same, bit for bit (the search's
+// lazy ladder judges a candidate at h first and goes on only for some).
 LadderJudgement JudgeOnLadder(const RobotModel& model, const StepLadder& ladder,
                               const FeasibilityLimits& limits, const double* free,
                               bool describe = true, Trajectory<double>* tr = nullptr,
-                              double stop_above = INFINITY);
+                              double stop_above = INFINITY,
+                              const LadderJudgement* at_h = nullptr);
 
 // "h" for divisor 1, else "h/d".
 std::string StepName(int divisor);

@@ -34,10 +34,11 @@ MotionJudge::MotionJudge(const RunSpec& spec, std::vector<int> divisors, double 
   }
 }
 
-MotionVerdict MotionJudge::Judge(const double* free, bool describe, const RobotModel* model) const {
+MotionVerdict MotionJudge::Judge(const double* free, bool describe, const RobotModel* model,
+                                 const LadderJudgement* nominal_at_h) const {
   MotionVerdict v;
   v.nominal = JudgeOnLadder(model ? *model : nominal_.model, nominal_.ladder, limits_, free, describe,
-                            nullptr, stop_above_);
+                            nullptr, stop_above_, nominal_at_h);
   v.feasible = v.nominal.feasible;
   v.performance = v.nominal.performance;
   v.violation = v.nominal.violation;

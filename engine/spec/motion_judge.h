@@ -62,8 +62,11 @@ class MotionJudge {
 
   // Judges `free` (3 x num_free, rad). `model` overrides the nominal model
   // (co-design: the designed model; a co-design run has no scenarios).
+  // `nominal_at_h`: the nominal ladder's first step, judged already
+  // (JudgeOnLadder's at_h; the scenarios are simulated at every step).
   MotionVerdict Judge(const double* free, bool describe = true,
-                      const RobotModel* model = nullptr) const;
+                      const RobotModel* model = nullptr,
+                      const LadderJudgement* nominal_at_h = nullptr) const;
   MotionVerdict Judge(const std::vector<double>& free, bool describe = true,
                       const RobotModel* model = nullptr) const {
     return Judge(free.data(), describe, model);

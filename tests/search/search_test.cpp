@@ -583,3 +583,69 @@ TEST_CASE("search.rounds: independent rounds, each its scouts' race and its rest
   for (size_t i = 0; i < p.restarts.size(); ++i) CHECK(p.restarts[i].best.x == three.restarts[i].best.x);
   CHECK(p.best.x == three.best.x);
 }
+
+TEST_CASE("the lazy ladder: the same search, bit for bit, with fewer candidates judged at h/8") {
+  const RunSpec spec = ResolveRunSpec(
+      {{"search.rounds", 1}, {"search.evaluations", 2400}, {"search.scout", 1}, {"seed", 3}});
+  ScoreContext ctx(spec);
+  const SearchProblem problem{spec.sim.layout, spec.sim.q_start, spec.sim.q_final, spec.Model(), ctx.box, {}};
+  std::atomic<int> plain_calls{0}, lazy_calls{0};
+  Fitness plain{[&](const std::vector<double>& x) {
+                  ++plain_calls;
+                  return ScoreMotion(ctx, x);
+                },
+                {},
+                [&](const std::vector<double>& x) { return ScoreAtH(ctx, x); },
+                {}};
+  Fitness lazy = plain;
+  lazy.score = [&](const std::vector<double>& x) { return ScoreMotion(ctx, x); };
+  lazy.bound = [&](const std::vector<double>& x) {
+    Fitness::Bounded b = BoundMotion(ctx, x);
+    b.ladder = [&lazy_calls, go = b.ladder] {
+      ++lazy_calls;
+      return go();
+    };
+    return b;
+  };
+  const auto threads = [](int n, const std::function<void(int)>& fn) {
+    std::vector<std::thread> t;
+    for (int i = 0; i < n; ++i) t.emplace_back(fn, i);
+    for (auto& x : t) x.join();
+  };
+  const GlobalSearchResult a = GlobalSearch(spec.search, problem, plain, 3);
+  const int plain_judged = plain_calls.load();
+  for (const bool parallel : {false, true}) {
+    INFO("parallel " << parallel);
+    lazy_calls = 0;
+    const GlobalSearchResult b = parallel ? GlobalSearch(spec.search, problem, lazy, 3, threads)
+                                          : GlobalSearch(spec.search, problem, lazy, 3);
+    REQUIRE(a.restarts.size() == b.restarts.size());
+    for (size_t i = 0; i < a.restarts.size(); ++i) {
+      CHECK(a.restarts[i].best.x == b.restarts[i].best.x);
+      CHECK(a.restarts[i].best.score.fitness == b.restarts[i].best.score.fitness);
+      CHECK(a.restarts[i].evaluations == b.restarts[i].evaluations);
+      CHECK(a.restarts[i].generations == b.restarts[i].generations);
+      CHECK(a.restarts[i].stop == b.restarts[i].stop);
+      REQUIRE(a.restarts[i].history.size() == b.restarts[i].history.size());
+      for (size_t k = 0; k < a.restarts[i].history.size(); ++k) {
+        CHECK(a.restarts[i].history[k].x == b.restarts[i].history[k].x);
+      }
+    }
+    CHECK(a.best.x == b.best.x);
+    REQUIRE(a.progress.size() == b.progress.size());
+    for (size_t i = 0; i < a.progress.size(); ++i) {
+      CHECK(a.progress[i].evaluations == b.progress[i].evaluations);
+      CHECK(a.progress[i].performance == b.progress[i].performance);
+    }
+    // Once a restart's best is feasible, some candidates stop at h.
+    REQUIRE(a.best.score.feasible);
+    CHECK(lazy_calls.load() < plain_judged);
+    MESSAGE("judged on the ladder: " << lazy_calls.load() << " of " << plain_judged);
+  }
+  // The run's own search (GlobalSearchOf) is lazy by default and the same.
+  ScoreContext off(spec);
+  off.lazy_ladder = false;
+  const GlobalSearchResult on_result = GlobalSearchOf(spec, ctx, 3), off_result = GlobalSearchOf(spec, off, 3);
+  CHECK(on_result.best.x == off_result.best.x);
+  CHECK(on_result.best.x == a.best.x);
+}

@@ -111,3 +111,55 @@ TEST_CASE("the search's deeper touchdown zone sees a near miss that only h/2 and
   }
   CHECK(seen);
 }
+
+TEST_CASE("a ladder that takes its first step from a judgement at h judges as one that simulates it") {
+  for (const char* task : {"vertical", "broad"}) {
+    const RunSpec spec = ResolveRunSpec({{"robot", "biarticular"}, {"task", task}});
+    const StepLadder ladder(spec.sim, {1, 8}), at_h_only(spec.sim, {1});
+    const RobotModel model = spec.Model();
+    for (InitialGuess guess : {InitialGuess::kHoldExtend, InitialGuess::kSequenced, InitialGuess::kLinear}) {
+      const std::vector<double> x = MakeInitialGuess(guess, spec.sim.layout, spec.sim.q_start, spec.sim.q_final);
+      for (double stop_above : {double(INFINITY), 0.5}) {
+        for (bool describe : {false, true}) {
+          INFO(task << ", " << InitialGuessName(guess) << ", stop above " << stop_above << ", describe " << describe);
+          const LadderJudgement h = JudgeOnLadder(model, at_h_only, spec.limits, x.data(), describe);
+          const LadderJudgement a =
+              JudgeOnLadder(model, ladder, spec.limits, x.data(), describe, nullptr, stop_above);
+          const LadderJudgement b =
+              JudgeOnLadder(model, ladder, spec.limits, x.data(), describe, nullptr, stop_above, &h);
+          CHECK(a.feasible == b.feasible);
+          CHECK(a.violation == b.violation);
+          CHECK(a.performance == b.performance);
+          CHECK(a.drift == b.drift);
+          CHECK(a.drift_divisor == b.drift_divisor);
+          CHECK(a.complete == b.complete);
+          CHECK(a.simulated == b.simulated);
+          CHECK(a.simulated_at_h == b.simulated_at_h);
+          CHECK(a.error == b.error);
+          CHECK(a.lcp_fallbacks == b.lcp_fallbacks);
+          CHECK(a.violations == b.violations);
+          REQUIRE(a.steps.size() == b.steps.size());
+          for (size_t i = 0; i < a.steps.size(); ++i) {
+            CHECK(a.steps[i].performance == b.steps[i].performance);
+            CHECK(a.steps[i].feasibility.violation == b.steps[i].feasibility.violation);
+          }
+        }
+      }
+    }
+  }
+  // A judgement at another step, or a trajectory asked for, is refused.
+  const RunSpec spec = ResolveRunSpec(nlohmann::json::object());
+  const std::vector<double> x = MakeInitialGuess(InitialGuess::kLinear, spec.sim.layout, spec.sim.q_start,
+                                                 spec.sim.q_final);
+  RunSpec finer = spec;
+  finer.sim.dt_s = spec.sim.dt_s / 2;
+  const LadderJudgement at_h2 = JudgeOnLadder(spec.Model(), StepLadder(finer.sim, {1}), spec.limits, x.data());
+  CHECK_THROWS_AS(JudgeOnLadder(spec.Model(), StepLadder(spec.sim, {1, 8}), spec.limits, x.data(), false, nullptr,
+                                INFINITY, &at_h2),
+                  std::invalid_argument);
+  const LadderJudgement at_h = JudgeOnLadder(spec.Model(), StepLadder(spec.sim, {1}), spec.limits, x.data());
+  Trajectory<double> tr;
+  CHECK_THROWS_AS(JudgeOnLadder(spec.Model(), StepLadder(spec.sim, {1, 8}), spec.limits, x.data(), false, &tr,
+                                INFINITY, &at_h),
+                  std::invalid_argument);
+}
