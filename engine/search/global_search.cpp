@@ -90,7 +90,6 @@ struct Descent {
   void JudgeLazily(int mu, const RestartRecord& rec, const std::vector<std::vector<double>>& xs,
                    std::vector<MotionScore>& scores, std::vector<char>& judged,
                    const Runner& run_batch) {
-    constexpr size_t kBatch = 4;  // candidates judged at once after the first batch
     const int lambda = static_cast<int>(xs.size());
     std::vector<Fitness::Bounded> at_h(lambda);
     run_batch(lambda, [&](int k) { at_h[k] = bound(xs[k]); });
@@ -114,18 +113,25 @@ struct Descent {
       }
       while (next < by_bound.size() && queued[by_bound[next]]) ++next;
     };
-    fill(static_cast<size_t>(mu));
+    // Few batches, each run at once (a batch of a few costly candidates
+    // leaves a core idle): the first takes mu + lambda / 4 (in a refinement
+    // about 17 of 24 are judged), the next every candidate whose bound does
+    // not lie above the mu-th judged fitness, and a third is rarely needed
+    // (that fitness only falls as more are judged).
+    fill(static_cast<size_t>(mu + lambda / 4));
     std::vector<double> done;  // the judged candidates' fitness
     while (!batch.empty()) {
       run_batch(static_cast<int>(batch.size()), [&](int i) { scores[batch[i]] = at_h[batch[i]].ladder(); });
       for (int k : batch) judged[k] = true, done.push_back(scores[k].fitness);
       batch.clear();
-      if (next == by_bound.size()) break;
-      if (static_cast<int>(done.size()) >= mu) {
-        std::nth_element(done.begin(), done.begin() + (mu - 1), done.end());
-        if (done[mu - 1] < LadderBound(at_h[by_bound[next]].at_h)) break;
+      if (static_cast<int>(done.size()) < mu) {
+        fill(static_cast<size_t>(mu) - done.size());
+        continue;
       }
-      fill(std::max(kBatch, static_cast<size_t>(std::max(0, mu - static_cast<int>(done.size())))));
+      std::nth_element(done.begin(), done.begin() + (mu - 1), done.end());
+      while (next < by_bound.size() && LadderBound(at_h[by_bound[next]].at_h) <= done[mu - 1]) {
+        fill(batch.size() + 1);
+      }
     }
     for (int k = 0; k < lambda; ++k) {
       if (judged[k]) continue;
