@@ -80,8 +80,8 @@ struct Descent {
   // goes on for (a) each candidate that could replace the restart's best
   // (the best's history and the run's progress follow the best): those
   // feasible at h with a higher J_perf; and (b) the others in order of
-  // their bound (ties by index), until mu judged
-  // candidates rank strictly ahead of every bound left. The mu candidates
+  // their bound (ties by index), until mu judged candidates rank strictly
+  // ahead of every bound left. The mu candidates
   // that CMA-ES recombines, their order, the generation's best fitness and
   // the restart's best are then those that judging every candidate on the
   // ladder gives, bit for bit; a candidate not judged is told its bound (it
@@ -93,36 +93,36 @@ struct Descent {
     const int lambda = static_cast<int>(xs.size());
     std::vector<Fitness::Bounded> at_h(lambda);
     run_batch(lambda, [&](int k) { at_h[k] = bound(xs[k]); });
+    // judged[k]: k is in a batch (every batch is judged before the end).
     std::fill(judged.begin(), judged.end(), false);
     const MotionScore& best = rec.best.score;  // feasible
     std::vector<int> batch;
-    std::vector<char> queued(lambda, false);
     for (int k = 0; k < lambda; ++k) {
       const MotionScore& h = at_h[k].at_h;
-      if (h.feasible && h.performance > best.performance) batch.push_back(k), queued[k] = true;
+      if (h.feasible && h.performance > best.performance) batch.push_back(k), judged[k] = true;
     }
     std::vector<int> by_bound(lambda);
     for (int k = 0; k < lambda; ++k) by_bound[k] = k;
     std::stable_sort(by_bound.begin(), by_bound.end(), [&](int a, int b) {
       return LadderBound(at_h[a].at_h) < LadderBound(at_h[b].at_h);
     });
-    size_t next = 0;  // by_bound[next]: the lowest bound not yet queued
+    size_t next = 0;  // by_bound[next]: the lowest bound not yet in a batch
     const auto fill = [&](size_t size) {
       for (; next < by_bound.size() && batch.size() < size; ++next) {
-        if (!queued[by_bound[next]]) batch.push_back(by_bound[next]), queued[by_bound[next]] = true;
+        if (!judged[by_bound[next]]) batch.push_back(by_bound[next]), judged[by_bound[next]] = true;
       }
-      while (next < by_bound.size() && queued[by_bound[next]]) ++next;
+      while (next < by_bound.size() && judged[by_bound[next]]) ++next;
     };
     // Few batches, each run at once (a batch of a few costly candidates
     // leaves a core idle): the first takes mu + lambda / 4 (in a refinement
-    // about 17 of 24 are judged), the next every candidate whose bound does
+    // about 18 of 24 are judged), the next every candidate whose bound does
     // not lie above the mu-th judged fitness, and a third is rarely needed
     // (that fitness only falls as more are judged).
     fill(static_cast<size_t>(mu + lambda / 4));
     std::vector<double> done;  // the judged candidates' fitness
     while (!batch.empty()) {
       run_batch(static_cast<int>(batch.size()), [&](int i) { scores[batch[i]] = at_h[batch[i]].ladder(); });
-      for (int k : batch) judged[k] = true, done.push_back(scores[k].fitness);
+      for (int k : batch) done.push_back(scores[k].fitness);
       batch.clear();
       if (static_cast<int>(done.size()) < mu) {
         fill(static_cast<size_t>(mu) - done.size());
