@@ -95,7 +95,9 @@ void Cmaes::Tell(const std::vector<double>& fitness) {
 
   // Termination (Hansen 2016, B.3).
   best_history_.push_back(fitness[order[0]]);
-  const int window = 10 + static_cast<int>(std::ceil(30 * n / lambda_));
+  const int window = options_.tol_fun_generations > 0
+                         ? options_.tol_fun_generations
+                         : 10 + static_cast<int>(std::ceil(30 * n / lambda_));
   const double spread = sigma_ * C_.diagonal().cwiseSqrt().maxCoeff();
   if (spread < options_.tol_x) {
     stop_ = SearchStop::kTolX;

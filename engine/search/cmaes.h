@@ -42,6 +42,9 @@ struct CmaesOptions {
   int lambda = 0;            // population (0: 4 + floor(3 ln n))
   double tol_x = 1e-5;       // stop when sigma * max sqrt(C_ii) < tol_x
   double tol_fun = 1e-7;     // stop when the best fitness improves by less over the history window
+  // The history window, generations (0: Hansen's 10 + ceil(30 n / lambda),
+  // 11 at lambda = 768 for n = 15).
+  int tol_fun_generations = 0;
   double max_condition = 1e14;  // stop when cond(C) exceeds it
 };
 

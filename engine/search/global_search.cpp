@@ -279,6 +279,7 @@ std::vector<RestartRecord> RaceScouts(const SearchRun& run, uint64_t seed, int64
     ToSearchSpace(g, box, mean);
     CmaesOptions opt;
     opt.lambda = lambda0;
+    opt.tol_fun_generations = g.tol_fun_generations;
     Cmaes es(mean, g.scout_sigma, dseed, opt);
     rec.lambda = es.lambda();
     Descent descent{g.bounds == SearchSettings::Bounds::kTransform ? &box : nullptr, &box,
@@ -381,6 +382,7 @@ void Round(const SearchRun& run, int round, uint64_t seed, GlobalSearchResult& r
     }
     ToSearchSpace(g, box, mean);
     CmaesOptions opt;
+    opt.tol_fun_generations = g.tol_fun_generations;
     double sigma = r < shift || from_best ? g.refine_sigma : g.sigma0;
     int64_t restart_budget = g.restart_budget;
     if (from_best) {

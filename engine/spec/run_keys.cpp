@@ -362,7 +362,7 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(Number("search.sigma0", "rad", {0.0, 10.0, true}, "initial CMA-ES step size",
                      [](auto& s) -> auto& { return s.search.sigma0; }));
   t.push_back(Integer("search.popsize", {0, 100000},
-                      "first restart's population (0: CMA-ES's 4 + floor(3 ln n))",
+                      "first restart's population (0: CMA-ES's 4 + floor(3 ln n); task broad: search.scout)",
                       [](auto& s) -> auto& { return s.search.popsize; }));
   t.push_back(OmittedAtDefault(Integer(
       "search.population_growth", {1, 2},
@@ -433,6 +433,11 @@ std::vector<RunKeyDef> MakeTable() {
       "the window of search.stagnation_m, generations",
       [](auto& s) -> auto& { return s.search.stagnation_generations; })));
   t.push_back(OmittedAtDefault(Integer(
+      "search.tol_fun_generations", {0, 100000},
+      "CMA-ES stops a restart whose best fitness gained less than 1e-7 over this many "
+      "generations (0: 10 + ceil(30 n / population); task broad: search.scout)",
+      [](auto& s) -> auto& { return s.search.tol_fun_generations; })));
+  t.push_back(OmittedAtDefault(Integer(
       "search.rescue", {0, 1000000},
       "when the global search's best point fails the final judge: this many evaluations of CMA-ES "
       "from it (population 12, step 0.001 rad) ranked by the final judge, its best a row of origin "
@@ -443,8 +448,9 @@ std::vector<RunKeyDef> MakeTable() {
       "evaluations at h of the scouts, per search.evaluations, before the restarts: search.scouts "
       "CMA-ES descents (population search.popsize, step search.scout_sigma) from squat-first "
       "starts, raced by successive halving; restart 0 then refines the best of them with step "
-      "search.refine_sigma (0: none; task broad: 0 and search.evaluations 40000 unless "
-      "search.scout is given)",
+      "search.refine_sigma (0: none; task broad: 0 unless search.scout is given, and then, "
+      "unless search.evaluations or search.popsize is given too, 200000 evaluations from "
+      "population 768 with search.tol_fun_generations 50)",
       [](auto& s) -> auto& { return s.search.scout; }));
   t.push_back(OmittedAtDefault(Integer(
       "search.scouts", {1, 100000}, "the scouts raced (search.scout)",

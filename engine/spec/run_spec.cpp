@@ -82,13 +82,22 @@ RunSpec ResolveRunSpec(const json& given) {
     const auto it = given.find(k.name);
     k.set(it != given.end() ? *it : k.default_value, &s);
   }
-  // The broad jump keeps the search before the scouts (40000 evaluations,
-  // restart 0 from hold-extend) unless search.scout is given: the scouts'
+  // The broad jump has no scouts unless search.scout is given: the scouts'
   // squat-first starts, raced on their early values, lose its tall descents,
-  // which squat late (reports/search-quality.md, "The scouts").
+  // which squat late (reports/search-quality.md, "The scouts"). Unless its
+  // budget or population is given, it runs one large descent from
+  // hold-extend (search_settings.h): IPOP from population 24 ends in
+  // shallow basins, and one descent of population 768 climbs to the
+  // forward jump's family.
   if (s.task == Task::kBroad && !given.contains("search.scout")) {
     s.search.scout = 0;
-    if (!given.contains("search.evaluations")) s.search.evaluations = kBroadEvaluations;
+    if (!given.contains("search.evaluations") && !given.contains("search.popsize")) {
+      s.search.evaluations = kBroadEvaluations;
+      s.search.popsize = kBroadPopsize;
+      if (!given.contains("search.tol_fun_generations")) {
+        s.search.tol_fun_generations = kBroadTolFunGenerations;
+      }
+    }
   }
   // It keeps one round unless search.rounds is given: its runs miss its
   // optimum by the touchdown rule at the finer steps, not by the basin a

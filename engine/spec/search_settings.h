@@ -75,6 +75,11 @@ struct SearchSettings {
   // budget goes to the restarts after it.
   double stagnation_m = 0;
   int stagnation_generations = 100;
+  // CMA-ES's own stop on a flat best fitness (cmaes.h, tol_fun) looks back
+  // this many generations (0: Hansen's 10 + ceil(30 n / lambda), 29 at
+  // lambda 24 and 11 at lambda 768, where a rugged landscape's best stalls
+  // that long on the way up; the broad jump's default: run_spec.cpp).
+  int tol_fun_generations = 0;
   // When the global stage's best point fails the final judge: this many
   // evaluations of CMA-ES from it ranked by the final judge
   // (engine/pipeline/rescue.h); 0: none.
@@ -109,7 +114,15 @@ struct SearchSettings {
 };
 
 inline constexpr double kScoutStagnation_m = 1e-4;
-// A broad jump's defaults (run_spec.cpp): no scouts, this many evaluations.
-inline constexpr int kBroadEvaluations = 40000;
+// A broad jump's defaults (run_spec.cpp): no scouts, and unless
+// search.evaluations or search.popsize is given, this many evaluations from
+// a first population this large, whose CMA-ES stop looks back this many
+// generations (one descent of about 260 generations: its landscape is
+// rugged at population 24 and smooth enough at 768, and on the way up its
+// best stalls for more than the 11 generations of Hansen's window there;
+// reports/search-quality.md, "The broad jump: one large descent").
+inline constexpr int kBroadEvaluations = 200000;
+inline constexpr int kBroadPopsize = 768;
+inline constexpr int kBroadTolFunGenerations = 50;
 
 }  // namespace jumpsweep

@@ -63,6 +63,28 @@ TEST_CASE("CMA-ES converges on an ill-conditioned ellipsoid and on Rosenbrock") 
   CHECK(r < 1e-8);
 }
 
+TEST_CASE("CMA-ES's tol_fun stop looks back Hansen's window, or tol_fun_generations") {
+  // A flat fitness never improves: the stop comes once the history is one
+  // generation longer than the window, 10 + ceil(30 n / lambda) by default.
+  const auto generations_to_stop = [](int lambda, int window) {
+    CmaesOptions opt;
+    opt.lambda = lambda;
+    opt.tol_fun_generations = window;
+    Cmaes es(Eigen::VectorXd::Zero(15), 0.5, 3, opt);
+    std::vector<double> flat(es.lambda(), 1.0);
+    while (es.stop() == SearchStop::kNone && es.generation() < 1000) {
+      es.Ask();
+      es.Tell(flat);
+    }
+    CHECK(es.stop() == SearchStop::kTolFun);
+    return es.generation();
+  };
+  CHECK(generations_to_stop(24, 0) == 10 + 19 + 1);  // ceil(450 / 24) = 19
+  CHECK(generations_to_stop(768, 0) == 10 + 1 + 1);
+  CHECK(generations_to_stop(768, 50) == 51);
+  CHECK(generations_to_stop(24, 5) == 6);
+}
+
 TEST_CASE("the same seed gives the same search, another seed another one") {
   auto sphere = [](const Eigen::VectorXd& x) { return x.squaredNorm(); };
   Cmaes a(Eigen::VectorXd::Constant(5, 1.0), 0.3, 42), b(Eigen::VectorXd::Constant(5, 1.0), 0.3, 42),

@@ -85,11 +85,14 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // Every key changed on 2026-12-24 with the scouts (search.scout, always in
 // the key, and search.evaluations 16000; a broad jump 0 and 40000), and
 // again with the rounds (search.rounds 4, always in the key; a broad jump
-// 1): a run of the old default search is not a run of the new one.
+// 1), and a broad jump's on 2026-12-25 with its one large descent
+// (search.evaluations 200000, search.popsize 768,
+// search.tol_fun_generations 50): a run of the old default search is not a
+// run of the new one.
 TEST_CASE("run keys are those of model version 4 with the scouts and four rounds, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
     {R"({})", "467404d6983a83c5f98e9e7581a713fcd7f70a40ef164e406361e13c83a9932f"},
-    {R"({"task":"broad"})", "489871b76a8b7635661fb54f136d92abc5723be13163b1f7eaf99a8cfcf7e9fb"},
+    {R"({"task":"broad"})", "30a8a51f716ca3806222ad322b250391acbb2ed29858ae2c4dba859cbea2421f"},
     {R"({"masses":"III","robot":"conventional"})", "09cfbdb7fc3108c0957c5f61ec094636943290218b4889bd02b56d348f450c64"},
     {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f3906eec83ddb1eb3232c6eebe17da6cbafeebf8a690637565c4101c76dbf64c"},
     {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "88eedcf4a0894a1d20755d7c02f72fce6b9e124fdda824a73b34517670f98846"},
@@ -219,20 +222,38 @@ TEST_CASE("key roles: what a motion shares, what sets a cell apart, how it is se
   }
 }
 
-TEST_CASE("a broad jump keeps the search before the scouts unless search.scout is given") {
+TEST_CASE("a broad jump runs one large descent without the scouts unless its search is given") {
   const RunSpec vertical = ResolveRunSpec(json::object());
   CHECK(vertical.search.scout == 9);
   CHECK(vertical.search.evaluations == 16000);
+  CHECK(vertical.search.popsize == 24);
+  CHECK(vertical.search.tol_fun_generations == 0);
   const RunSpec broad = ResolveRunSpec({{"task", "broad"}});
   CHECK(broad.search.scout == 0);
   CHECK(broad.search.evaluations == kBroadEvaluations);
+  CHECK(broad.search.popsize == kBroadPopsize);
+  CHECK(broad.search.tol_fun_generations == kBroadTolFunGenerations);
+  // A budget or a population given replaces the package by the general
+  // defaults (population 24 and Hansen's window; 16000 evaluations), as a
+  // test's tiny budget needs.
   const RunSpec budget = ResolveRunSpec({{"task", "broad"}, {"search.evaluations", 500}});
   CHECK(budget.search.scout == 0);
   CHECK(budget.search.evaluations == 500);
+  CHECK(budget.search.popsize == 24);
+  CHECK(budget.search.tol_fun_generations == 0);
+  const RunSpec population = ResolveRunSpec({{"task", "broad"}, {"search.popsize", 48}});
+  CHECK(population.search.evaluations == 16000);
+  CHECK(population.search.tol_fun_generations == 0);
+  CHECK(population.search.popsize == 48);
+  const RunSpec window = ResolveRunSpec({{"task", "broad"}, {"search.tol_fun_generations", 20}});
+  CHECK(window.search.popsize == kBroadPopsize);
+  CHECK(window.search.tol_fun_generations == 20);
   const RunSpec scouted = ResolveRunSpec({{"task", "broad"}, {"search.scout", 9}});
   CHECK(scouted.search.scout == 9);
   CHECK(scouted.search.evaluations == 16000);
   // The key says what ran.
   CHECK(CanonicalJson(broad).at("search.scout") == 0);
   CHECK(CanonicalJson(broad).at("search.evaluations") == kBroadEvaluations);
+  CHECK(CanonicalJson(broad).at("search.popsize") == kBroadPopsize);
+  CHECK(CanonicalJson(broad).at("search.tol_fun_generations") == kBroadTolFunGenerations);
 }
