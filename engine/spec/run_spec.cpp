@@ -99,9 +99,8 @@ RunSpec ResolveRunSpec(const json& given) {
       }
     }
   }
-  // It keeps one round unless search.rounds is given: its runs miss its
-  // optimum by the touchdown rule at the finer steps, not by the basin a
-  // round enters, and four rounds of 40000 evaluations would cost 4 x.
+  // It keeps one round unless search.rounds is given: its one descent
+  // takes 2-3 minutes, and four rounds would cost 4 x.
   if (s.task == Task::kBroad && !given.contains("search.rounds")) s.search.rounds = 1;
 
   // Checks across keys.
