@@ -367,12 +367,12 @@ std::vector<RunKeyDef> MakeTable() {
   t.push_back(OmittedAtDefault(Integer(
       "search.population_growth", {1, 2},
       "each restart's population is the first's times this to the restart's index (2: IPOP-CMA-ES; "
-      "1: all restarts alike)",
+      "1: all restarts alike; task broad: search.scout)",
       [](auto& s) -> auto& { return s.search.population_growth; })));
   t.push_back(OmittedAtDefault(Integer(
       "search.restart_budget", {0, 100000000},
       "a restart ends after at most this many evaluations, and the next one starts (0: only its "
-      "stop criteria and search.evaluations)",
+      "stop criteria and search.evaluations; task broad: search.scout)",
       [](auto& s) -> auto& { return s.search.restart_budget; })));
   t.push_back(Integer("search.polish", {0, 256}, "best distinct global candidates polished by LM",
                       [](auto& s) -> auto& { return s.search.polish; }));
@@ -449,8 +449,9 @@ std::vector<RunKeyDef> MakeTable() {
       "CMA-ES descents (population search.popsize, step search.scout_sigma) from squat-first "
       "starts, raced by successive halving; restart 0 then refines the best of them with step "
       "search.refine_sigma (0: none; task broad: 0 unless search.scout is given, and then, "
-      "unless search.evaluations or search.popsize is given too, 200000 evaluations from "
-      "population 768 with search.tol_fun_generations 50)",
+      "unless search.evaluations or search.popsize is given too, 200000 evaluations in "
+      "descents of population 384 (search.population_growth 1), each at most 100000 "
+      "(search.restart_budget), with search.tol_fun_generations 50)",
       [](auto& s) -> auto& { return s.search.scout; }));
   t.push_back(OmittedAtDefault(Integer(
       "search.scouts", {1, 100000}, "the scouts raced (search.scout)",

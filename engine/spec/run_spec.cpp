@@ -85,22 +85,24 @@ RunSpec ResolveRunSpec(const json& given) {
   // The broad jump has no scouts unless search.scout is given: the scouts'
   // squat-first starts, raced on their early values, lose its tall descents,
   // which squat late (reports/search-quality.md, "The scouts"). Unless its
-  // budget or population is given, it runs one large descent from
-  // hold-extend (search_settings.h): IPOP from population 24 ends in
-  // shallow basins, and one descent of population 768 climbs to the
-  // forward jump's family.
+  // budget or population is given, it runs two descents of population 384
+  // (from hold-extend, then from sequenced; search_settings.h): IPOP from
+  // population 24 ends in shallow basins, and a descent of 384 climbs to
+  // the forward jump's family.
   if (s.task == Task::kBroad && !given.contains("search.scout")) {
     s.search.scout = 0;
     if (!given.contains("search.evaluations") && !given.contains("search.popsize")) {
       s.search.evaluations = kBroadEvaluations;
       s.search.popsize = kBroadPopsize;
+      if (!given.contains("search.restart_budget")) s.search.restart_budget = kBroadRestartEvaluations;
+      if (!given.contains("search.population_growth")) s.search.population_growth = 1;
       if (!given.contains("search.tol_fun_generations")) {
         s.search.tol_fun_generations = kBroadTolFunGenerations;
       }
     }
   }
-  // It keeps one round unless search.rounds is given: its one descent
-  // takes 2-3 minutes, and four rounds would cost 4 x.
+  // It keeps one round unless search.rounds is given: its round takes
+  // 2-3 minutes, and four rounds would cost 4 x.
   if (s.task == Task::kBroad && !given.contains("search.rounds")) s.search.rounds = 1;
 
   // Checks across keys.

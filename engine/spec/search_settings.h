@@ -115,14 +115,18 @@ struct SearchSettings {
 
 inline constexpr double kScoutStagnation_m = 1e-4;
 // A broad jump's defaults (run_spec.cpp): no scouts, and unless
-// search.evaluations or search.popsize is given, this many evaluations from
-// a first population this large, whose CMA-ES stop looks back this many
-// generations (one descent of about 260 generations: its landscape is
-// rugged at population 24 and smooth enough at 768, and on the way up its
-// best stalls for more than the 11 generations of Hansen's window there;
-// reports/search-quality.md, "The broad jump: one large descent").
+// search.evaluations or search.popsize is given, two descents (restarts of
+// one population: population_growth 1) of this population, this many
+// evaluations each, whose CMA-ES stop looks back this many generations.
+// Its landscape is rugged at population 24 and smooth enough at 384-768;
+// a descent climbs for about 260 generations, and on the way up its best
+// stalls for more than the 11 generations of Hansen's window there. Two
+// descents of 384 reached the forward jump's best family in 4 of 5 runs
+// where one of 768 with the same budget did in 1 of 5
+// (reports/search-quality.md, "The broad jump: two descents of 384").
 inline constexpr int kBroadEvaluations = 200000;
-inline constexpr int kBroadPopsize = 768;
+inline constexpr int kBroadPopsize = 384;
+inline constexpr int kBroadRestartEvaluations = 100000;
 inline constexpr int kBroadTolFunGenerations = 50;
 
 }  // namespace jumpsweep

@@ -27,7 +27,8 @@
 //     is what a motion breaks.
 //   jumpsweep_search_bench from-best [--best FILE] [--cell TEXT] [--sigma 0.5] [--evaluations 4000]
 //                                    [--seed 1] [--set KEY=VALUE ...]
-//     CMA-ES (population search.popsize, the search's fitness) started at
+//     CMA-ES (population search.popsize, its stop window
+//     search.tol_fun_generations, the search's fitness) started at
 //     each cell's best-known free points with step `sigma` (rad): its best
 //     feasible value at the search's judge and at the final judge, and why
 //     it stopped. Does the search keep an optimum it is given?
@@ -364,6 +365,7 @@ int FromBest(const std::vector<std::string>& args) {
     const std::vector<double> start = known.at(cell.name).at("free_points");
     search::CmaesOptions options;
     options.lambda = spec.search.popsize;
+    options.tol_fun_generations = spec.search.tol_fun_generations;
     search::Cmaes es(Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()), sigma, seed, options);
     std::vector<double> fitness(es.lambda()), best_x;
     std::vector<search::MotionScore> scores(es.lambda());

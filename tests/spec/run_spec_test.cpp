@@ -92,7 +92,7 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 TEST_CASE("run keys are those of model version 4 with the scouts and four rounds, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
     {R"({})", "467404d6983a83c5f98e9e7581a713fcd7f70a40ef164e406361e13c83a9932f"},
-    {R"({"task":"broad"})", "30a8a51f716ca3806222ad322b250391acbb2ed29858ae2c4dba859cbea2421f"},
+    {R"({"task":"broad"})", "0531208f30834a298c367bcd96aa19ade015b3de584f6d064a7cba4b2ce408e2"},
     {R"({"masses":"III","robot":"conventional"})", "09cfbdb7fc3108c0957c5f61ec094636943290218b4889bd02b56d348f450c64"},
     {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f3906eec83ddb1eb3232c6eebe17da6cbafeebf8a690637565c4101c76dbf64c"},
     {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "88eedcf4a0894a1d20755d7c02f72fce6b9e124fdda824a73b34517670f98846"},
@@ -222,7 +222,7 @@ TEST_CASE("key roles: what a motion shares, what sets a cell apart, how it is se
   }
 }
 
-TEST_CASE("a broad jump runs one large descent without the scouts unless its search is given") {
+TEST_CASE("a broad jump runs two descents of population 384 without the scouts unless its search is given") {
   const RunSpec vertical = ResolveRunSpec(json::object());
   CHECK(vertical.search.scout == 9);
   CHECK(vertical.search.evaluations == 16000);
@@ -233,6 +233,16 @@ TEST_CASE("a broad jump runs one large descent without the scouts unless its sea
   CHECK(broad.search.evaluations == kBroadEvaluations);
   CHECK(broad.search.popsize == kBroadPopsize);
   CHECK(broad.search.tol_fun_generations == kBroadTolFunGenerations);
+  CHECK(broad.search.restart_budget == kBroadRestartEvaluations);
+  CHECK(broad.search.population_growth == 1);
+  // Each of the package's keys can be given on its own.
+  const RunSpec one = ResolveRunSpec({{"task", "broad"}, {"search.restart_budget", 0}});
+  CHECK(one.search.restart_budget == 0);
+  CHECK(one.search.popsize == kBroadPopsize);
+  CHECK(one.search.population_growth == 1);
+  const RunSpec growing = ResolveRunSpec({{"task", "broad"}, {"search.population_growth", 2}});
+  CHECK(growing.search.population_growth == 2);
+  CHECK(growing.search.restart_budget == kBroadRestartEvaluations);
   // A budget or a population given replaces the package by the general
   // defaults (population 24 and Hansen's window; 16000 evaluations), as a
   // test's tiny budget needs.
@@ -241,6 +251,8 @@ TEST_CASE("a broad jump runs one large descent without the scouts unless its sea
   CHECK(budget.search.evaluations == 500);
   CHECK(budget.search.popsize == 24);
   CHECK(budget.search.tol_fun_generations == 0);
+  CHECK(budget.search.restart_budget == 0);
+  CHECK(budget.search.population_growth == 2);
   const RunSpec population = ResolveRunSpec({{"task", "broad"}, {"search.popsize", 48}});
   CHECK(population.search.evaluations == 16000);
   CHECK(population.search.tol_fun_generations == 0);
@@ -256,4 +268,6 @@ TEST_CASE("a broad jump runs one large descent without the scouts unless its sea
   CHECK(CanonicalJson(broad).at("search.evaluations") == kBroadEvaluations);
   CHECK(CanonicalJson(broad).at("search.popsize") == kBroadPopsize);
   CHECK(CanonicalJson(broad).at("search.tol_fun_generations") == kBroadTolFunGenerations);
+  CHECK(CanonicalJson(broad).at("search.restart_budget") == kBroadRestartEvaluations);
+  CHECK(CanonicalJson(broad).at("search.population_growth") == 1);
 }

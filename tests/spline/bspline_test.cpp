@@ -1,10 +1,13 @@
 // Clamped quintic B-splines: derivatives, clamping, convex hull.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "engine/spline/bspline.h"
 #include "engine/spline/joint_splines.h"
+#include "engine/spline/speed_peaks.h"
 
 using jumpsweep::BSplineBasis;
 
@@ -73,6 +76,43 @@ TEST_CASE("convex hull bounds the curve and derivative control points bound the 
       CHECK(x <= hi + 1e-12);
       CHECK(xd >= dlo - 1e-9);
       CHECK(xd <= dhi + 1e-9);
+    }
+  }
+}
+
+TEST_CASE("speed critical times: the knots and every root of qddot, to rounding, for degrees 3..9") {
+  std::mt19937 rng(7);
+  for (int p = 3; p <= BSplineBasis::kMaxDegree; ++p) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const int n = p + 1 + trial % 7;
+      BSplineBasis basis(p, n, 0.5);
+      const auto ctrl = RandomCtrl(rng, n);
+      const std::vector<double> times = jumpsweep::SpeedCriticalTimes(basis, ctrl.data());
+      CHECK(std::is_sorted(times.begin(), times.end()));
+      CHECK(static_cast<int>(times.size()) <= jumpsweep::MaxSpeedCriticalTimes(basis));
+      // qddot's scale on this spline (1/s^2): its largest |value| on a grid.
+      double scale = 0;
+      for (int k = 0; k <= 5000; ++k) scale = std::max(scale, std::abs(basis.Value(ctrl, 0.5 * k / 5000, 2)));
+      const std::vector<double>& U = basis.knots();
+      for (double t : times) {
+        const bool knot = std::find(U.begin(), U.end(), t) != U.end();
+        // An interior root: qddot(t) vanishes to rounding of its Taylor sum.
+        if (!knot) CHECK(std::abs(basis.Value(ctrl, t, 2)) <= 1e-9 * scale);
+      }
+      // No extremum of qdot is missed: between two neighbouring critical
+      // times qddot keeps its sign (sampled 200 times, ends excluded).
+      for (size_t i = 0; i + 1 < times.size(); ++i) {
+        int sign = 0;
+        bool kept = true;
+        for (int k = 1; k < 200; ++k) {
+          const double v = basis.Value(ctrl, times[i] + (times[i + 1] - times[i]) * k / 200, 2);
+          if (std::abs(v) <= 1e-9 * scale) continue;
+          const int s = v > 0 ? 1 : -1;
+          if (sign != 0 && s != sign) kept = false;
+          sign = s;
+        }
+        CHECK(kept);
+      }
     }
   }
 }
