@@ -120,10 +120,11 @@ inline constexpr double kScoutStagnation_m = 1e-4;
 // evaluations each, whose CMA-ES stop looks back this many generations.
 // Its landscape is rugged at population 24 and smooth enough at 384-768;
 // a descent climbs for about 260 generations, and on the way up its best
-// stalls for more than the 11 generations of Hansen's window there. Two
-// descents of 384 reached the forward jump's best family in 4 of 5 runs
-// where one of 768 with the same budget did in 1 of 5
-// (reports/search-quality.md, "The broad jump: two descents of 384").
+// stalls for more than the 11-12 generations of Hansen's window there. Two
+// descents of 384 ended in the forward jump's upper sub-basin (0.59-0.61 m)
+// in 7 of 10 runs on Table VIII's cells, where one of 768 with the same
+// budget did in 2 of 10 (reports/search-quality.md, "The broad jump: two
+// descents of 384").
 inline constexpr int kBroadEvaluations = 200000;
 inline constexpr int kBroadPopsize = 384;
 inline constexpr int kBroadRestartEvaluations = 100000;
