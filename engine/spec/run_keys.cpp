@@ -448,9 +448,9 @@ std::vector<RunKeyDef> MakeTable() {
       "evaluations at h of the scouts, per search.evaluations, before the restarts: search.scouts "
       "CMA-ES descents (population search.popsize, step search.scout_sigma) from squat-first "
       "starts, raced by successive halving; restart 0 then refines the best of them with step "
-      "search.refine_sigma (0: none; task broad: 0 unless search.scout is given, and then, "
-      "unless search.evaluations or search.popsize is given too, 200000 evaluations in "
-      "descents of population 384 (search.population_growth 1), each at most 100000 "
+      "search.refine_sigma (0: none; task broad: 0 unless given, and if neither it nor "
+      "search.evaluations nor search.popsize is given, 200000 evaluations in descents of "
+      "population 384 (search.population_growth 1), each at most 100000 "
       "(search.restart_budget), with search.tol_fun_generations 50)",
       [](auto& s) -> auto& { return s.search.scout; }));
   t.push_back(OmittedAtDefault(Integer(

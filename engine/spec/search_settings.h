@@ -119,8 +119,9 @@ inline constexpr double kScoutStagnation_m = 1e-4;
 // one population: population_growth 1) of this population, this many
 // evaluations each, whose CMA-ES stop looks back this many generations.
 // Its landscape is rugged at population 24 and smooth enough at 384-768;
-// a descent climbs for about 260 generations, and on the way up its best
-// stalls for more than the 11-12 generations of Hansen's window there. Two
+// a descent of 100000 evaluations at 384 is 260 generations, and on the way
+// up its best stalls for more than the 11-12 generations of Hansen's window
+// there. Two
 // descents of 384 ended in the forward jump's upper sub-basin (0.59-0.61 m)
 // in 7 of 10 runs on Table VIII's cells, where one of 768 with the same
 // budget did in 2 of 10 (reports/search-quality.md, "The broad jump: two
