@@ -83,11 +83,17 @@ target_link_libraries(js_search PUBLIC js_spec)
 add_library(js_opt engine/opt/jump_cost.cpp engine/opt/lm_solve.cpp engine/opt/gradient_check.cpp)
 target_link_libraries(js_opt PUBLIC js_spec Ceres::ceres)
 
+# The ridge walk (SLP on the §7 rules, GLPK's simplex): a run's last global
+# step (engine/pipeline/walk.h) and the search-quality benchmark's `walk`.
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(js_ridge_walk engine/opt/linear_program.cpp engine/opt/ridge_walk.cpp)
+target_link_libraries(js_ridge_walk PUBLIC js_sim PRIVATE ${GLPK_LIBRARY})
+
 # One run's pipeline: its Judge, the search's score, the stages, the winner.
 add_library(js_pipeline engine/pipeline/judge.cpp engine/pipeline/search_score.cpp
             engine/pipeline/row_judge.cpp engine/pipeline/local_solve.cpp engine/pipeline/winner.cpp
-            engine/pipeline/rescue.cpp engine/pipeline/optimize.cpp)
-target_link_libraries(js_pipeline PUBLIC js_opt js_search js_result)
+            engine/pipeline/rescue.cpp engine/pipeline/walk.cpp engine/pipeline/optimize.cpp)
+target_link_libraries(js_pipeline PUBLIC js_opt js_ridge_walk js_search js_result)
 
 # Targets owned by their folders (included when present).
 include(engine/sweep/targets.cmake)

@@ -10,6 +10,7 @@ PACKAGES=(
   cmake g++ make git pkg-config
   libeigen3-dev libceres-dev libsqlite3-dev sqlite3 libtbb-dev nlohmann-json3-dev
   doctest-dev libcli11-dev libssl-dev libbenchmark-dev
+  libglpk-dev                       # the ridge walk's LP (engine/opt/linear_program.h)
   libsiconos-numerics-dev           # test-only: reference Lemke solver
   libmujoco-dev                     # jumpsweep validate: the replay in MuJoCo
   /usr/bin/python3 python3-matplotlib python3-numpy   # figures

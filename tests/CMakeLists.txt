@@ -86,9 +86,11 @@ jumpsweep_test(robust_test crossseed/robust_test.cpp js_crossseed js_sched js_va
 
 # Search quality per unit of time (run by hand; see its header).
 add_executable(jumpsweep_search_bench bench/search_quality.cpp)
-target_link_libraries(jumpsweep_search_bench PRIVATE js_pipeline js_crossseed js_store TBB::tbb)
+target_link_libraries(jumpsweep_search_bench PRIVATE js_pipeline js_crossseed js_store js_ridge_walk TBB::tbb)
 jumpsweep_test(best_known_test opt/best_known_test.cpp js_spec)
 target_compile_definitions(best_known_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
+jumpsweep_test(ridge_walk_test opt/ridge_walk_test.cpp js_ridge_walk js_spec)
+target_compile_definitions(ridge_walk_test PRIVATE JUMPSWEEP_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")
 # Documentation checks: docs/run-keys.md's table is `jumpsweep keys` verbatim, and every
 # relative link of README.md, MODEL.md, docs/ and reports/ names a file (and heading) that exists.
 add_test(NAME run_keys_doc_test
@@ -138,7 +140,7 @@ endif()
 set(JS_UNIT_TESTS lcp_test spline_test dynamics_test sim_test summary_test step_ladder_test
     spec_test design_test progress_test sweep_test store_test run_queue_test results_test queries_test
     read_only_sql_test merge_test stored_input_test motor_test html_test search_test box_transform_test
-    judge_test rescue_test report_test validation_report_test cell_test best_known_test
+    judge_test rescue_test report_test validation_report_test cell_test best_known_test ridge_walk_test
     fuzz_replay_sweep fuzz_replay_query fuzz_replay_json
     replay_verdict_test robot_model_test leg_geometry_test run_result_test output_file_test layering_test)
 set(JS_INTEGRATION_TESTS reuse_cli_test simulate_cli_test git_commit_test store_cli_test

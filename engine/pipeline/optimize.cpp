@@ -9,6 +9,7 @@
 #include "engine/pipeline/rescue.h"
 #include "engine/pipeline/row_judge.h"
 #include "engine/pipeline/search_score.h"
+#include "engine/pipeline/walk.h"
 #include "engine/spec/design.h"
 
 namespace jumpsweep {
@@ -138,6 +139,10 @@ RunResult Optimize(const RunSpec& spec, const StartRunner& for_each_start,
     // The global best, when the final judge rejected it (rescue.h).
     if (auto rescued = Rescue(spec, context, global, starts, run, static_cast<int>(starts.size()))) {
       starts.push_back(std::move(*rescued));
+    }
+    // The ridge walk of the best feasible row so far (walk.h).
+    if (auto walked = WalkBestRow(spec, context, starts, static_cast<int>(starts.size()))) {
+      starts.push_back(std::move(*walked));
     }
   }
   // 2. Local starts (at the nominal design) and the polish of the best

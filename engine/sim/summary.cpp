@@ -17,19 +17,6 @@ constexpr double kFailedViolation = 1e3;
 
 const char* kBodyPointNames[] = {"ankle", "knee", "hip", "trunk top"};
 
-// Heights (m) of the non-contact body points at configuration q: the ankle
-// (the foot's top; the foot's other points are the sole between heel and
-// toe, never lower than both), knee, hip (the trunk's lower end) and the
-// trunk's top. A point at (0, L) in a link frame is at height z + L cos(alpha).
-std::array<double, 4> BodyPointHeights(const RobotModel& m, const Vec6<double>& q) {
-  const double a_calf = q(2) - q(5), a_thigh = a_calf - q(4), a_trunk = a_thigh - q(3);
-  const double ankle = q(1);
-  const double knee = ankle + m.c_m * std::cos(a_calf);
-  const double hip = knee + m.b_m * std::cos(a_thigh);
-  const double top = hip + m.a_m * std::cos(a_trunk);
-  return {ankle, knee, hip, top};
-}
-
 // Past the no-load speed a driving motor has no torque to give: the motor
 // scale such a motion needs (Feasibility::torque_ratio).
 constexpr double kNoMotorScale = 1e9;
@@ -191,7 +178,12 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
   // impulse and less than touchdown_zone_m above the ground is *approaching*;
   // an approach ends when its impulse starts (a touchdown) or when it leaves
   // the zone (a near miss). Its speed is the fastest downward v_n over the
-  // approach's steps and the touchdown step itself.
+  // approach's steps and the touchdown step itself. The state at which a
+  // point leaves the ground (its impulse ends there) is not a descent: its
+  // velocity is the last contact step's, which the LCP closed at the
+  // predicted configuration, so what it reads is the step's error (on the
+  // best-known broad jump's take-off, 2.6e-5 m/s down at h, 7.5e-8 at h/8:
+  // O(h^2.6), zero in the limit). It counts as 0 (MODEL.md §7).
   int last_takeoff_step = -1;
   for (const Flight& fl : s.flights) {
     if (fl.jump) last_takeoff_step = static_cast<int>(std::lround(fl.takeoff_time_s / h));
@@ -212,7 +204,8 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
     };
     for (int k = 1; k < last_step; ++k) {
       const bool free = tr.impulse[k](n) == 0.0;
-      const double down = std::max(0.0, -tr.contact_vel[k](i));
+      const bool departure = free && tr.impulse[k - 1](n) != 0.0;
+      const double down = departure ? 0.0 : std::max(0.0, -tr.contact_vel[k](i));
       if (free && tr.gap[k](i) < lim.touchdown_zone_m) {
         if (since < 0) since = k, fastest = 0;
         fastest = std::max(fastest, down);

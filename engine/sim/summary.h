@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -122,6 +123,22 @@ nlohmann::json SpringSummaryJson(const MotionSummary& s);
 nlohmann::json FlightsJson(const MotionSummary& s);
 // [{time_s, point: heel|toe, approach_speed_mps, after_jump}, ...].
 nlohmann::json TouchdownsJson(const MotionSummary& s);
+
+// Heights (m) of the non-contact body points at configuration q: the ankle
+// (the foot's top; the foot's other points are the sole between heel and
+// toe, never lower than both), knee, hip (the trunk's lower end) and the
+// trunk's top. A point at (0, L) in a link frame is at height z + L cos(alpha).
+// Templated: the ridge walk linearizes the clearance rule with Jets.
+template <typename T>
+std::array<T, 4> BodyPointHeights(const RobotModel& m, const Vec6<T>& q) {
+  using std::cos;
+  const T a_calf = q(2) - q(5), a_thigh = a_calf - q(4), a_trunk = a_thigh - q(3);
+  const T ankle = q(1);
+  const T knee = ankle + m.c_m * cos(a_calf);
+  const T hip = knee + m.b_m * cos(a_thigh);
+  const T top = hip + m.a_m * cos(a_trunk);
+  return {ankle, knee, hip, top};
+}
 
 // `describe` = false skips the violation sentences (the search's inner loop);
 // everything else, the graded violation included, is the same.

@@ -376,6 +376,10 @@ std::vector<RunKeyDef> MakeTable() {
       [](auto& s) -> auto& { return s.search.restart_budget; })));
   t.push_back(Integer("search.polish", {0, 256}, "best distinct global candidates polished by LM",
                       [](auto& s) -> auto& { return s.search.polish; }));
+  t.push_back(Integer("search.walk", {0, 100000},
+                      "linearizations of the ridge walk (SLP along the rules' boundary) from the best "
+                      "feasible global row (0: none)",
+                      [](auto& s) -> auto& { return s.search.walk; }));
   t.push_back(Number("search.penalty", "m", {0.0, 1e6},
                      "ranking: m of fitness per unit of graded violation (0: feasible first)",
                      [](auto& s) -> auto& { return s.search.penalty; }));

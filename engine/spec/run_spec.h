@@ -34,7 +34,9 @@ namespace jumpsweep {
 
 // Bump when a change alters stored results: it is part of every run key.
 // 4: the final judge of a row is h .. h/64 and its drift the spread of J.
-inline constexpr const char* kModelVersion = "4";
+// 5: the state at which a heel or toe leaves the ground is not an approach
+//    (its downward speed counts as 0: MODEL.md §7).
+inline constexpr const char* kModelVersion = "5";
 
 // A design key freed within [lo, hi] (engine/spec/design.h).
 struct DesignBound {

@@ -15,6 +15,9 @@ struct SearchSettings {
   int population_growth = 2;
   int restart_budget = 0;
   int polish = 4;            // distinct CMA-ES candidates refined by LM
+  // Linearizations of the ridge walk from the best feasible global row
+  // (engine/pipeline/walk.h; 0: none).
+  int walk = 200;
   double penalty = 3;        // m of fitness per unit of graded violation (0: feasibility first)
   // The steps at which the search judges a candidate (MODEL.md §7-§8): the
   // run's step h only, h and h/8, or the full ladder h, h/2, h/4, h/8. The

@@ -32,6 +32,14 @@
 //     each cell's best-known free points with step `sigma` (rad): its best
 //     feasible value at the search's judge and at the final judge, and why
 //     it stopped. Does the search keep an optimum it is given?
+//   jumpsweep_search_bench walk [--best FILE] [--cell TEXT] [--step 0.003] [--iterations 200]
+//                               [--judge search|final] [--out FILE] [--set KEY=VALUE ...]
+//     The ridge walk (engine/opt/ridge_walk.h) from each cell's free points
+//     in FILE, on the search's ladder and margins (--judge final: the rows
+//     at the final judge's limits on h .. h/8, each step taken only when the
+//     final judge, h .. h/64, accepts it): its value, its cost, the
+//     final judge's verdict, and the rules binding where it stops (the rows
+//     within 1e-3 of their limit). --out writes the end points in FILE's form.
 //   jumpsweep_search_bench map --db FILE --sweep NAME [--best FILE]
 //     A finished sweep (e.g. a k x theta0 landscape) against the best known:
 //     every best-known motion of the file replayed on each of the sweep's
@@ -58,7 +66,10 @@
 #include <optional>
 #include <set>
 
+#include <chrono>
+
 #include "engine/crossseed/cross_seed.h"
+#include "engine/opt/ridge_walk.h"
 #include "engine/pipeline/optimize.h"
 #include "engine/pipeline/search_score.h"
 #include "engine/search/cmaes.h"
@@ -397,6 +408,61 @@ int FromBest(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The ridge walk (engine/opt/ridge_walk.h) from each cell's --best free
+// points on the search's rules: its value by the search's judge and by the
+// final judge, its cost, and the rules binding where it stops.
+int Walk(const std::vector<std::string>& args) {
+  const std::optional<json> best_known = ReadBestKnown(args);
+  if (!best_known) return 2;
+  const json& known = *best_known;
+  const json extra = SetArguments(args);
+  const std::string only = Arg(args, "--cell", "");
+  RidgeWalkOptions options;
+  options.initial_step = std::stod(Arg(args, "--step", "0.003"));
+  options.max_iterations = std::stoi(Arg(args, "--iterations", "200"));
+  json out = json::object();
+  for (const Cell& cell : Cells()) {
+    if (!Selected(cell, only) || !known.contains(cell.name)) continue;
+    json keys = cell.keys;
+    for (const auto& [k, x] : extra.items()) keys[k] = x;
+    const RunSpec spec = ResolveRunSpec(keys);
+    const ScoreContext search_judge(spec), final_judge(spec, FinalLadder());
+    // --judge final: rows at the final judge's limits on h .. h/8, steps
+    // taken only when the final judge (h .. h/64) accepts them.
+    const bool final = Arg(args, "--judge", "search") == "final";
+    const ScoreContext& context = final ? final_judge : search_judge;
+    const MotionJudge rules = final ? MotionJudge(spec, FullLadder())
+                                    : MotionJudge(spec, SearchLadder(spec), INFINITY, SearchMargins(spec));
+    const std::vector<double> start = known.at(cell.name).at("free_points");
+    const search::MotionScore s0 = ScoreMotion(context, start);
+    std::cout << std::fixed << std::setprecision(5) << cell.name << ": from "
+              << known.at(cell.name).at("value_m").get<double>() << " m, by the " << (final ? "final" : "search's")
+              << " judge "
+              << (s0.feasible ? "feasible, " : "infeasible, ") << s0.performance << " m\n" << std::flush;
+    if (!s0.feasible) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RidgeJudge judge = [&](const std::vector<double>& x) -> std::optional<double> {
+      const search::MotionScore s = ScoreMotion(context, x);
+      return s.feasible ? std::optional<double>(s.performance) : std::nullopt;
+    };
+    const RidgeWalkResult r = WalkRidge(rules.model(), rules.ladder(), rules.limits(), context.box.lower,
+                                        context.box.upper, start, s0.performance, judge, options);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const search::MotionScore fin = ScoreMotion(final_judge, r.x);
+    std::cout << "  walk: " << r.value << " m (" << std::showpos << 100 * (r.value / s0.performance - 1)
+              << std::noshowpos << " %) after " << r.iterations << " linearizations, " << r.accepted
+              << " steps taken of " << r.judged << ", " << std::setprecision(2) << secs << " s ("
+              << r.stop << "); final judge " << (fin.feasible ? "feasible, " : "infeasible, ")
+              << std::setprecision(5) << fin.performance << " m\n  binding:";
+    for (const std::string& b : r.binding) std::cout << " " << b << ";";
+    std::cout << "\n" << std::flush;
+    out[cell.name] = {{"value_m", fin.performance}, {"free_points", r.x}};
+  }
+  const std::string path = Arg(args, "--out", "");
+  if (!path.empty()) std::ofstream(path) << out.dump(1) << "\n";
+  return 0;
+}
+
 int Map(const std::vector<std::string>& args) {
   const std::string db_path = Arg(args, "--db", ""), sweep = Arg(args, "--sweep", "");
   if (db_path.empty() || sweep.empty()) {
@@ -495,6 +561,7 @@ int main(int argc, char** argv) {
   if (!args.empty() && args[0] == "quality") return Quality(args);
   if (!args.empty() && args[0] == "neighbourhood") return Neighbourhood(args);
   if (!args.empty() && args[0] == "from-best") return FromBest(args);
+  if (!args.empty() && args[0] == "walk") return Walk(args);
   if (!args.empty() && args[0] == "map") return Map(args);
   std::cerr << "usage: jumpsweep_search_bench best-known|quality|neighbourhood|from-best|map [options] (see the source's header)\n";
   return 2;

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "engine/spec/motion_judge.h"
+#include "engine/spec/run_motion.h"
 
 using namespace jumpsweep;
 
@@ -49,4 +50,35 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
     CHECK(std::abs(f.performance - v.performance) <= 0.01 * v.performance);
   }
   CHECK(cells == 10);  // Table III's three, five of Table IV, Table VIII's two broad jumps
+}
+
+// MODEL.md §7, no impacts: the state at which a point leaves the ground is
+// not an approach, because its velocity is the step's error. On the
+// best-known broad jump the toe's normal velocity at its take-off state
+// shrinks by more than 4x per halving of the step (measured 8.9x, 6.2x,
+// 6.2x): zero in the limit, so a rule on it would be a rule about h.
+TEST_CASE("the best-known broad jump's toe leaves the ground at a speed that vanishes with h") {
+  std::ifstream in(std::string(JUMPSWEEP_REPORTS_DIR) + "/best_known.json");
+  REQUIRE(in.good());
+  const nlohmann::json c = nlohmann::json::parse(in).at("VIII broad conventional");
+  const auto x = c.at("free_points").get<std::vector<double>>();
+  std::vector<double> speed;
+  for (const int d : {1, 2, 4, 8}) {
+    nlohmann::json keys = c.at("keys");
+    const double h = ResolveRunSpec(keys).sim.dt_s;
+    keys["dt"] = h / d;
+    const Trajectory<double> tr = SimulateMotion(ResolveRunSpec(keys), x);
+    REQUIRE(tr.ok);
+    int takeoff = -1;  // the toe's last departure: loaded at k - 1, free from k to t_f
+    for (int k = 1; k < tr.num_steps; ++k) {
+      if (tr.impulse[k](2) == 0 && tr.impulse[k - 1](2) != 0) takeoff = k;
+    }
+    REQUIRE(takeoff > 0);
+    CHECK(takeoff * h / d == doctest::Approx(0.51).epsilon(0.02));
+    speed.push_back(std::abs(tr.contact_vel[takeoff](1)));
+  }
+  INFO("toe speed at take-off (m/s) at h, h/2, h/4, h/8: " << speed[0] << " " << speed[1] << " "
+                                                          << speed[2] << " " << speed[3]);
+  for (int i = 1; i < 4; ++i) CHECK(speed[i] < speed[i - 1] / 4);
+  CHECK(speed[3] < 1e-6);
 }

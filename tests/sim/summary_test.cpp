@@ -210,3 +210,35 @@ TEST_CASE("a joint velocity that peaks between samples is judged by its exact pe
   }
   CHECK(between);  // the motion does peak between samples at some joint
 }
+
+// MODEL.md §7, no impacts: the state at which a point leaves the ground
+// carries the last contact step's velocity (the step's error, zero in the
+// limit), so its downward speed is not an approach; a descent after it is.
+TEST_CASE("a heel or toe leaving the ground is not an approach; a descent after it is") {
+  RunSpec spec;
+  Trajectory<double> tr = HeldSquat(&spec);
+  const int from = 20, to = 30;  // the toe is free over steps [from, to), the heel loaded
+  REQUIRE(tr.impulse[from - 1](2) > 0);
+  REQUIRE(tr.impulse[to](2) > 0);
+  for (int k = from; k < to; ++k) {
+    tr.impulse[k](2) = tr.impulse[k](3) = 0;
+    tr.gap[k](1) = 1e-3 * (k - from) / (to - from);  // rises to 0.9 mm
+    tr.contact_vel[k](1) = 0.01;
+  }
+  tr.gap[from](1) = 0;
+  tr.contact_vel[from](1) = -5e-4;  // the departure state, moving down at 5 v_td
+  tr.contact_vel[to](1) = 0;
+  FeasibilityLimits limits = spec.limits;
+  limits.jumps = -1;  // a held squat has none
+  const MotionSummary left = Summarize(limits, spec.Model(), tr);
+  CHECK_FALSE(Mentions(left.feasibility, "toe"));  // (the held squat's trunk is not upright at t_f)
+  CHECK(left.max_touchdown_speed_mps == 0);
+  CHECK(left.jumps == 0);
+  // The step after it, still in the zone and moving down: a near miss.
+  tr.gap[from + 1](1) = 5e-5;
+  tr.contact_vel[from + 1](1) = -5e-4;
+  const MotionSummary descent = Summarize(limits, spec.Model(), tr);
+  CHECK(descent.feasibility.violation > left.feasibility.violation + 0.04 - 1e-9);  // (5e-4 - 1e-4) per cm/s
+  CHECK(descent.max_touchdown_speed_mps == doctest::Approx(5e-4));
+  CHECK(Mentions(descent.feasibility, "toe passes within 0.1 mm of the ground"));
+}

@@ -78,8 +78,9 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
   CHECK(s < 5.0);  // a guard against the quadratic edit distance (~20 s), not a benchmark
 }
 
-// Run keys of model version 4 (the final ladder h .. h/64 and the search's
-// touchdown and drift margins, MODEL.md §7-§8): a change
+// Run keys of model version 5 (the final ladder h .. h/64, the search's
+// touchdown and drift margins, the departure state not an approach,
+// MODEL.md §7-§8): a change
 // of the canonical form, and so of every stored run's key, must be deliberate
 // (a new model version, or a new key's default) and show here.
 // Every key changed on 2026-12-24 with the scouts (search.scout, always in
@@ -88,19 +89,20 @@ TEST_CASE("a huge unknown key is cut in the message and costs no edit distance")
 // 1), and a broad jump's on 2026-12-25 with its one large descent
 // (search.evaluations 200000, search.popsize 768,
 // search.tol_fun_generations 50): a run of the old default search is not a
-// run of the new one.
-TEST_CASE("run keys are those of model version 4 with the scouts and four rounds, bit for bit") {
+// run of the new one. Every key changed again with model version 5 and
+// search.walk (2026-12-25).
+TEST_CASE("run keys are those of model version 5 with the scouts, four rounds and the ridge walk, bit for bit") {
   const std::vector<std::pair<const char*, const char*>> golden = {
-    {R"({})", "467404d6983a83c5f98e9e7581a713fcd7f70a40ef164e406361e13c83a9932f"},
-    {R"({"task":"broad"})", "0531208f30834a298c367bcd96aa19ade015b3de584f6d064a7cba4b2ce408e2"},
-    {R"({"masses":"III","robot":"conventional"})", "09cfbdb7fc3108c0957c5f61ec094636943290218b4889bd02b56d348f450c64"},
-    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "f3906eec83ddb1eb3232c6eebe17da6cbafeebf8a690637565c4101c76dbf64c"},
-    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "88eedcf4a0894a1d20755d7c02f72fce6b9e124fdda824a73b34517670f98846"},
-    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "e990e13168310509ff82e4d749ae40f8e9c0e8484c8529d2bf3a0cc77cc50046"},
-    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "dbdd132d883eb35610761960792eaabce6daa950fbe5c4529b223a84fb8fe1c4"},
-    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "3f10e00f4366ffa89d66904809e6e4c4db31977548d5f0b0d245e093ee25347f"},
-    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "087c5329682efdd7af470fe220ab2a3e3018c90c4301bccd85800d739aacba70"},
-    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "0a0cb6a2cedbee77e55ed3eaea5ca7502f852194261e69e168b08d48692ebda7"},
+    {R"({})", "53364fe760fd464d8aba1cdde10b0bc8b03f9285ef258908ac62069eb4fe7456"},
+    {R"({"task":"broad"})", "1f922aad3d41cb5c619c673c39eb845c24867e59e898604d21fafd2880569c89"},
+    {R"({"masses":"III","robot":"conventional"})", "220037966f65702fa6bda4e2113f89cb9155c6c85ffc94e795607c021ba7f996"},
+    {R"({"robot":"monoarticular","spring.activation_angle_deg":-120.5,"spring.geometry":"attachment","spring.law":"linear","spring.r_ankle":0.02,"spring.r_knee":0.04,"spring.stiffness":25000})", "cdc81561a5fcaae6864ddf86dee42f49efd30289171c1ffceba9124848837990"},
+    {R"({"dt":0.0025,"friction":0.8,"masses":{"calf":0.9,"foot":0.5,"thigh":1.0,"trunk":2.0},"q_final":[0.2,-0.3,-1.0],"q_start":[1.8,-2.0,0.8],"t_final":0.6})", "98eb525d285d6ae05f1138655b8a0a9860ccd73acac74312fd2e5399d37ced7d"},
+    {R"({"limits.body_clearance_m":0.01,"limits.jumps":-1,"limits.torque":25,"limits.velocity":18,"limits.velocity_on":"control_points"})", "c6d3e543724a20f862bcb2495a3605c93ff72989f9123ab4288cbf73eb8d44ed"},
+    {R"({"seed":7,"spline.clamp_end":5,"spline.clamp_start":4,"spline.free":4,"spline.free_points":[0.1,0.2,0.3,0.4,-0.1,-0.2,-0.3,-0.4,0.5,0.6,0.7,0.8],"starts":5})", "c878d60ea6f8980fc37d231b63708f4e649865a681b1a7b8c9bd2e3af5bf4abc"},
+    {R"({"weights.drift":7,"weights.height":8,"weights.performance":2,"weights.posture":5,"weights.rate":6,"weights.torque":3,"weights.velocity":4})", "0a46407c44d64d34e3463b370fc8af7089a9cec4a11244c566f4aa0e356d5ece"},
+    {R"({"solver.continuation_stages":3,"solver.function_tolerance":1e-05,"solver.gradient_tolerance":1e-09,"solver.max_iterations":50,"solver.parameter_tolerance":1e-07})", "4d832f938d9edefc0e01db50978199da8d261e7ebf5a8257df11552a377ca4ec"},
+    {R"({"search.evaluations":1000,"search.penalty":0,"search.polish":2,"search.popsize":16,"search.sigma0":0.3})", "41abeb9db683553128a3a6531fc45e8073b9b64d262f7715d54a667ba5b8dafa"},
   };
   for (const auto& [keys, key] : golden) {
     CAPTURE(keys);

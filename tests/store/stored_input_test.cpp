@@ -16,7 +16,7 @@ TEST_CASE("stored input: run keys, their spec's hash, strict stored JSON") {
   CHECK_FALSE(KeyMatchesSpec(key, spec + " "));
   CHECK_FALSE(KeyMatchesSpec(Run(2000).first, spec));
   CHECK(KeyMatchesSpec(RunKeyOfText(spec, "1"), spec));  // an earlier model's run
-  CHECK(KeyMatchesSpec(RunKeyOfText(spec, "4"), spec));  // a newer binary's shard
+  CHECK(KeyMatchesSpec(RunKeyOfText(spec, "6"), spec));  // a newer binary's shard
   for (const std::string& bad :
        {std::string(), key.substr(1), key + "0", std::string(64, 'A'),
         "../../../../" + key.substr(12), "/tmp/x/PWN.." + key.substr(12)}) {
