@@ -55,8 +55,9 @@ TEST_CASE("every best-known value is a feasible motion of its cell, replayed exa
 // MODEL.md §7, no impacts: the state at which a point leaves the ground is
 // not an approach, because its velocity is the step's error. On the
 // best-known broad jump the toe's normal velocity at its take-off state
-// shrinks by more than 4x per halving of the step (measured 8.9x, 6.2x,
-// 6.2x): zero in the limit, so a rule on it would be a rule about h.
+// shrinks by more than 4x per halving of the step (measured on model
+// version 5's, 0.6150 m: 2.2e-4 m/s down at h, then 8.0x, 8.4x, 7.9x, about
+// h^3): zero in the limit, so a rule on it would be a rule about h.
 TEST_CASE("the best-known broad jump's toe leaves the ground at a speed that vanishes with h") {
   std::ifstream in(std::string(JUMPSWEEP_REPORTS_DIR) + "/best_known.json");
   REQUIRE(in.good());
@@ -74,7 +75,7 @@ TEST_CASE("the best-known broad jump's toe leaves the ground at a speed that van
       if (tr.impulse[k](2) == 0 && tr.impulse[k - 1](2) != 0) takeoff = k;
     }
     REQUIRE(takeoff > 0);
-    CHECK(takeoff * h / d == doctest::Approx(0.51).epsilon(0.02));
+    CHECK(takeoff * h / d == doctest::Approx(0.52).epsilon(0.01));
     speed.push_back(std::abs(tr.contact_vel[takeoff](1)));
   }
   INFO("toe speed at take-off (m/s) at h, h/2, h/4, h/8: " << speed[0] << " " << speed[1] << " "
