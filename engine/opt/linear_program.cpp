@@ -54,4 +54,6 @@ LpSolution SolveLinearProgram(const LinearProgram& lp) {
   return s;
 }
 
+bool LinearProgramsAreReentrant() { return glp_config("TLS") != nullptr; }
+
 }  // namespace jumpsweep

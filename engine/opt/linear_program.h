@@ -1,8 +1,12 @@
-// A small dense linear program, solved by GLPK's primal simplex:
+// A small dense linear program, solved by GLPK's simplex (dual, then
+// primal if that fails):
 //   maximize  c . x  subject to  A x <= b,  lower <= x <= upper.
 // GLPK (Debian's libglpk) is a well-kept simplex; the programs here are the
 // trust-region steps of engine/opt/ridge_walk.h (tens of columns, up to a
-// few thousand rows), which it solves in milliseconds.
+// few thousand rows), which it solves in milliseconds. GLPK keeps its
+// environment thread-local (Debian's build: glp_config("TLS") is
+// "_Thread_local"), so runs on several threads may each solve their own
+// programs; LinearProgramsAreReentrant() says so, and a test checks it.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,5 +30,8 @@ struct LpSolution {
 };
 
 LpSolution SolveLinearProgram(const LinearProgram& lp);
+
+// Whether the GLPK linked is built with thread-local storage.
+bool LinearProgramsAreReentrant();
 
 }  // namespace jumpsweep

@@ -181,9 +181,9 @@ MotionSummary Summarize(const FeasibilityLimits& lim, const RobotModel& model,
   // approach's steps and the touchdown step itself. The state at which a
   // point leaves the ground (its impulse ends there) is not a descent: its
   // velocity is the last contact step's, which the LCP closed at the
-  // predicted configuration, so what it reads is the step's error (on the
-  // best-known broad jump's take-off, 2.6e-5 m/s down at h, 7.5e-8 at h/8:
-  // O(h^2.6), zero in the limit). It counts as 0 (MODEL.md §7).
+  // predicted configuration, so what it reads is the step's error (the toe
+  // at the best-known broad jump's take-off: 2.2e-4 m/s down at h, 4.3e-7
+  // at h/8, about h^3, zero in the limit). It counts as 0 (MODEL.md §7).
   int last_takeoff_step = -1;
   for (const Flight& fl : s.flights) {
     if (fl.jump) last_takeoff_step = static_cast<int>(std::lround(fl.takeoff_time_s / h));

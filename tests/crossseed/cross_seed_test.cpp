@@ -244,7 +244,10 @@ TEST_CASE("co-design: the design run is never beaten by a fixed-design cell insi
 // A co-design run's winner is a motion at a design: another co-design run
 // replays it at that design (the cross_seed rows carry it from pass to
 // pass), not at the donor's nominal design. Two mass co-design runs that
-// differ only in their seed end with the same value and the same masses.
+// differ only in their seed end with the same masses and the same value, to
+// cross-seeding's tolerance (a replay must beat a run by more than
+// opt.tolerance_m, 0.1 mm, to replace its winner; each run's own polish of
+// the shared motion may end a few micrometres apart).
 TEST_CASE("co-design donors are replayed at their winning design") {
   TempDir dir;
   std::vector<SweepRun> runs;
@@ -267,7 +270,7 @@ TEST_CASE("co-design donors are replayed at their winning design") {
   const std::vector<store::Winner> w = store::CrossSeedLog(db).FrozenWinners("masses", rep.passes);
   MESSAGE("seeds " << *w0[0].performance << ", " << *w0[1].performance << " m; cross-seeded "
                    << *w[0].performance << ", " << *w[1].performance << " m");
-  CHECK(*w[0].performance == doctest::Approx(*w[1].performance).epsilon(1e-6));
+  CHECK(std::abs(*w[0].performance - *w[1].performance) <= opt.tolerance_m);
   REQUIRE(w[0].design.size() == 4);
   REQUIRE(w[1].design.size() == 4);
   for (int i = 0; i < 4; ++i) {

@@ -21,8 +21,11 @@ using jumpsweep::testing::TempDir;
 namespace {
 
 // One round (search.rounds): a cheap run, whose search is not under test.
+// No ridge walk (search.walk 0): its end sits on the limits themselves,
+// where the biarticular spring's torque can break a conventional winner,
+// and the test below needs a donor that holds on both robots.
 const nlohmann::json kCheap = {{"search.evaluations", 600}, {"search.rounds", 1}, {"search.polish", 1},
-                               {"starts", 1}, {"solver.max_iterations", 20}};
+                               {"starts", 1}, {"solver.max_iterations", 20}, {"search.walk", 0}};
 
 nlohmann::json Cheap(nlohmann::json keys) {
   for (auto& [k, v] : kCheap.items()) keys[k] = v;

@@ -32,6 +32,8 @@ TEST_CASE("the LP: the optimum of a known program, and no point when there is no
   const LpSolution none = SolveLinearProgram(lp);
   CHECK_FALSE(none.solved);
   CHECK(none.status == "no feasible point");
+  // Runs solve their walks' LPs on several threads at once.
+  CHECK(LinearProgramsAreReentrant());
 }
 
 namespace {

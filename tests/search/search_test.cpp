@@ -205,16 +205,21 @@ TEST_CASE("a restart's history holds its earlier feasible bests, oldest first, i
 }
 
 TEST_CASE("search.verify: only motions the final judge accepts become bests, on any number of threads") {
-  // No touchdown margin: the search's ladder (h, h/8) ranks feasible what the
-  // final judge (h..h/64) rejects, and the verification must catch it.
+  // No touchdown or drift margin: the search's ladder (h, h/8) ranks
+  // feasible what the final judge (h..h/64) rejects, and the verification
+  // must catch it.
   const RunSpec spec = ResolveRunSpec({{"search.rounds", 1}, {"robot", "conventional"}, {"search.evaluations", 2400},
-                                       {"search.touchdown_margin", 0}, {"search.verify", 2},
+                                       {"search.touchdown_margin", 0}, {"search.drift_margin", 0},
+                                       {"search.verify", 2},
                                        {"search.scout", 0}});  // scouts are judged at h alone
   const ScoreContext ctx(spec);
   REQUIRE(ctx.final_judge);
   const ScoreContext final_ctx(spec, FinalLadder());
-  const GlobalSearchResult a = GlobalSearchOf(spec, ctx, 5);
-  const GlobalSearchResult b = GlobalSearchOf(spec, ctx, 5, [](int n, const std::function<void(int)>& fn) {
+  // Seed 2: since model version 5 (the take-off state is no approach) the
+  // two ladders rarely disagree here; of seeds 1-12 only 2 and 6 have a
+  // rejected candidate (one each).
+  const GlobalSearchResult a = GlobalSearchOf(spec, ctx, 2);
+  const GlobalSearchResult b = GlobalSearchOf(spec, ctx, 2, [](int n, const std::function<void(int)>& fn) {
     std::vector<std::thread> ts;
     for (int i = n - 1; i >= 0; --i) ts.emplace_back(fn, i);
     for (auto& t : ts) t.join();
