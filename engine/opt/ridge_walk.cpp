@@ -14,10 +14,8 @@
 namespace jumpsweep {
 namespace {
 
-// Normalizations of the rows whose limit may be zero, as the graded
-// violation's (summary.cpp): 1 per this depth (m), per this speed (m/s).
-constexpr double kClearanceScale_m = 0.01;
-constexpr double kTouchdownScale_mps = 0.01;
+// The rows whose limit may be zero are normalized as the graded violation
+// is: kClearanceScale_m, kTouchdownScale_mps (summary.h).
 // Cost of the LP's slack per normalized unit, m. It only keeps the LP
 // feasible where the linearization is inconsistent.
 constexpr double kSlackCost = 1e3;

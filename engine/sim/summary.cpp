@@ -8,10 +8,6 @@ namespace jumpsweep {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-// Normalization of the graded clearance violation: 1 per this depth, m.
-constexpr double kClearanceScale_m = 0.01;
-// A touchdown's graded violation is its speed over the limit per cm/s.
-constexpr double kTouchdownScale_mps = 0.01;
 // Graded violation of a motion whose simulation failed.
 constexpr double kFailedViolation = 1e3;
 

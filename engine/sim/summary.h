@@ -48,6 +48,12 @@ struct Touchdown {
   bool after_jump = false;        // a landing after the (last) jump's take-off
 };
 
+// Normalizations of the graded violation (Feasibility::violation) for the
+// rules whose limit may be zero: the body clearance is graded 1 per this
+// depth (m), an approach 1 per this speed over its limit (m/s).
+inline constexpr double kClearanceScale_m = 0.01;
+inline constexpr double kTouchdownScale_mps = 0.01;
+
 struct Feasibility {
   bool feasible = true;
   std::vector<std::string> violations;  // one sentence each, with numbers
